@@ -1,0 +1,101 @@
+//! What a model implements: plain physics over its [`Values`], nothing of FMI.
+
+use crate::vars::{Values, VariableSet};
+use serde::{de::DeserializeOwned, Serialize};
+use std::path::Path;
+
+/// Static facts about a model that go into `modelDescription.xml`.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    /// `modelIdentifier`: also the name of the shared library and of the `.fmu`.
+    pub identifier: &'static str,
+    /// Human-readable `modelName`.
+    pub name: &'static str,
+    pub description: &'static str,
+    /// Which seed paper the model comes from ("002", ...), or "" for utilities.
+    pub seed: &'static str,
+    /// `DefaultExperiment`.
+    pub default_experiment: DefaultExperiment,
+    /// Version of the model's internal state layout; bump it when the model struct changes
+    /// in a way that old serialised states cannot be read into.
+    pub state_version: u16,
+    /// Extra paragraphs (HTML-escaped by the writer) for `documentation/index.html`.
+    pub documentation: &'static str,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+    pub tolerance: f64,
+}
+
+/// Passed to every model call: where the resources are, the start time, and a sink for event
+/// messages (sent to the host's logger under the `logEvents` category).
+pub struct Ctx<'a> {
+    /// The unpacked `resources/` folder of the FMU, when the host gave one.
+    pub resources: Option<&'a Path>,
+    /// Start time from `fmi2SetupExperiment`.
+    pub start_time: f64,
+    pub(crate) events: &'a mut Vec<String>,
+}
+
+impl<'a> Ctx<'a> {
+    /// A context for running a model without the export layer (tests, benches, Rust masters).
+    pub fn new(resources: Option<&'a Path>, start_time: f64, events: &'a mut Vec<String>) -> Self {
+        Ctx { resources, start_time, events }
+    }
+    /// Report an event (a mode switch, a saturation, ...) to the host's logger.
+    pub fn event(&mut self, message: impl Into<String>) {
+        self.events.push(message.into());
+    }
+}
+
+/// Why a step could not be completed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// The step was not taken but the instance is intact (`fmi2Discard`): e.g. the integrator
+    /// diverged for this step size; the master may retry a smaller step from a saved state.
+    Discard(String),
+    /// The instance cannot go on (`fmi2Error`).
+    Error(String),
+}
+
+/// A co-simulation model. The export layer ([`export_fmu!`](crate::export_fmu)) turns an
+/// implementation into the 34 FMI 2.0 functions.
+///
+/// The whole model struct is the model's internal state: it is cloned for `fmi2GetFMUstate` and
+/// serialised for `fmi2SerializeFMUstate`, so everything that affects the future (integrator
+/// states, adaptive estimates, filter memories, sample counters) must be a field.
+pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    type Var: VariableSet;
+    const INFO: ModelInfo;
+
+    /// Builds the model at `fmi2Instantiate` (and `fmi2Reset`) from the start values. Files in
+    /// the resources folder needed from the start are read here; an `Err` fails instantiation
+    /// with the message.
+    fn instantiate(values: &Values<Self::Var>, ctx: &mut Ctx<'_>) -> Result<Self, String>;
+
+    /// Sets the initial state from the parameters and writes the outputs. Called whenever the
+    /// master reads a value in initialisation mode after a change, and once more at
+    /// `fmi2ExitInitializationMode`; it must therefore depend only on the values, not on how
+    /// often it was called.
+    fn initialize(&mut self, values: &mut Values<Self::Var>, ctx: &mut Ctx<'_>) -> Result<(), String>;
+
+    /// Advances from `t` to `t + h` with the current inputs and tunable parameters, and writes
+    /// the outputs at `t + h`.
+    fn step(
+        &mut self,
+        values: &mut Values<Self::Var>,
+        t: f64,
+        h: f64,
+        ctx: &mut Ctx<'_>,
+    ) -> Result<(), StepError>;
+
+    /// Cross-variable checks after the master set values (e.g. `min_x < max_x`), before they
+    /// are accepted. The default accepts everything the declaration accepts.
+    fn validate(_values: &Values<Self::Var>) -> Result<(), String> {
+        Ok(())
+    }
+}

@@ -1,0 +1,455 @@
+//! The one declaration of a model's variables.
+//!
+//! A model writes its variables once, with [`variables!`](crate::variables):
+//!
+//! ```
+//! use fmu_core::{variables, units, Var};
+//! variables! {
+//!     /// Variables of a toy model.
+//!     pub enum V {
+//!         /// Mass of the load.
+//!         m = Var::real(200.0).parameter().unit(&units::KG).range(1.0, 1e5),
+//!         /// Position of the load.
+//!         y = Var::real(0.0).output().unit(&units::M),
+//!     }
+//! }
+//! assert_eq!(<V as fmu_core::VariableSet>::DECLS[1].name, "y");
+//! ```
+//!
+//! From it come the value references (the enum discriminants), the get/set dispatch of the export
+//! layer, `modelDescription.xml`, `documentation/index.html` and the GUID.
+
+use crate::units::Unit;
+use serde::{Deserialize, Serialize};
+use std::marker::PhantomData;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// A start value, typed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One variable's declaration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Var {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub kind: Kind,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` means the attribute is omitted (the standard's default applies).
+    pub initial: Option<Initial>,
+    /// The start value; `None` for calculated variables, which have no start attribute.
+    pub start: Option<Start>,
+    pub unit: Option<&'static Unit>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+}
+
+impl Var {
+    const fn new(kind: Kind, start: Start) -> Var {
+        Var {
+            name: "",
+            description: "",
+            kind,
+            causality: Causality::Local,
+            variability: if matches!(kind, Kind::Real) {
+                Variability::Continuous
+            } else {
+                Variability::Discrete
+            },
+            initial: None,
+            start: Some(start),
+            unit: None,
+            min: None,
+            max: None,
+            nominal: None,
+        }
+    }
+    /// A Real variable with the given start value (a local until a causality is chosen).
+    pub const fn real(start: f64) -> Var {
+        Var::new(Kind::Real, Start::Real(start))
+    }
+    pub const fn integer(start: i32) -> Var {
+        Var::new(Kind::Integer, Start::Integer(start))
+    }
+    pub const fn boolean(start: bool) -> Var {
+        Var::new(Kind::Boolean, Start::Boolean(start))
+    }
+    pub const fn string(start: &'static str) -> Var {
+        Var::new(Kind::String, Start::String(start))
+    }
+    /// A fixed parameter: set before initialisation ends, never after.
+    pub const fn parameter(self) -> Var {
+        Var {
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            ..self
+        }
+    }
+    /// A tunable parameter: may also be set between communication steps.
+    pub const fn tunable(self) -> Var {
+        Var {
+            causality: Causality::Parameter,
+            variability: Variability::Tunable,
+            initial: Some(Initial::Exact),
+            ..self
+        }
+    }
+    /// An input; its start value is used until the master sets it.
+    pub const fn input(self) -> Var {
+        Var { causality: Causality::Input, initial: None, ..self }
+    }
+    /// An output, calculated by the model (no start value).
+    pub const fn output(self) -> Var {
+        Var {
+            causality: Causality::Output,
+            initial: Some(Initial::Calculated),
+            start: None,
+            ..self
+        }
+    }
+    /// A local variable calculated by the model, readable for diagnosis.
+    pub const fn local(self) -> Var {
+        Var {
+            causality: Causality::Local,
+            initial: Some(Initial::Calculated),
+            start: None,
+            ..self
+        }
+    }
+    /// A parameter calculated from other parameters at initialisation.
+    pub const fn calculated_parameter(self) -> Var {
+        Var {
+            causality: Causality::CalculatedParameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Calculated),
+            start: None,
+            ..self
+        }
+    }
+    /// Mark the variable as changing only at communication points (sampled outputs).
+    pub const fn discrete(self) -> Var {
+        Var { variability: Variability::Discrete, ..self }
+    }
+    pub const fn unit(self, unit: &'static Unit) -> Var {
+        Var { unit: Some(unit), ..self }
+    }
+    pub const fn min(self, min: f64) -> Var {
+        Var { min: Some(min), ..self }
+    }
+    pub const fn max(self, max: f64) -> Var {
+        Var { max: Some(max), ..self }
+    }
+    /// Declared valid range, inclusive; setting a value outside it is rejected.
+    pub const fn range(self, min: f64, max: f64) -> Var {
+        Var { min: Some(min), max: Some(max), ..self }
+    }
+    pub const fn nominal(self, nominal: f64) -> Var {
+        Var { nominal: Some(nominal), ..self }
+    }
+    #[doc(hidden)]
+    pub const fn named(self, name: &'static str, description: &'static str) -> Var {
+        Var { name, description, ..self }
+    }
+
+    /// The description with the doc-comment leading spaces folded.
+    pub fn description_text(&self) -> String {
+        self.description.split_whitespace().collect::<Vec<_>>().join(" ")
+    }
+
+    /// Whether the master may set this variable in the given phase.
+    pub fn settable(&self, phase: Phase) -> bool {
+        match (self.causality, self.variability, phase) {
+            (Causality::Input, _, _) => true,
+            (Causality::Parameter, Variability::Fixed, Phase::BeforeInit | Phase::Init) => true,
+            (Causality::Parameter, Variability::Tunable, _) => true,
+            (Causality::Local | Causality::Output, _, Phase::BeforeInit | Phase::Init) => {
+                // Only variables with initial="exact"/"approx" may be set before/in
+                // initialisation; calculated ones never.
+                matches!(self.initial, Some(Initial::Exact | Initial::Approx))
+            }
+            _ => false,
+        }
+    }
+
+    /// Checks a real value against this declaration (finite, within min/max).
+    pub fn check_real(&self, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!(
+                "{} = {value}: the value must be finite{}",
+                self.name,
+                self.range_text()
+            ));
+        }
+        if self.min.is_some_and(|m| value < m) || self.max.is_some_and(|m| value > m) {
+            return Err(format!("{} = {value} is outside its valid range{}", self.name, self.range_text()));
+        }
+        Ok(())
+    }
+
+    /// Checks an integer value against this declaration's min/max.
+    pub fn check_integer(&self, value: i32) -> Result<(), String> {
+        let v = f64::from(value);
+        if self.min.is_some_and(|m| v < m) || self.max.is_some_and(|m| v > m) {
+            return Err(format!("{} = {value} is outside its valid range{}", self.name, self.range_text()));
+        }
+        Ok(())
+    }
+
+    fn range_text(&self) -> String {
+        let unit = self.unit.map(|u| format!(" {}", u.name)).unwrap_or_default();
+        match (self.min, self.max) {
+            (Some(a), Some(b)) => format!(" [{a}, {b}]{unit}"),
+            (Some(a), None) => format!(" [{a}, inf){unit}"),
+            (None, Some(b)) => format!(" (-inf, {b}]{unit}"),
+            (None, None) => String::new(),
+        }
+    }
+}
+
+/// When a set call happens, for [`Var::settable`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Instantiated, before `fmi2EnterInitializationMode`.
+    BeforeInit,
+    /// Initialisation mode.
+    Init,
+    /// Step complete (between communication steps).
+    Run,
+}
+
+/// A model's variable set: implemented by the enum that [`variables!`](crate::variables) writes.
+pub trait VariableSet: Copy + 'static {
+    /// The declarations, in value-reference order.
+    const DECLS: &'static [Var];
+    /// The value reference (index into [`Self::DECLS`]).
+    fn index(self) -> usize;
+}
+
+/// Declares a model's variables once; see the [module documentation](crate::vars).
+///
+/// Each entry is `name = <Var builder>`, preceded by doc comments that become the variable's
+/// description. The value reference is the entry's position.
+#[macro_export]
+macro_rules! variables {
+    (
+        $(#[$meta:meta])*
+        $vis:vis enum $name:ident {
+            $(
+                $(#[doc = $doc:literal])*
+                $var:ident = $decl:expr
+            ),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        #[allow(non_camel_case_types)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        #[repr(u32)]
+        $vis enum $name {
+            $(
+                $(#[doc = $doc])*
+                $var
+            ),*
+        }
+        impl $crate::VariableSet for $name {
+            const DECLS: &'static [$crate::Var] = &[
+                $( ($decl).named(stringify!($var), concat!($($doc, "\n"),*)) ),*
+            ];
+            fn index(self) -> usize {
+                self as usize
+            }
+        }
+    };
+}
+
+/// One stored value.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    /// The value a declaration starts with (zero/false/empty for calculated variables).
+    pub fn initial(var: &Var) -> Value {
+        match (var.kind, var.start) {
+            (_, Some(Start::Real(x))) => Value::Real(x),
+            (_, Some(Start::Integer(x))) => Value::Integer(x),
+            (_, Some(Start::Boolean(x))) => Value::Boolean(x),
+            (_, Some(Start::String(x))) => Value::String(x.to_owned()),
+            (Kind::Real, None) => Value::Real(0.0),
+            (Kind::Integer, None) => Value::Integer(0),
+            (Kind::Boolean, None) => Value::Boolean(false),
+            (Kind::String, None) => Value::String(String::new()),
+        }
+    }
+}
+
+/// The values of all of a model's variables, indexed by value reference.
+///
+/// Models read parameters and inputs and write outputs through the typed accessors; the export
+/// layer reads and writes it for `fmi2Get*`/`fmi2Set*`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Values<V: VariableSet> {
+    data: Vec<Value>,
+    #[serde(skip)]
+    _v: PhantomData<fn() -> V>,
+}
+
+impl<V: VariableSet> Default for Values<V> {
+    fn default() -> Self {
+        Self::start()
+    }
+}
+
+impl<V: VariableSet> Values<V> {
+    /// Every variable at its declared start value.
+    pub fn start() -> Self {
+        Values { data: V::DECLS.iter().map(Value::initial).collect(), _v: PhantomData }
+    }
+    /// True when the shape (count and kinds) matches the declaration, e.g. after deserialising.
+    pub fn matches_declaration(&self) -> bool {
+        self.data.len() == V::DECLS.len()
+            && self.data.iter().zip(V::DECLS).all(|(v, d)| {
+                matches!(
+                    (v, d.kind),
+                    (Value::Real(_), Kind::Real)
+                        | (Value::Integer(_), Kind::Integer)
+                        | (Value::Boolean(_), Kind::Boolean)
+                        | (Value::String(_), Kind::String)
+                )
+            })
+    }
+    /// A Real variable's value. A variable of another kind reads as NaN (a declaration error
+    /// that the layer's tests of every model catch).
+    pub fn real(&self, v: V) -> f64 {
+        match &self.data[v.index()] {
+            Value::Real(x) => *x,
+            _ => f64::NAN,
+        }
+    }
+    pub fn set_real(&mut self, v: V, x: f64) {
+        if let Value::Real(slot) = &mut self.data[v.index()] {
+            *slot = x;
+        }
+    }
+    pub fn integer(&self, v: V) -> i32 {
+        match &self.data[v.index()] {
+            Value::Integer(x) => *x,
+            _ => 0,
+        }
+    }
+    pub fn set_integer(&mut self, v: V, x: i32) {
+        if let Value::Integer(slot) = &mut self.data[v.index()] {
+            *slot = x;
+        }
+    }
+    pub fn boolean(&self, v: V) -> bool {
+        matches!(&self.data[v.index()], Value::Boolean(true))
+    }
+    pub fn set_boolean(&mut self, v: V, x: bool) {
+        if let Value::Boolean(slot) = &mut self.data[v.index()] {
+            *slot = x;
+        }
+    }
+    pub fn string(&self, v: V) -> &str {
+        match &self.data[v.index()] {
+            Value::String(x) => x,
+            _ => "",
+        }
+    }
+    pub fn set_string(&mut self, v: V, x: &str) {
+        if let Value::String(slot) = &mut self.data[v.index()] {
+            x.clone_into(slot);
+        }
+    }
+    /// Raw access by value reference, for the export layer.
+    pub fn get(&self, vr: usize) -> Option<&Value> {
+        self.data.get(vr)
+    }
+    /// Raw mutable access by value reference, for the export layer.
+    pub fn get_mut(&mut self, vr: usize) -> Option<&mut Value> {
+        self.data.get_mut(vr)
+    }
+}
+
+/// A canonical text of the declaration: the input of the GUID and of the state-format hash.
+pub fn canonical_declaration(identifier: &str, decls: &[Var]) -> String {
+    let mut s = format!("model {identifier}\n");
+    for (vr, d) in decls.iter().enumerate() {
+        s.push_str(&format!(
+            "{vr} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}\n",
+            d.name,
+            d.kind,
+            d.causality,
+            d.variability,
+            d.initial,
+            d.start,
+            d.unit.map(|u| u.name),
+            d.min,
+            d.max,
+            d.nominal
+        ));
+    }
+    s
+}
+
+/// The model's GUID: a SHA-256 hash of the declaration, written as a braced UUID, so that it
+/// changes whenever a variable does.
+pub fn guid(identifier: &str, decls: &[Var]) -> String {
+    use sha2::{Digest, Sha256};
+    let h = Sha256::digest(canonical_declaration(identifier, decls).as_bytes());
+    let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
