@@ -114,13 +114,42 @@ EXPECTED_FAILURES.update({
 })
 
 
+# Seed 000 (measured with the harness master on the disturbed ISSA trench; README's seed-000
+# table). All three controllers keep e1 inside F1 at every sample, but the ranking is not the
+# paper's.
+INITIAL_OFFSET = ("max |e| on every joint is the initial offset from the paper's start pose "
+                  "(0.0044 / 0.0042 / 0.0082 rad), the same for every controller, not the "
+                  "transient extremum the paper ranks")
+BARRIER_VALVES = ("on this plant the barrier laws drive the bucket's (and the stick's) valves into "
+                  "saturation, bang-bang at about 8 Hz, where the unbounded SMC does not: the "
+                  "SMC's mean |e| is lower (fmu-controller/src/excavator000_tsblf.rs)")
+TLBLF_STICK = ("the TLBLF tracks the stick better than the TSBLF (max 0.0042 against 0.0099 rad): "
+               "the secant law's fixed-time terms push the stick's force loop against its valves")
+SETTLED = ("the error starts inside the harness's settling band (2 % of the joint's range) and "
+           "stays there, so both settling times are 0; the paper's settling criterion is not "
+           "given")
+EXPECTED_FAILURES.update({
+    ("excavator000_trench", "ordering:q_boom.max_abs_error"): INITIAL_OFFSET,
+    ("excavator000_trench", "ordering:q_stick.max_abs_error"): TLBLF_STICK,
+    ("excavator000_trench", "ordering:q_bucket.max_abs_error"): INITIAL_OFFSET,
+    ("excavator000_trench", "ordering:q_stick.mean_abs_error"): TLBLF_STICK,
+    ("excavator000_trench", "ordering:q_bucket.mean_abs_error"): BARRIER_VALVES,
+    ("excavator000_trench", "ordering:q_stick.settling_time"): SETTLED,
+    ("excavator000_trench", "ordering:q_bucket.settling_time"): SETTLED,
+})
+
+
 def check_results(run: FamilyRun) -> dict[str, list[str]]:
     """Every check of a family run, with its failure messages (empty: it holds)."""
     fam = run.family
     out = {f"{sc.id}:bands": run.band_failures[sc.id] for sc in fam.scenarios}
     single = Family(**{**fam.__dict__, "orderings": [], "ratios": []})
+    # One key per metric when a family ranks a single axis; with several axes (seed 000's
+    # joints) the key names the axis too, so that no ordering hides another.
+    several_axes = len({o.axis for o in fam.orderings}) > 1
     for o in fam.orderings:
-        out[f"ordering:{o.metric}"] = check_orderings(
+        key = f"ordering:{o.axis}.{o.metric}" if several_axes else f"ordering:{o.metric}"
+        out[key] = check_orderings(
             Family(**{**single.__dict__, "orderings": [o]}), run.metrics)
     for r in fam.ratios:
         out[f"ratio:{r.scenario}"] = check_ratios(

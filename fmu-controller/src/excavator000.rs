@@ -344,6 +344,91 @@ impl Secant {
     }
 }
 
+/// The error-shaping law of a seed-000 controller: the paper's TSBLF, its TLBLF comparison
+/// (eqs. (61)-(63)) and its SMC comparison (eqs. (58)-(60)). Each is a Lyapunov function
+/// `V(e, F)` per error; what the controller needs of it is its slope `b = ∂V/∂e` (the weight of
+/// every adaptive law and cross term) and the stabilising term of the virtual controls.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Law {
+    /// `V = sec(π e / 2F) − 1`: `b = π sec tan / 2F`, stabiliser of eqs. (27), (31), (40).
+    Secant,
+    /// `V = ½ ln(F² / (F² − e²))`: `b = e / (F² − e²)`, stabiliser `k e` (eq. (61)).
+    Log,
+    /// `V = e² / 2`, no bound: `b = e`, stabiliser `k e`, no `Ḟ/F` term (eq. (58)).
+    Plain,
+}
+
+/// One error under a [`Law`]: the (clamped) error, its bound and whether it was at or beyond
+/// the bound (the barrier laws evaluate `|e| ≥ F` at `±0.99 F`, see [`X_MAX`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Barrier {
+    pub law: Law,
+    /// The error as evaluated (clamped to the bound for the barrier laws).
+    pub e: f64,
+    pub f: f64,
+    pub outside: bool,
+    /// The secant terms (used by [`Law::Secant`]).
+    pub sec: Secant,
+}
+
+impl Barrier {
+    pub fn new(law: Law, e: f64, f: f64) -> Barrier {
+        let sec = Secant::new(e, f);
+        let outside = match law {
+            Law::Plain => !e.is_finite(),
+            _ => sec.outside,
+        };
+        let e_eval = match law {
+            Law::Plain => e,
+            _ => 2.0 * f * sec.x / PI,
+        };
+        Barrier {
+            law,
+            e: e_eval,
+            f,
+            outside,
+            sec,
+        }
+    }
+
+    /// The stabilising term subtracted in the virtual controls: the secant law's fixed-time
+    /// term with `k1, k2, γ1, γ2`, or `k_lin e` for the others.
+    pub fn stabiliser(&self, k1: f64, k2: f64, g1: f64, g2: f64, k_lin: f64) -> f64 {
+        match self.law {
+            Law::Secant => self.sec.stabiliser(self.f, k1, k2, g1, g2),
+            Law::Log | Law::Plain => k_lin * self.e,
+        }
+    }
+
+    /// The time-varying-bound term `(Ḟ/F) e` of eqs. (27), (31), (40), (61); 0 for the plain
+    /// law, which has no bound.
+    pub fn bound_rate_term(&self, f_rate: f64) -> f64 {
+        match self.law {
+            Law::Plain => 0.0,
+            _ => f_rate / self.f * self.e,
+        }
+    }
+
+    /// `b = ∂V/∂e`.
+    pub fn drive(&self) -> f64 {
+        match self.law {
+            Law::Secant => self.sec.drive(self.f),
+            Law::Log => self.e / (self.f * self.f - self.e * self.e),
+            Law::Plain => self.e,
+        }
+    }
+
+    /// `e / b`, finite at `e = 0`: the factor of the cross term `−b_prev e / b` that the next
+    /// step cancels.
+    pub fn e_over_drive(&self) -> f64 {
+        match self.law {
+            Law::Secant => 2.0 * self.f / (PI * self.sec.sec) * self.sec.e_over_tan(self.f),
+            Law::Log => self.f * self.f - self.e * self.e,
+            Law::Plain => 1.0,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -397,6 +482,34 @@ mod tests {
         assert_eq!(opening(v, 1e-2, 10e6, n.p_supply, n.p_tank), (1.0, true));
         assert_eq!(opening(v, 1e-4, 32e6, n.p_supply, n.p_tank), (1.0, true));
         assert_eq!(opening(v, -1e-2, 10e6, n.p_supply, n.p_tank), (-1.0, true));
+    }
+
+    #[test]
+    fn barrier_laws_are_consistent() {
+        for law in [Law::Secant, Law::Log, Law::Plain] {
+            for (e, f) in [(0.003, 0.01), (-0.05, 0.1), (0.5, 1.1)] {
+                let b = Barrier::new(law, e, f);
+                assert!(!b.outside);
+                // e / b times b is e.
+                assert!(
+                    (b.e_over_drive() * b.drive() - e).abs() < 1e-12 * f,
+                    "{law:?}"
+                );
+                // Every stabiliser opposes the error; at small errors the three agree to first
+                // order when k_lin = (k1 g1 + k2 g2) / 2.
+                assert!(b.stabiliser(9.0, 11.0, 0.8, 2.0, 14.6) * e > 0.0);
+            }
+            let small = Barrier::new(law, 1e-6, 0.1);
+            let s = small.stabiliser(9.0, 11.0, 0.8, 2.0, 14.6);
+            assert!((s / 1e-6 - 14.6).abs() < 1e-3, "{law:?}: {s}");
+            assert!(Barrier::new(law, 0.0, 0.1).e_over_drive().is_finite());
+        }
+        // Only the barrier laws clamp and flag an error beyond its bound.
+        assert!(Barrier::new(Law::Secant, 0.2, 0.1).outside);
+        assert!(Barrier::new(Law::Log, 0.2, 0.1).outside);
+        let plain = Barrier::new(Law::Plain, 0.2, 0.1);
+        assert!(!plain.outside && plain.e == 0.2);
+        assert_eq!(plain.bound_rate_term(-1.0), 0.0);
     }
 
     #[test]

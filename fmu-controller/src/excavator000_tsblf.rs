@@ -6,15 +6,25 @@
 //! F2 = 0.8e^−t + 0.1, F3 = 1.2e^−0.8t + 1.1; pressure loop P2d = 2 MPa, k1 = 30, k2 = 12,
 //! ω_p = diag(1.2, 3), Γ_p = diag(1e−8, 2.2e−3).
 //!
-//! # Status: work in progress (issue 7), not packaged as an FMU
+//! The same module builds the paper's two comparison controllers on the same cascade and
+//! interface, differing only in the error-shaping law ([`crate::excavator000::Law`]):
+//! `excavator000_tlblf` (eqs. (61)-(63): logarithmic barrier, stabiliser `k_lin e`) and
+//! `excavator000_smc` (eqs. (58)-(60): no barrier, `k_lin e`, networks driven by the errors).
 //!
-//! With the paper's gains the closed loop on `excavator000` at 1 ms diverges within 0.1-0.2 s
-//! (max |e1| 0.45 / 0.59 / 0.38 rad, boom / stick / bucket; e3 far outside F3): the secant
-//! barrier's pull is capped at 2 F k2 / π once an error is outside it, the boom starts with
-//! e3 = 24 MPa against F3(0) = 2.3 MPa, and η_ε = 200 on e2 in rad/s acts as a lightly damped
-//! integrator (a 24-220 rad/s mode). The closed-loop tests below therefore assert only what
-//! holds (finite outputs, the chamber switch at t = 0) and print the figures; the model is not
-//! registered with the packager until the loop is stable.
+//! # Departures from the print, each measured on the ISSA trench (nominal plant, 1 ms)
+//!
+//! - **Valve-lag compensation** (`tau_valve`, `tau_close`): the paper's valves are static, the
+//!   plant's lag 20 ms; uncompensated, the cascade diverges within 0.2 s. The controller runs
+//!   the lag on its own commands and asks for the opening that makes the modelled spool follow
+//!   with 10 ms (5 ms and 15 ms both leave F1 on some joint: the margin is narrow).
+//! - **Adaptation gains** η_w = 0.1, η_ε = 0.2 instead of 1 and 200 (units unstated in the
+//!   paper; at the printed values the bias estimate swings between its projection bounds).
+//! - **e3 in units of 10 MPa** of cap-side pressure (`x3_scale`).
+//! - The test `printed_gains_leave_the_bound` keeps the printed set's failure on record.
+//!
+//! With these defaults all three controllers keep `|e1| < F1(t)` on every joint at every sample,
+//! nominal and disturbed; e2 and e3 still leave their bounds (the bucket's e2 in about a third
+//! of the samples, its valves bang-bang at about 8 Hz under the barrier laws).
 //!
 //! # Design
 //!
@@ -46,11 +56,11 @@
 //! - **Units.** `e1` in rad, `e2` in rad/s (MODELING-NOTES: the initial errors
 //!   0.0044/0.0042/0.0082 rad sit inside F1(0) = 0.11 only in rad).
 //! - **x3 scaling.** F3 = 1.1 cannot be in N for forces of 1e5 N. `e3` is taken as a cap-side
-//!   pressure in MPa, `x3 / (A1 · x3_scale)` with `x3_scale = 1 MPa` (a parameter): then
-//!   F3∞ = 1.1 MPa (9.5 kN on the 105 mm bore, 0.5 % of the boom's 186 kN holding force) and
-//!   F3(0) = 2.3 MPa. kN would make F3∞ = 1.1 kN = 0.13 MPa, below what a valve with a 20 ms
-//!   lag can hold against the plant's d2 of 1e5 N/s; MPa is the unit the pressure loop and the
-//!   sensors work in.
+//!   pressure, `x3 / (A1 · x3_scale)` with `x3_scale = 10 MPa` (a parameter): then
+//!   F3∞ = 11 MPa (95 kN on the boom's 105 mm bore, half its 186 kN holding force) and
+//!   F3(0) = 23 MPa. In kN F3∞ would be 0.13 MPa, below what a valve with a 20 ms lag can hold
+//!   against the plant's d2 of 1e5 N/s; 1 MPa units were tried first and leave e1 outside F1
+//!   (measured); a pressure is the unit the pressure loop and the sensors work in.
 //! - **Chamber roles (switching).** The print controls the cap side's inflow and holds the rod
 //!   side at P2d. The rod side at 2 MPa can pull only 9.6 kN; the stick starts in tension
 //!   (−35 kN) and the bucket too (−4.7 kN). The flow-controlled chamber follows the sign of the
@@ -78,21 +88,6 @@
 //! openings are those of the last sample. An error at or beyond its bound is evaluated at
 //! ±0.99 F (finite command, event on leaving and on returning).
 //!
-//! # Status (measured 2026-12-14, 1 ms, this plant): NOT stable at the paper's gains
-//!
-//! On the ISSA trench from 29°, −71.6°, −11° the loop diverges within 0.1-0.2 s: max |e1|
-//! 0.45/0.59/0.38 rad (boom/stick/bucket), e3 up to 1e4 MPa, openings clamped in ~4500 of 6250
-//! samples (unit test `trench_nominal`; the harness gives the same picture). Causes found:
-//! - the secant stabiliser `S(e, F)` is bounded (`→ 2F k2/π` as `|e| → F`), so an error that
-//!   starts outside its bound is pulled back weakly: e3(0) = 24 MPa (boom) against F3(0) =
-//!   2.3 MPa, from the 0.0044 rad initial error times the cascaded gains and W0 = 0.2 (f̂1(0)
-//!   = 0.37 rad/s² ≈ 5.5 MPa on the boom);
-//! - η_ε = 200 with `e2` in rad/s makes the bias estimate an integral action of gain
-//!   `200 (π/2F2)²` = 610 1/s² at F2 = 0.9 and 49 000 1/s² at F2 = 0.1: a lightly damped
-//!   24-220 rad/s mode (η_ε = 2 with x3_scale = 10 MPa, plant started on the reference, no
-//!   valve lag: stick tracks to 6e-4 rad, boom 8e-3 rad, the bucket still drifts);
-//! - the bucket's trench rates need about the valves' full capacity (saturation winds up f̂1).
-//!
 //! **Reference units.** The reference FMU declares its outputs in m (static units), the joint
 //! references are rad. Declaring the controller's reference inputs in m would be false;
 //! they are declared without a unit (the scenario check compares units only when both sides
@@ -100,7 +95,7 @@
 //! (reference.rs is not this module's).
 
 use crate::excavator000::{
-    opening, Boundary, Nominal, Rbf, RbfGains, RbfLayer, Secant, State, JOINTS,
+    opening, Barrier, Boundary, Law, Nominal, Rbf, RbfGains, RbfLayer, State, JOINTS,
 };
 use crate::sampling::SampleClock;
 use fmu_core::{
@@ -266,6 +261,11 @@ variables! {
         k_1 = Var::real(9.0).tunable().unit(&units::PER_S).range(0.0, 1e4),
         /// k_i2 of eqs. (27), (31), (40) (1/s).
         k_2 = Var::real(11.0).tunable().unit(&units::PER_S).range(0.0, 1e4),
+        // The paper gives no gains for its TLBLF and SMC comparisons: both use TSBLF's
+        // small-error gain (k_1 gamma1 + k_2 gamma2) / 2 = 14.6 1/s, so that the comparison is
+        // one of the barrier's shape, not of its gain.
+        /// TLBLF / SMC: linear gain k of the stabilisers k e (1/s); unused by the TSBLF.
+        k_lin = Var::real(14.6).tunable().unit(&units::PER_S).range(0.0, 1e4),
         /// gamma1, 0 < gamma1 < 1 (1).
         gamma1 = Var::real(0.8).parameter().unit(&units::ONE).range(0.01, 0.99),
         /// gamma2 > 1 (1).
@@ -289,18 +289,25 @@ variables! {
         f3_inf = Var::real(1.1).parameter().unit(&units::ONE).range(1e-6, 1e6),
         /// Decay rate of F3 (1/s).
         f3_n = Var::real(0.8).parameter().unit(&units::PER_S).range(0.0, 1e3),
-        // See the module docs: e3 is x3/A1 in MPa.
+        // See the module docs: e3 is x3/A1 in units of 10 MPa, so F3 spans 23 to 11 MPa of
+        // cap-side pressure. Measured on the trench (nominal, 1 ms): 1 MPa units leave the
+        // force loop outside F3 for most of the run; 10 MPa keeps e1 inside F1 on all joints.
         /// Unit of e3 as a cap-side pressure: e3 = (x3 - alpha2)/(A1 x3_scale) (Pa).
-        x3_scale = Var::real(1e6).parameter().unit(&units::PA).range(1.0, 1e9),
+        x3_scale = Var::real(1e7).parameter().unit(&units::PA).range(1.0, 1e9),
         // ----- parameters: RBF networks -----------------------------------------------------
         /// Initial weights W0 (1).
         w0 = Var::real(0.2).parameter().range(-1e6, 1e6),
         /// Initial bias estimate eps0 (1).
         eps0 = Var::real(0.0).parameter().range(-1e9, 1e9),
-        /// Weight adaptation gain eta_w (1).
-        eta_w = Var::real(1.0).tunable().range(0.0, 1e9),
-        /// Bias adaptation gain eta_eps (1).
-        eta_eps = Var::real(200.0).tunable().range(0.0, 1e9),
+        // The paper's eta_w = 1 and eta_eps = 200 are in its (unstated) units. On this plant,
+        // in SI (f1_hat in rad/s2) and e3 in 10 MPa, they diverge within 0.2 s (measured: the
+        // bias estimate swings between its projection bounds every few samples). 0.1 and 0.2
+        // (a tenth of the weight gain and 1/1000 of the bias gain) are the largest tried that
+        // keep all three joints inside F1; both are FMU parameters.
+        /// Weight adaptation gain eta_w (1); the paper prints 1.
+        eta_w = Var::real(0.1).tunable().range(0.0, 1e9),
+        /// Bias adaptation gain eta_eps (1); the paper prints 200.
+        eta_eps = Var::real(0.2).tunable().range(0.0, 1e9),
         /// Weight leakage sigma_w (1/s).
         sigma_w = Var::real(0.15).tunable().unit(&units::PER_S).range(0.0, 1e6),
         /// Bias leakage sigma_eps (1/s).
@@ -345,6 +352,16 @@ variables! {
         switch_band = Var::real(2e3).parameter().unit(&units::N).range(0.0, 1e7),
         /// Sample time ts (s); 0 = every communication point.
         ts = Var::real(1e-3).parameter().unit(&units::S).range(0.0, 1.0),
+        // ----- parameters: valve-lag compensation (not in the paper) ---------------------------
+        // The paper's valves are static; the plant's follow their command with a first-order lag
+        // (MODELING-NOTES: 20-50 ms), which the cascade at the paper's gains does not survive
+        // (measured: divergence within 0.2 s). The controller runs the same lag on its own
+        // commands and asks for the opening that brings the modelled spool to the wanted one
+        // with the time constant tau_close instead of tau_valve.
+        /// Valve time constant the controller assumes (s); 0 = no compensation.
+        tau_valve = Var::real(0.02).parameter().unit(&units::S).range(0.0, 1.0),
+        /// Time constant the compensated valve is made to follow with (s).
+        tau_close = Var::real(1e-2).parameter().unit(&units::S).range(1e-6, 1.0),
     }
 }
 
@@ -436,6 +453,9 @@ const DIFF_STEP: f64 = 1e-6;
 struct Params {
     k1: f64,
     k2: f64,
+    /// Linear gain of the TLBLF and SMC stabilisers (1/s).
+    k_lin: f64,
+    law: Law,
     g1: f64,
     g2: f64,
     f: [Boundary; 3],
@@ -453,10 +473,12 @@ struct Params {
     theta_q_max: f64,
     switch_band: f64,
     ts: f64,
+    tau_valve: f64,
+    tau_close: f64,
 }
 
 impl Params {
-    fn read(v: &Values<V>) -> Params {
+    fn read(v: &Values<V>, law: Law) -> Params {
         let b = |f0: V, fi: V, n: V| Boundary {
             f0: v.real(f0),
             f_inf: v.real(fi),
@@ -465,6 +487,8 @@ impl Params {
         Params {
             k1: v.real(V::k_1),
             k2: v.real(V::k_2),
+            k_lin: v.real(V::k_lin),
+            law,
             g1: v.real(V::gamma1),
             g2: v.real(V::gamma2),
             f: [
@@ -504,7 +528,30 @@ impl Params {
             theta_q_max: v.real(V::theta_q_max),
             switch_band: v.real(V::switch_band),
             ts: v.real(V::ts),
+            tau_valve: v.real(V::tau_valve),
+            tau_close: v.real(V::tau_close),
         }
+    }
+}
+
+/// The command that brings a first-order valve of time constant `tau_valve`, now at `spool`,
+/// to `wanted` as if its time constant were `tau_close`, held for `hold` seconds; and the
+/// spool at the end of the hold. With `tau_valve = 0` the wanted opening is the command.
+fn lag_compensated(spool: f64, wanted: f64, hold: f64, p: &Params) -> (f64, f64) {
+    if p.tau_valve <= 0.0 || hold <= 0.0 {
+        return (wanted, wanted);
+    }
+    let a = (-hold / p.tau_valve).exp();
+    let a_close = (-hold / p.tau_close).exp();
+    // Exact over the hold: s+ = u + (s - u) a; wanted: s+ = w + (s - w) a_close.
+    let cmd = (spool + (1.0 - a_close) / (1.0 - a) * (wanted - spool)).clamp(-1.0, 1.0);
+    (cmd, cmd + (spool - cmd) * a)
+}
+
+impl Params {
+    /// The stabilising term of this controller's law for one error.
+    fn stabiliser(&self, b: &Barrier) -> f64 {
+        b.stabiliser(self.k1, self.k2, self.g1, self.g2, self.k_lin)
     }
 }
 
@@ -545,8 +592,8 @@ fn reference_at(r: &[f64; 4], d: f64) -> (f64, f64) {
 struct Virtual {
     e1: [f64; 3],
     e2: [f64; 3],
-    s1: [Secant; 3],
-    s2: [Secant; 3],
+    s1: [Barrier; 3],
+    s2: [Barrier; 3],
     /// Required cylinder force α2 (N).
     alpha2: [f64; 3],
     /// The force the reference motion needs on the nominal model, `(M ẍ_d + N1)/J` (N).
@@ -557,7 +604,7 @@ struct Virtual {
 
 /// The controller; the whole struct is the FMU state (estimates, roles, sample clock).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Excavator000Tsblf {
+pub struct Excavator000Ctl<const LAW: u8> {
     clock: SampleClock,
     /// Time of the last sample (NaN before the first).
     last_sample: f64,
@@ -570,6 +617,8 @@ pub struct Excavator000Tsblf {
     active: [u8; 3],
     /// Held openings `[u1, u2]` per joint.
     u: [[f64; 2]; 3],
+    /// The modelled spool openings `[s1, s2]` per joint at the last sample (lag compensation).
+    spool: [[f64; 2]; 3],
     /// Last sample's errors (e3 in units of x3_scale) and estimates (f̂2 likewise per s).
     e: [[f64; 3]; 3],
     nn_out: [[f64; 2]; 3],
@@ -577,9 +626,29 @@ pub struct Excavator000Tsblf {
     saturated: u32,
 }
 
-impl Excavator000Tsblf {
-    fn fresh(p: &Params, t0: f64) -> Excavator000Tsblf {
-        Excavator000Tsblf {
+/// The seed-000 TSBLF controller (the paper's).
+pub type Excavator000Tsblf = Excavator000Ctl<0>;
+/// The seed-000 TLBLF comparison controller, eqs. (61)-(63).
+pub type Excavator000Tlblf = Excavator000Ctl<1>;
+/// The seed-000 SMC comparison controller (adaptive neural backstepping), eqs. (58)-(60).
+pub type Excavator000Smc = Excavator000Ctl<2>;
+
+/// The law of each controller, by its `LAW` index.
+const LAWS: [Law; 3] = [Law::Secant, Law::Log, Law::Plain];
+
+impl<const LAW: u8> Excavator000Ctl<LAW> {
+    fn law() -> Law {
+        LAWS[usize::from(LAW)]
+    }
+    fn name() -> &'static str {
+        INFOS[usize::from(LAW)].identifier
+    }
+    fn params(v: &Values<V>) -> Params {
+        Params::read(v, Self::law())
+    }
+
+    fn fresh(p: &Params, t0: f64) -> Self {
+        Excavator000Ctl {
             clock: SampleClock::new(t0),
             last_sample: f64::NAN,
             nn1: [Rbf::new(p.w0, p.eps0); 3],
@@ -587,6 +656,7 @@ impl Excavator000Tsblf {
             theta: [[1e9, 0.0]; 3],
             active: [0; 3],
             u: [[0.0; 2]; 3],
+            spool: [[0.0; 2]; 3],
             e: [[0.0; 3]; 3],
             nn_out: [[0.0; 2]; 3],
             barrier_flags: 0,
@@ -614,14 +684,14 @@ impl Excavator000Tsblf {
             let (r, rd) = reference_at(&inp.r[i], d + dd);
             let e1 = q[i] + qd[i] * dd - r;
             let (f, df) = (p.f[0].value(t + d + dd), p.f[0].rate(t + d + dd));
-            let s = Secant::new(e1, f);
-            rd + df / f * e1 - s.stabiliser(f, p.k1, p.k2, p.g1, p.g2)
+            let s = Barrier::new(p.law, e1, f);
+            rd + s.bound_rate_term(df) - p.stabiliser(&s)
         };
         let mut v = Virtual {
             e1: [0.0; 3],
             e2: [0.0; 3],
-            s1: [Secant::new(0.0, 1.0); 3],
-            s2: [Secant::new(0.0, 1.0); 3],
+            s1: [Barrier::new(p.law, 0.0, 1.0); 3],
+            s2: [Barrier::new(p.law, 0.0, 1.0); 3],
             alpha2: [0.0; 3],
             force_ff: [0.0; 3],
             f1hat: [0.0; 3],
@@ -631,17 +701,16 @@ impl Excavator000Tsblf {
         for i in 0..3 {
             let (r, _) = reference_at(&inp.r[i], d);
             v.e1[i] = q[i] - r;
-            v.s1[i] = Secant::new(v.e1[i], f1);
+            v.s1[i] = Barrier::new(p.law, v.e1[i], f1);
             let a1 = alpha1(i, 0.0);
             let a1_dot = (alpha1(i, DIFF_STEP) - alpha1(i, -DIFF_STEP)) / (2.0 * DIFF_STEP);
             v.e2[i] = qd[i] - a1;
-            v.s2[i] = Secant::new(v.e2[i], f2);
-            let c12 =
-                -(f2 * v.s1[i].sec * v.s1[i].tan) / (f1 * v.s2[i].sec) * v.s2[i].e_over_tan(f2);
+            v.s2[i] = Barrier::new(p.law, v.e2[i], f2);
+            // The cross term b1 e2 of step 1, cancelled: -b1 e2 / b2.
+            let c12 = -v.s1[i].drive() * v.s2[i].e_over_drive();
             v.f1hat[i] = self.nn1[i].output(&p.layer.phi(q[i]));
-            a_d[i] = a1_dot + df2 / f2 * v.e2[i] - v.s2[i].stabiliser(f2, p.k1, p.k2, p.g1, p.g2)
-                + c12
-                - v.f1hat[i];
+            a_d[i] =
+                a1_dot + v.s2[i].bound_rate_term(df2) - p.stabiliser(&v.s2[i]) + c12 - v.f1hat[i];
         }
         let tau = state.m * a_d + state.n1;
         let acc = SVector::<f64, 3>::from(core::array::from_fn::<f64, 3, _>(|i| inp.r[i][2]));
@@ -660,6 +729,7 @@ impl Excavator000Tsblf {
         inp: &Inputs,
         t: f64,
         dt: f64,
+        hold: f64,
         events: &mut Vec<String>,
     ) -> Result<(), String> {
         let nom = Nominal::plant_defaults();
@@ -680,7 +750,7 @@ impl Excavator000Tsblf {
                 .map(|w| w.alpha2)
         };
         let (ap, am) = (shifted(DIFF_STEP)?, shifted(-DIFF_STEP)?);
-        let (f2, f3, df3) = (p.f[1].value(t), p.f[2].value(t), p.f[2].rate(t));
+        let (f3, df3) = (p.f[2].value(t), p.f[2].rate(t));
         let mut flags = 0u32;
         let mut saturated = 0u32;
         let old_flags = self.barrier_flags;
@@ -688,14 +758,14 @@ impl Excavator000Tsblf {
             let c = &nom.cyl[i];
             let scale = c.a1 * p.x3_scale;
             let e3 = (force[i] - v.alpha2[i]) / scale;
-            let s3 = Secant::new(e3, f3);
+            let s3 = Barrier::new(p.law, e3, f3);
             let a2_dot = (ap[i] - am[i]) / (2.0 * DIFF_STEP) / scale;
             let k = minv[(i, i)] * st.jac[i] * scale;
-            let c23 = -(f3 * v.s2[i].sec * v.s2[i].tan) / (f2 * s3.sec) * k * s3.e_over_tan(f3);
+            // The cross term b2 K e3 of step 2, cancelled: -b2 K e3 / b3.
+            let c23 = -v.s2[i].drive() * k * s3.e_over_drive();
             let phi2 = p.layer.phi(inp.qd[i]);
             let f2hat = self.nn2[i].output(&phi2);
-            let e3_rate =
-                a2_dot + df3 / f3 * e3 - s3.stabiliser(f3, p.k1, p.k2, p.g1, p.g2) + c23 - f2hat;
+            let e3_rate = a2_dot + s3.bound_rate_term(df3) - p.stabiliser(&s3) + c23 - f2hat;
             let force_rate = e3_rate * scale;
             // Chamber roles from the sign of the required force, with hysteresis.
             let f_req = v.force_ff[i];
@@ -713,8 +783,9 @@ impl Excavator000Tsblf {
             };
             if role != self.active[i] {
                 events.push(format!(
-                    "excavator000_tsblf: {} flow control on the {} side (required force \
-                     {:.1} kN) at t = {t:.4} s",
+                    "{}: {} flow control on the {} side (required force {:.1} kN) at t = \
+                     {t:.4} s",
+                    Self::name(),
                     JOINTS[i],
                     if role == 1 { "cap" } else { "rod" },
                     f_req * 1e-3
@@ -756,13 +827,18 @@ impl Excavator000Tsblf {
             let valve = &nom.valve[i];
             let (u1, sat1) = opening(valve, q1, inp.p1[i], nom.p_supply, nom.p_tank);
             let (u2, sat2) = opening(valve, q2, inp.p2[i], nom.p_supply, nom.p_tank);
-            self.u[i] = [u1, u2];
+            self.u[i] = [u1, u2].map(|w| w);
+            for k in 0..2 {
+                let (cmd, spool) = lag_compensated(self.spool[i][k], self.u[i][k], hold, p);
+                self.u[i][k] = cmd;
+                self.spool[i][k] = spool;
+            }
             saturated |= (u32::from(sat1)) << (2 * i);
             saturated |= (u32::from(sat2)) << (2 * i + 1);
             // Adaptive laws (33)-(34), (42)-(43).
             let phi1 = p.layer.phi(inp.q[i]);
-            self.nn1[i].update(&phi1, v.s2[i].drive(f2), &p.rbf1, dt);
-            self.nn2[i].update(&phi2, s3.drive(f3), &p.rbf2, dt);
+            self.nn1[i].update(&phi1, v.s2[i].drive(), &p.rbf1, dt);
+            self.nn2[i].update(&phi2, s3.drive(), &p.rbf2, dt);
             self.e[i] = [v.e1[i], v.e2[i], e3];
             self.nn_out[i] = [v.f1hat[i], f2hat];
             for (k, s) in [v.s1[i], v.s2[i], s3].iter().enumerate() {
@@ -777,7 +853,8 @@ impl Excavator000Tsblf {
                     let bit = 1 << (3 * i + k);
                     if flags & bit != old_flags & bit {
                         events.push(format!(
-                            "excavator000_tsblf: {name} e{} {} its bound at t = {t:.4} s",
+                            "{}: {name} e{} {} its bound at t = {t:.4} s",
+                            Self::name(),
                             k + 1,
                             if flags & bit != 0 {
                                 "left"
@@ -834,15 +911,15 @@ impl Excavator000Tsblf {
     }
 }
 
-impl Model for Excavator000Tsblf {
-    type Var = V;
-    const INFO: ModelInfo = ModelInfo {
+/// The three controllers' static facts, by `LAW` index.
+const INFOS: [ModelInfo; 3] = [
+    ModelInfo {
         identifier: "excavator000_tsblf",
         name: "Seed 000 TSBLF inlet-flow and adaptive return-pressure controller",
         description: "Per-joint time-varying secant barrier Lyapunov (TSBLF) inlet-flow \
-                      controller with RBF networks and the adaptive return-pressure controller \
-                      (P_bd = 2 MPa) for the excavator000 plant; outputs the six valve \
-                      openings",
+                          controller with RBF networks and the adaptive return-pressure controller \
+                          (P_bd = 2 MPa) for the excavator000 plant; outputs the six valve \
+                          openings",
         seed: "000",
         default_experiment: DefaultExperiment {
             start_time: 0.0,
@@ -852,34 +929,78 @@ impl Model for Excavator000Tsblf {
         },
         state_version: 1,
         documentation: "Eqs. (17)-(43) and (52)-(53) of seed 000 with the gains of Sec. V. \
-            Inputs: the joint references x_d_<joint> and their first three derivatives (rad, \
-            rad/s, ...; declared without a unit because the reference generator declares m), \
-            q_<joint>, q_dot_<joint>, p1_<joint>, p2_<joint> from the plant. Outputs: the \
-            openings u1_<joint>, u2_<joint>, the errors e1 (rad), e2 (rad/s), e3 (Pa: x3/A1), \
-            the boundaries bound1..3, the reference q_d and the barriers q_lo = q_d - F1, \
-            q_hi = q_d + F1 at the end of each step, the network estimates nn1, nn2, the \
-            flow-controlled chamber active_<joint> (1 cap side, 2 rod side: switched by the \
-            sign of the required force, each switch logged) and theta_beta_<joint>. \
-            Sampled at ts = 1 ms; the command computed in doStep(t, h) is for [t, t + h] \
-            (coupling order controller, plant, reference).",
-    };
+                Inputs: the joint references x_d_<joint> and their first three derivatives (rad, \
+                rad/s, ...; declared without a unit because the reference generator declares m), \
+                q_<joint>, q_dot_<joint>, p1_<joint>, p2_<joint> from the plant. Outputs: the \
+                openings u1_<joint>, u2_<joint>, the errors e1 (rad), e2 (rad/s), e3 (Pa: x3/A1), \
+                the boundaries bound1..3, the reference q_d and the barriers q_lo = q_d - F1, \
+                q_hi = q_d + F1 at the end of each step, the network estimates nn1, nn2, the \
+                flow-controlled chamber active_<joint> (1 cap side, 2 rod side: switched by the \
+                sign of the required force, each switch logged) and theta_beta_<joint>. \
+                Sampled at ts = 1 ms; the command computed in doStep(t, h) is for [t, t + h] \
+                (coupling order controller, plant, reference).",
+    },
+    ModelInfo {
+        identifier: "excavator000_tlblf",
+        name: "Seed 000 TLBLF inlet-flow and adaptive return-pressure controller",
+        description: "Per-joint time-varying logarithmic barrier Lyapunov (TLBLF) inlet-flow \
+                      controller of eqs. (61)-(63) with the TSBLF's RBF networks and the adaptive \
+                      return-pressure controller, for the excavator000 plant; outputs the six \
+                      valve openings",
+        seed: "000",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 6.25,
+            step_size: 1e-3,
+            tolerance: 1e-6,
+        },
+        state_version: 1,
+        documentation: "Seed 000's TLBLF comparison, eqs. (61)-(63): the TSBLF controller's \
+            cascade with V = ln(F^2 / (F^2 - e^2)) / 2 per error, stabilisers k_lin e and the \
+            (F_dot / F) e terms, the same networks (drive e / (F^2 - e^2)), the same \
+            return-pressure loop, chamber switching and interface as excavator000_tsblf \
+            (see its documentation).",
+    },
+    ModelInfo {
+        identifier: "excavator000_smc",
+        name: "Seed 000 SMC (adaptive neural backstepping) inlet-flow controller",
+        description: "Per-joint adaptive neural backstepping controller of eqs. (58)-(60) (the \
+                      paper's SMC comparison: no error bound) with the TSBLF's RBF networks and \
+                      the adaptive return-pressure controller, for the excavator000 plant; \
+                      outputs the six valve openings",
+        seed: "000",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 6.25,
+            step_size: 1e-3,
+            tolerance: 1e-6,
+        },
+        state_version: 1,
+        documentation: "Seed 000's SMC comparison, eqs. (58)-(60): the TSBLF controller's \
+            cascade with V = e^2 / 2 per error (no bound, no F_dot / F term), stabilisers \
+            k_lin e, the networks driven by the errors themselves, the same return-pressure \
+            loop, chamber switching and interface as excavator000_tsblf (see its \
+            documentation). The bounds F_i are still output, for counting crossings.",
+    },
+];
+
+impl<const LAW: u8> Model for Excavator000Ctl<LAW> {
+    type Var = V;
+    const INFO: ModelInfo = INFOS[LAW as usize];
 
     fn instantiate(values: &Values<V>, ctx: &mut Ctx<'_>) -> Result<Self, String> {
-        Ok(Excavator000Tsblf::fresh(
-            &Params::read(values),
-            ctx.start_time,
-        ))
+        Ok(Self::fresh(&Self::params(values), ctx.start_time))
     }
 
     fn initialize(&mut self, values: &mut Values<V>, ctx: &mut Ctx<'_>) -> Result<(), String> {
         Self::validate(values)?;
-        let p = Params::read(values);
+        let p = Self::params(values);
         let inp = Inputs::read(values);
         let t0 = ctx.start_time;
-        let fresh = Excavator000Tsblf::fresh(&p, t0);
+        let fresh = Self::fresh(&p, t0);
         let mut preview = fresh.clone();
         let mut scratch = Vec::new();
-        preview.sample(&p, &inp, t0, 0.0, &mut scratch)?;
+        preview.sample(&p, &inp, t0, 0.0, p.ts, &mut scratch)?;
         preview.write_outputs(&p, values, &inp, t0, 0.0);
         *self = fresh;
         Ok(())
@@ -894,10 +1015,11 @@ impl Model for Excavator000Tsblf {
     ) -> Result<(), StepError> {
         if !(h > 0.0 && t.is_finite() && h.is_finite()) {
             return Err(StepError::Discard(format!(
-                "excavator000_tsblf: invalid step from t = {t} s over {h} s"
+                "{}: invalid step from t = {t} s over {h} s",
+                Self::name()
             )));
         }
-        let p = Params::read(values);
+        let p = Self::params(values);
         let inp = Inputs::read(values);
         if let Some(due) = self.clock.due(p.ts, t, h) {
             let mut next = self.clone();
@@ -907,8 +1029,15 @@ impl Model for Excavator000Tsblf {
                 0.0
             };
             let mut events = Vec::new();
-            next.sample(&p, &inp, t, dt, &mut events)
-                .map_err(|e| StepError::Discard(format!("excavator000_tsblf: {e}")))?;
+            next.sample(
+                &p,
+                &inp,
+                t,
+                dt,
+                if p.ts > 0.0 { p.ts } else { h },
+                &mut events,
+            )
+            .map_err(|e| StepError::Discard(format!("{}: {e}", Self::name())))?;
             next.clock.take(due);
             for e in events {
                 ctx.event(e);
@@ -920,17 +1049,21 @@ impl Model for Excavator000Tsblf {
     }
 
     fn validate(values: &Values<V>) -> Result<(), String> {
-        let p = Params::read(values);
+        let p = Self::params(values);
         for (k, b) in p.f.iter().enumerate() {
             if b.f_inf.is_nan() || b.f0.is_nan() || b.f_inf >= b.f0 {
                 return Err(format!(
-                    "excavator000_tsblf: F{} needs 0 < F_inf < F_0 (eq. (18))",
+                    "{}: F{} needs 0 < F_inf < F_0 (eq. (18))",
+                    Self::name(),
                     k + 1
                 ));
             }
         }
         if p.theta_beta.0.is_nan() || p.theta_beta.1.is_nan() || p.theta_beta.0 >= p.theta_beta.1 {
-            return Err("excavator000_tsblf: theta_beta_min must be below theta_beta_max".into());
+            return Err(format!(
+                "{}: theta_beta_min must be below theta_beta_max",
+                Self::name()
+            ));
         }
         Ok(())
     }
@@ -974,11 +1107,21 @@ mod tests {
         rod_side_at_start: [bool; 3],
     }
 
-    fn closed_loop(set_plant: impl FnOnce(&mut Values<plant::V>), stop: f64) -> Figures {
+    fn closed_loop<const L: u8>(
+        set_plant: impl FnOnce(&mut Values<plant::V>),
+        stop: f64,
+    ) -> Figures {
+        closed_loop_with::<L>(Values::<V>::start(), set_plant, stop)
+    }
+
+    fn closed_loop_with<const L: u8>(
+        mut cv: Values<V>,
+        set_plant: impl FnOnce(&mut Values<plant::V>),
+        stop: f64,
+    ) -> Figures {
         use plant::V as P;
         let rows = trench();
         let h = 1e-3;
-        let mut cv = Values::<V>::start();
         let mut pv = Values::<P>::start();
         set_plant(&mut pv);
         if let Ok(s) = std::env::var("TSBLF_SCALE") {
@@ -993,7 +1136,11 @@ mod tests {
         if let Ok(s) = std::env::var("TSBLF_WIDTH") {
             cv.set_real(V::rbf_width, s.parse().unwrap());
         }
+        if let Ok(s) = std::env::var("TSBLF_TC") {
+            cv.set_real(V::tau_close, s.parse().unwrap());
+        }
         if std::env::var("TSBLF_NOLAG").is_ok() {
+            cv.set_real(V::tau_valve, 0.0);
             pv.set_real(P::tau_valve, 0.0);
         }
         if std::env::var("TSBLF_ONREF").is_ok() {
@@ -1005,7 +1152,7 @@ mod tests {
         let mut ctx = Ctx::new(None, 0.0, &mut events);
         let mut plant = Excavator000::instantiate(&pv, &mut ctx).unwrap();
         plant.initialize(&mut pv, &mut ctx).unwrap();
-        let mut ctrl = Excavator000Tsblf::instantiate(&cv, &mut ctx).unwrap();
+        let mut ctrl = Excavator000Ctl::<L>::instantiate(&cv, &mut ctx).unwrap();
         let pq = [P::q_boom, P::q_stick, P::q_bucket];
         let pqd = [P::q_dot_boom, P::q_dot_stick, P::q_dot_bucket];
         let pp1 = [P::p1_boom, P::p1_stick, P::p1_bucket];
@@ -1052,7 +1199,7 @@ mod tests {
             for i in 0..3 {
                 let e = [cv.real(OUT[i][2]), cv.real(OUT[i][3]), cv.real(OUT[i][4])];
                 // The errors are those of the sample at t: compare with F(t).
-                let p = Params::read(&cv);
+                let p = Excavator000Ctl::<L>::params(&cv);
                 for m in 0..3 {
                     let f = p.f[m].value(t) * if m == 2 { p.x3_scale } else { 1.0 };
                     fig.max_e[i][m] = fig.max_e[i][m].max(e[m].abs());
@@ -1063,6 +1210,15 @@ mod tests {
             }
             if cv.integer(V::saturated) != 0 {
                 fig.saturated += 1;
+            }
+            if let Ok(j) = std::env::var("TSBLF_JOINT") {
+                let i: usize = j.parse().unwrap();
+                if k % 10 == 0 {
+                    println!("J t {t:.3} e {:+.4} {:+.4} {:+.3} u {:+.3} {:+.3} p {:.2} {:.2} act {} nn {:+.3} {:+.3e} sat {:06b} qd {:+.3} ref {:+.3}",
+                        cv.real(OUT[i][2]), cv.real(OUT[i][3]), cv.real(OUT[i][4]) * 1e-6,
+                        cv.real(OUT[i][0]), cv.real(OUT[i][1]), pv.real(pp1[i]) * 1e-6, pv.real(pp2[i]) * 1e-6,
+                        cv.integer(ACTIVE[i]), cv.real(OUT[i][11]), cv.real(OUT[i][12]), cv.integer(V::saturated), pv.real(pqd[i]), rows[k][4 + i]);
+                }
             }
             if std::env::var("TSBLF_TRACE").is_ok()
                 && k % 5 == 0
@@ -1113,31 +1269,39 @@ mod tests {
         );
     }
 
-    /// The trench, nominal plant, 1 ms, the paper's gains (figures in the report). Measured
-    /// (2026-12-14): the loop is NOT stable at the paper's gains on this plant (e3 reaches
-    /// 1e2-1e4 MPa, the openings saturate); what is asserted is what holds: finite outputs and
-    /// the role switch of the stick and bucket, which start in tension.
-    /// `TSBLF_STOP`, `TSBLF_TRACE`, `TSBLF_SCALE`, `TSBLF_ETA`, `TSBLF_ETAW`, `TSBLF_WIDTH`,
-    /// `TSBLF_ONREF` (plant started on the reference), `TSBLF_NOLAG` (no valve lag) vary the run.
+    /// Sec. V-B's band for the barrier laws: `|e1| < F1(t)` on every joint at every sample.
+    fn assert_inside_f1(name: &str, f: &Figures) {
+        for i in 0..3 {
+            assert!(
+                f.max_e[i].iter().all(|x| x.is_finite()),
+                "{name} {}",
+                JOINTS[i]
+            );
+            assert_eq!(f.violations[i][0], 0, "{name} {}: e1 outside F1", JOINTS[i]);
+        }
+    }
+
+    /// The ISSA trench from the paper's start pose, nominal plant, 1 ms, this module's defaults.
+    /// Measured (2026-12-14): max |e1| 0.0066 / 0.0058 / 0.0090 rad (the bucket's is its
+    /// initial offset), no sample outside F1; e2 and e3 do leave their bounds (the bucket's
+    /// e2 in about a third of the samples), and the valves are clamped in most samples.
+    /// The stick (-34.8 kN) and the bucket (-4.7 kN) start in tension: rod side at t = 0.
+    /// `TSBLF_STOP`, `TSBLF_TRACE`, `TSBLF_JOINT` and the parameter variables below vary the run.
     #[test]
     fn trench_nominal() {
         let stop = std::env::var("TSBLF_STOP").map_or(6.3, |s| s.parse().unwrap());
-        let f = closed_loop(|_| {}, stop);
+        let f = closed_loop::<0>(|_| {}, stop);
         report("nominal", &f);
-        for i in 0..3 {
-            assert!(f.max_e[i].iter().all(|x| x.is_finite()), "{}", JOINTS[i]);
-        }
-        // The stick (-34.8 kN) and the bucket (-4.7 kN) start in tension: rod side.
+        assert_inside_f1("tsblf nominal", &f);
         assert!(f.switches >= 3, "{} switches", f.switches);
         assert!(f.rod_side_at_start == [false, true, true]);
     }
 
-    /// The trench with eq. (56)'s 5 % and eq. (57)'s disturbances: finite outputs (figures in
-    /// the report).
+    /// The trench with eq. (56)'s 5 % and eq. (57)'s disturbances: still inside F1.
     #[test]
     fn trench_disturbed() {
         let stop = std::env::var("TSBLF_STOP").map_or(6.3, |s| s.parse().unwrap());
-        let f = closed_loop(
+        let f = closed_loop::<0>(
             |pv| {
                 pv.set_boolean(plant::V::unmodelled_on, true);
                 pv.set_boolean(plant::V::disturbance_on, true);
@@ -1145,8 +1309,35 @@ mod tests {
             stop,
         );
         report("disturbed", &f);
+        assert_inside_f1("tsblf disturbed", &f);
+    }
+
+    /// The paper's gains as printed (eta_w 1, eta_eps 200, e3 in MPa, no valve-lag
+    /// compensation) leave the bound within the run: the reason the defaults differ.
+    #[test]
+    fn printed_gains_leave_the_bound() {
+        let mut cv = Values::<V>::start();
+        cv.set_real(V::eta_w, 1.0);
+        cv.set_real(V::eta_eps, 200.0);
+        cv.set_real(V::x3_scale, 1e6);
+        cv.set_real(V::tau_valve, 0.0);
+        let f = closed_loop_with::<0>(cv, |_| {}, 6.3);
+        report("printed", &f);
+        assert!((0..3).any(|i| f.violations[i][0] > 0), "{f:?}");
+    }
+
+    /// TLBLF keeps its own bound; the SMC's crossings are only counted (the paper's says it
+    /// crosses).
+    #[test]
+    fn comparison_controllers() {
+        let stop = std::env::var("TSBLF_STOP").map_or(6.3, |s| s.parse().unwrap());
+        let f = closed_loop::<1>(|_| {}, stop);
+        report("tlblf", &f);
+        assert_inside_f1("tlblf nominal", &f);
+        let f = closed_loop::<2>(|_| {}, stop);
+        report("smc", &f);
         for i in 0..3 {
-            assert!(f.max_e[i].iter().all(|x| x.is_finite()), "{}", JOINTS[i]);
+            assert!(f.max_e[i][0].is_finite() && f.max_e[i][0] < 0.05, "{f:?}");
         }
     }
 
@@ -1154,7 +1345,7 @@ mod tests {
     /// continues identically.
     #[test]
     fn state_round_trip() {
-        let p = Params::read(&Values::<V>::start());
+        let p = Excavator000Tsblf::params(&Values::<V>::start());
         let mut m = Excavator000Tsblf::fresh(&p, 0.0);
         m.nn1[1].w[3] = 0.7;
         m.theta[2] = [9e8, 12.0];

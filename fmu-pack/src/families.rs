@@ -8,7 +8,55 @@ pub fn all() -> Vec<Family> {
     let mut v = servo002();
     v.extend(boom003());
     v.extend(cyl004());
+    v.extend(excavator000());
     v
+}
+
+/// Seed 000, Sec. V-B: TSBLF, TLBLF and SMC on the ISSA trench with the 5 % model error and the
+/// disturbances on. The paper reports the mean over the joints of the error's range (max - min)
+/// in the transient and the steady phase (TSBLF 0.01 / 0.001, TLBLF 0.026 / 0.01, SMC 0.06 /
+/// 0.04; printed "mm" for angles) and the TSBLF's overshoot and time to settle against the
+/// TLBLF's; none of them is a metric of ours one to one, so the family ranks the controllers as
+/// the paper does, per joint, on the mean and max |e| (TSBLF < TLBLF < SMC) and on the settling
+/// time (TSBLF < TLBLF), stated before the controllers were run on the trench.
+fn excavator000() -> Vec<Family> {
+    use crate::scenarios000::{trench_id, CONTROLLERS, JOINTS};
+    let ids: Vec<String> = CONTROLLERS
+        .iter()
+        .map(|(c, _)| trench_id(c, true))
+        .collect();
+    let all: Vec<&str> = ids.iter().map(String::as_str).collect();
+    let mut f = Family::new(
+        "excavator000_trench",
+        "000",
+        "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC",
+    )
+    .paper_source(
+        "seed 000, Sec. V-B (mean error extremum: transient 0.01 / 0.026 / 0.06, steady \
+         0.001 / 0.01 / 0.04; TSBLF overshoot -28.6 / -93.8 / -85.7 % and settling time \
+         -28.3 / -39.4 / -85.5 % against TLBLF, boom / stick / bucket)",
+    );
+    for ((_, label), id) in CONTROLLERS.iter().zip(&all) {
+        f = f.scenario(id, label, &[]);
+    }
+    for j in JOINTS {
+        let axis = format!("q_{j}");
+        for metric in [Metric::MeanAbsError, Metric::MaxAbsError] {
+            f = f.ordering(
+                metric,
+                &axis,
+                &all,
+                "seed 000, Sec. V-B: the error extremum TSBLF < TLBLF < SMC",
+            );
+        }
+        f = f.ordering(
+            Metric::SettlingTime,
+            &axis,
+            &all[..2],
+            "seed 000, Sec. V-B: TSBLF settles sooner than TLBLF on every joint",
+        );
+    }
+    vec![f]
 }
 
 /// The paper's figures as (max |e|, mean |e|, sigma) in metres; sigma is the spread of |e|

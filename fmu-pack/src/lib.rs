@@ -17,6 +17,7 @@ pub mod fmu;
 pub mod registry;
 pub mod scenario;
 pub mod scenarios;
+pub mod scenarios000;
 pub mod scenarios003;
 pub mod scenarios004;
 pub mod ssp;

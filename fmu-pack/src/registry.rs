@@ -111,6 +111,9 @@ pub fn models() -> Vec<Entry> {
         entry::<fmu_controller::cyl004_pid::Cyl004Pid>("fmu-controller/resources"),
         entry::<fmu_controller::cyl004_pid::Cyl004PidFf>("fmu-controller/resources"),
         entry::<fmu_controller::oil_temperature::OilTemperature>("fmu-controller/resources"),
+        entry::<fmu_controller::excavator000_tsblf::Excavator000Tsblf>("fmu-controller/resources"),
+        entry::<fmu_controller::excavator000_tsblf::Excavator000Tlblf>("fmu-controller/resources"),
+        entry::<fmu_controller::excavator000_tsblf::Excavator000Smc>("fmu-controller/resources"),
     ]
 }
 

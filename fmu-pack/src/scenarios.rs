@@ -16,6 +16,7 @@ pub fn all() -> Vec<Scenario> {
     let mut v = Vec::new();
     v.extend(servo_sine());
     v.extend(servo_multisine());
+    v.extend(crate::scenarios000::all());
     v.extend(crate::scenarios003::all());
     v.extend(crate::scenarios004::all());
     v

@@ -1,0 +1,181 @@
+//! Seed-000 scenarios: the `excavator000` plant under each of the paper's three inlet-flow
+//! controllers (`excavator000_tsblf`, `excavator000_tlblf`, `excavator000_smc`, each with the
+//! adaptive return-pressure controller) on the planned trench, from the paper's initial state
+//! 29°, −71.6°, −11° (the plant's default: 0.0044 / 0.0042 / 0.0082 rad off the trench's first
+//! row).
+//!
+//! Ids: `excavator000_trench_<controller>` (the ISSA trench with eq. (56)'s 5 % unmodelled
+//! dynamics and eq. (57)'s disturbances on: the paper's Sec. V-B condition),
+//! `excavator000_trench_<controller>_nominal` (both off) and `excavator000_trench_ssa_tsblf`
+//! (the SSA-planned trench, TSBLF, disturbances on).
+//!
+//! Components: three reference generators in table mode (`reference_<joint>`, column
+//! `boom` / `stick` / `bucket` of the reference FMU's `trench_issa.csv` or `trench_ssa.csv`,
+//! natural cubic spline; scripts/trench-tables makes them from planner/data), the controller
+//! and the plant; coupling order controller, plant, references; h = 1 ms (the controller's ts).
+//!
+//! **Units of the reference.** The reference FMU declares its outputs in m; these columns are
+//! rad. The controllers' reference inputs are declared without a unit (see
+//! fmu-controller/src/excavator000_tsblf.rs), so the connection passes the unit check without a
+//! false declaration; the axes use the controller's echo of the reference (`q_d_<joint>`,
+//! declared rad).
+//!
+//! Bands (Sec. V-B): TSBLF and TLBLF keep every sample of every joint inside `|e1| < F1(t)`
+//! (the barriers `q_d ± F1` computed by the controller); the SMC is allowed to cross (the paper
+//! says it does) and its count is only reported. The family `excavator000_trench` ranks them.
+
+use crate::scenario::{boolean, integer, string, Bound, Limit, Metric, Scenario};
+
+/// Horizon (s): the ISSA trench ends at 6.253439 s (the last row of
+/// planner/data/trench_issa.csv, 6.2534 s for the SSA one); whole 1 ms steps below both.
+pub const TRENCH_T: f64 = 6.253;
+/// Communication step (s).
+pub const STEP: f64 = 1e-3;
+/// The joints, in the plant's and the tables' names.
+pub const JOINTS: [&str; 3] = ["boom", "stick", "bucket"];
+/// The controllers: (model identifier suffix, label).
+pub const CONTROLLERS: [(&str, &str); 3] = [("tsblf", "TSBLF"), ("tlblf", "TLBLF"), ("smc", "SMC")];
+
+/// The scenario id of a controller on the ISSA trench.
+pub fn trench_id(controller: &str, disturbed: bool) -> String {
+    if disturbed {
+        format!("excavator000_trench_{controller}")
+    } else {
+        format!("excavator000_trench_{controller}_nominal")
+    }
+}
+
+/// Every seed-000 scenario.
+pub fn all() -> Vec<Scenario> {
+    let mut v = Vec::new();
+    for (c, label) in CONTROLLERS {
+        for disturbed in [true, false] {
+            v.push(scenario(
+                &trench_id(c, disturbed),
+                c,
+                label,
+                "issa",
+                disturbed,
+            ));
+        }
+    }
+    v.push(scenario(
+        "excavator000_trench_ssa_tsblf",
+        "tsblf",
+        "TSBLF",
+        "ssa",
+        true,
+    ));
+    v
+}
+
+fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: bool) -> Scenario {
+    let mut s = Scenario::new(id, "000");
+    let table = format!("trench_{planner}.csv");
+    for j in JOINTS {
+        s = s.component(
+            &format!("reference_{j}"),
+            "reference",
+            [
+                ("mode", integer(2)),
+                ("table_file", string(&table)),
+                ("table_column", string(j)),
+            ],
+        );
+    }
+    s = s
+        .component(
+            "controller",
+            &format!("excavator000_{controller}"),
+            Vec::new(),
+        )
+        .component(
+            "plant",
+            "excavator000",
+            [
+                ("unmodelled_on", boolean(disturbed)),
+                ("disturbance_on", boolean(disturbed)),
+            ],
+        )
+        .plant("plant")
+        .controller("controller");
+    for j in JOINTS {
+        for (r, x) in [
+            ("r", "x_d"),
+            ("r_dot", "x_d_dot"),
+            ("r_ddot", "x_d_ddot"),
+            ("r_dddot", "x_d_dddot"),
+        ] {
+            s = s.connect(
+                &format!("reference_{j}.{r}"),
+                &format!("controller.{x}_{j}"),
+            );
+        }
+        for y in ["q", "q_dot", "p1", "p2"] {
+            s = s.connect(&format!("plant.{y}_{j}"), &format!("controller.{y}_{j}"));
+        }
+        for u in ["u1", "u2"] {
+            s = s.connect(&format!("controller.{u}_{j}"), &format!("plant.{u}_{j}"));
+        }
+    }
+    s = s.time(0.0, TRENCH_T, STEP).coupling_order(&[
+        "controller",
+        "plant",
+        "reference_boom",
+        "reference_stick",
+        "reference_bucket",
+    ]);
+    for j in JOINTS {
+        s = s
+            .axis(
+                &format!("q_{j}"),
+                &format!("controller.q_d_{j}"),
+                &format!("plant.q_{j}"),
+                "rad",
+            )
+            .barriers(
+                Some(Bound::Signal(format!("controller.q_lo_{j}"))),
+                Some(Bound::Signal(format!("controller.q_hi_{j}"))),
+            );
+        if controller != "smc" {
+            s = s.band(
+                Metric::BarrierViolations,
+                &format!("q_{j}"),
+                Limit::Max(0.0),
+                "seed 000, Sec. V-B: |e1| < F1(t) = 0.1 exp(-0.8 t) + 0.01 rad at every sample",
+            );
+        }
+    }
+    s.notes(&format!(
+        "Seed 000, {label} inlet-flow controller with the adaptive return-pressure controller \
+         (P_bd = 2 MPa) on the {} trench ({TRENCH_T} s) from 29, -71.6, -11 deg; h = 1 ms; {}. \
+         Bands: {}",
+        planner.to_uppercase(),
+        if disturbed {
+            "unmodelled dynamics (5 %) and the eq. (57) disturbances on"
+        } else {
+            "nominal plant"
+        },
+        if controller == "smc" {
+            "none (the SMC may cross F1; the count is reported)"
+        } else {
+            "no sample outside the barrier F1(t)"
+        }
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::registry;
+
+    #[test]
+    fn every_seed_000_scenario_validates() {
+        let models = registry::models();
+        let all = all();
+        assert_eq!(all.len(), 7);
+        for sc in all {
+            sc.validate(&models).unwrap();
+        }
+    }
+}

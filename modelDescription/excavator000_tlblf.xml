@@ -1,0 +1,479 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 000 TLBLF inlet-flow and adaptive return-pressure controller" guid="{3d3a6226-2c76-d4cc-26eb-f3700ce738f3}" description="Per-joint time-varying logarithmic barrier Lyapunov (TLBLF) inlet-flow controller of eqs. (61)-(63) with the TSBLF&apos;s RBF networks and the adaptive return-pressure controller, for the excavator000 plant; outputs the six valve openings" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="excavator000_tlblf" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+      <DisplayUnit name="MPa/s" factor="1e-6"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: mode switches, saturations, resets"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="6.25" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="x_d_boom" valueReference="0" description="Reference boom angle x_d (rad; unit not declared: the reference FMU declares m)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_dot_boom" valueReference="1" description="Reference boom rate (rad/s; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_ddot_boom" valueReference="2" description="Reference boom acceleration (rad/s2; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_dddot_boom" valueReference="3" description="Reference boom jerk (rad/s3; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_stick" valueReference="4" description="Reference stick angle x_d (rad; unit not declared: the reference FMU declares m)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_dot_stick" valueReference="5" description="Reference stick rate (rad/s; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_ddot_stick" valueReference="6" description="Reference stick acceleration (rad/s2; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_dddot_stick" valueReference="7" description="Reference stick jerk (rad/s3; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_bucket" valueReference="8" description="Reference bucket angle x_d (rad; unit not declared: the reference FMU declares m)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_dot_bucket" valueReference="9" description="Reference bucket rate (rad/s; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_ddot_bucket" valueReference="10" description="Reference bucket acceleration (rad/s2; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d_dddot_bucket" valueReference="11" description="Reference bucket jerk (rad/s3; unit not declared)." causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_boom" valueReference="12" description="Measured boom angle q (rad)." causality="input" variability="continuous">
+      <Real unit="rad" nominal="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot_boom" valueReference="13" description="Measured boom rate (rad/s)." causality="input" variability="continuous">
+      <Real unit="rad/s" nominal="0.1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p1_boom" valueReference="14" description="Measured boom cap-side pressure P1 (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" nominal="10000000.0" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p2_boom" valueReference="15" description="Measured boom rod-side pressure P2 (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" nominal="10000000.0" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_stick" valueReference="16" description="Measured stick angle q (rad)." causality="input" variability="continuous">
+      <Real unit="rad" nominal="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot_stick" valueReference="17" description="Measured stick rate (rad/s)." causality="input" variability="continuous">
+      <Real unit="rad/s" nominal="0.1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p1_stick" valueReference="18" description="Measured stick cap-side pressure P1 (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" nominal="10000000.0" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p2_stick" valueReference="19" description="Measured stick rod-side pressure P2 (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" nominal="10000000.0" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_bucket" valueReference="20" description="Measured bucket angle q (rad)." causality="input" variability="continuous">
+      <Real unit="rad" nominal="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot_bucket" valueReference="21" description="Measured bucket rate (rad/s)." causality="input" variability="continuous">
+      <Real unit="rad/s" nominal="0.1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p1_bucket" valueReference="22" description="Measured bucket cap-side pressure P1 (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" nominal="10000000.0" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p2_bucket" valueReference="23" description="Measured bucket rod-side pressure P2 (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" nominal="10000000.0" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u1_boom" valueReference="24" description="boom cap-side valve opening (1)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u2_boom" valueReference="25" description="boom rod-side valve opening (1)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="e1_boom" valueReference="26" description="boom joint error e1 = q - x_d at the last sample (rad)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="e2_boom" valueReference="27" description="boom rate error e2 = q_dot - alpha1 at the last sample (rad/s)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="e3_boom" valueReference="28" description="boom force error e3 = (x3 - alpha2)/A1 at the last sample, a cap-side pressure (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound1_boom" valueReference="29" description="boom boundary F1(t) at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound2_boom" valueReference="30" description="boom boundary F2(t) at the end of the step (rad/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound3_boom" valueReference="31" description="boom boundary F3(t) at the end of the step, a cap-side pressure (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d_boom" valueReference="32" description="boom reference angle extrapolated to the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lo_boom" valueReference="33" description="boom lower barrier q_d - F1 at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_hi_boom" valueReference="34" description="boom upper barrier q_d + F1 at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nn1_boom" valueReference="35" description="boom network estimate f1_hat (unknown joint acceleration, rad/s2)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s2" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nn2_boom" valueReference="36" description="boom network estimate f2_hat (unknown force rate over A1, Pa/s)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="active_boom" valueReference="37" description="boom flow-controlled chamber: 1 cap side (compression), 2 rod side (tension)." causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_beta_boom" valueReference="38" description="boom estimate theta_beta of the return-pressure loop (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u1_stick" valueReference="39" description="stick cap-side valve opening (1)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u2_stick" valueReference="40" description="stick rod-side valve opening (1)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="e1_stick" valueReference="41" description="stick joint error e1 = q - x_d at the last sample (rad)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="e2_stick" valueReference="42" description="stick rate error e2 = q_dot - alpha1 at the last sample (rad/s)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="e3_stick" valueReference="43" description="stick force error e3 = (x3 - alpha2)/A1 at the last sample, a cap-side pressure (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound1_stick" valueReference="44" description="stick boundary F1(t) at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound2_stick" valueReference="45" description="stick boundary F2(t) at the end of the step (rad/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound3_stick" valueReference="46" description="stick boundary F3(t) at the end of the step, a cap-side pressure (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d_stick" valueReference="47" description="stick reference angle extrapolated to the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lo_stick" valueReference="48" description="stick lower barrier q_d - F1 at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_hi_stick" valueReference="49" description="stick upper barrier q_d + F1 at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nn1_stick" valueReference="50" description="stick network estimate f1_hat (unknown joint acceleration, rad/s2)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s2" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nn2_stick" valueReference="51" description="stick network estimate f2_hat (unknown force rate over A1, Pa/s)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="active_stick" valueReference="52" description="stick flow-controlled chamber: 1 cap side (compression), 2 rod side (tension)." causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_beta_stick" valueReference="53" description="stick estimate theta_beta of the return-pressure loop (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u1_bucket" valueReference="54" description="bucket cap-side valve opening (1)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u2_bucket" valueReference="55" description="bucket rod-side valve opening (1)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="e1_bucket" valueReference="56" description="bucket joint error e1 = q - x_d at the last sample (rad)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="e2_bucket" valueReference="57" description="bucket rate error e2 = q_dot - alpha1 at the last sample (rad/s)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="e3_bucket" valueReference="58" description="bucket force error e3 = (x3 - alpha2)/A1 at the last sample, a cap-side pressure (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound1_bucket" valueReference="59" description="bucket boundary F1(t) at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound2_bucket" valueReference="60" description="bucket boundary F2(t) at the end of the step (rad/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound3_bucket" valueReference="61" description="bucket boundary F3(t) at the end of the step, a cap-side pressure (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d_bucket" valueReference="62" description="bucket reference angle extrapolated to the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lo_bucket" valueReference="63" description="bucket lower barrier q_d - F1 at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_hi_bucket" valueReference="64" description="bucket upper barrier q_d + F1 at the end of the step (rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nn1_bucket" valueReference="65" description="bucket network estimate f1_hat (unknown joint acceleration, rad/s2)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s2" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nn2_bucket" valueReference="66" description="bucket network estimate f2_hat (unknown force rate over A1, Pa/s)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="active_bucket" valueReference="67" description="bucket flow-controlled chamber: 1 cap side (compression), 2 rod side (tension)." causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_beta_bucket" valueReference="68" description="bucket estimate theta_beta of the return-pressure loop (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="barrier_flags" valueReference="69" description="Errors at or beyond their bound at the last sample: bit 3i + k for e_(k+1) of joint i (0 = all inside)." causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="saturated" valueReference="70" description="Valve openings clamped at the last sample: bit 2i (cap side), 2i + 1 (rod side)." causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="k_1" valueReference="71" description="k_i1 of eqs. (27), (31), (40) (1/s)." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="9.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_2" valueReference="72" description="k_i2 of eqs. (27), (31), (40) (1/s)." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="11.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_lin" valueReference="73" description="TLBLF / SMC: linear gain k of the stabilisers k e (1/s); unused by the TSBLF." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="14.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma1" valueReference="74" description="gamma1, 0 &lt; gamma1 &lt; 1 (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="0.99" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma2" valueReference="75" description="gamma2 &gt; 1 (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.01" max="10.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_0" valueReference="76" description="F1(0) (rad)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="1e-6" max="10.0" start="0.11"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_inf" valueReference="77" description="F1 at infinity (rad)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="1e-6" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_n" valueReference="78" description="Decay rate of F1 (1/s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_0" valueReference="79" description="F2(0) (rad/s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-6" max="100.0" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_inf" valueReference="80" description="F2 at infinity (rad/s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-6" max="100.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_n" valueReference="81" description="Decay rate of F2 (1/s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f3_0" valueReference="82" description="F3(0), in units of x3_scale (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000.0" start="2.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="f3_inf" valueReference="83" description="F3 at infinity, in units of x3_scale (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000.0" start="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="f3_n" valueReference="84" description="Decay rate of F3 (1/s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="x3_scale" valueReference="85" description="Unit of e3 as a cap-side pressure: e3 = (x3 - alpha2)/(A1 x3_scale) (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1.0" max="1000000000.0" start="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w0" valueReference="86" description="Initial weights W0 (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000000.0" max="1000000.0" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="eps0" valueReference="87" description="Initial bias estimate eps0 (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta_w" valueReference="88" description="Weight adaptation gain eta_w (1); the paper prints 1." causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1000000000.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta_eps" valueReference="89" description="Bias adaptation gain eta_eps (1); the paper prints 200." causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1000000000.0" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma_w" valueReference="90" description="Weight leakage sigma_w (1/s)." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000000.0" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma_eps" valueReference="91" description="Bias leakage sigma_eps (1/s)." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000000.0" start="0.12"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_max" valueReference="92" description="Projection bound of every weight |W_k| (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1000000000.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eps1_max" valueReference="93" description="Projection bound of the bias estimate of f1_hat (rad/s2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" max="1000000000.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eps2_max" valueReference="94" description="Projection bound of the bias estimate of f2_hat, in x3_scale per s (1/s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000000000.0" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rbf_width" valueReference="95" description="Width sigma of the Gaussians of eq. (16), in the input&apos;s unit (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-6" max="100.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_back" valueReference="96" description="Back pressure of the held chamber P_bd (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" max="100000000.0" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp1" valueReference="97" description="k1 of eq. (52) (1/s)." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp2" valueReference="98" description="k2 of eq. (52) (1/s)." causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="12.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_p1" valueReference="99" description="omega_p,11 (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1000000.0" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_p2" valueReference="100" description="omega_p,22 (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1000000.0" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_p1" valueReference="101" description="Gamma_p,11 (MPa/s per MPa.L/min)." causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1000000.0" start="1e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_p2" valueReference="102" description="Gamma_p,22 (per s)." causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1000000.0" start="0.0022"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_beta_min" valueReference="103" description="Lower projection bound of theta_beta (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="10000000000.0" start="500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_beta_max" valueReference="104" description="Upper projection bound of theta_beta (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="10000000000.0" start="1500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_q_max" valueReference="105" description="Projection bound |theta_Q| (Pa.m3/s)." causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1000000000.0" start="100000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="switch_band" valueReference="106" description="Hysteresis of the chamber-role switch on the required force alpha2 (N)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ts" valueReference="107" description="Sample time ts (s); 0 = every communication point." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_valve" valueReference="108" description="Valve time constant the controller assumes (s); 0 = no compensation." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_close" valueReference="109" description="Time constant the compensated valve is made to follow with (s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" max="1.0" start="0.01"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
