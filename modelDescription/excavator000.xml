@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 000 hydraulic excavator (boom, stick, bucket; independent metering)" guid="{b79cb0ea-985e-6022-75f3-e31126b5956a}" description="3-DOF planar excavator arm of seed 000, eqs. (1), (2), (54)-(57): Lagrange mechanics from Table 1, three differential cylinders on hinge geometry (bucket four-bar), one proportional valve per chamber, supply, tank, relief and vapour limits, the paper&apos;s unmodelled dynamics and disturbances as switches" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 000 hydraulic excavator (boom, stick, bucket; independent metering)" guid="{e288b217-e58e-a220-7fad-800081119dab}" description="3-DOF planar excavator arm of seed 000, eqs. (1), (2), (54)-(57): Lagrange mechanics from Table 1, three differential cylinders on hinge geometry (bucket four-bar), one proportional valve per chamber, supply, tank, relief and vapour limits, the paper&apos;s unmodelled dynamics and disturbances as switches" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="excavator000" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -45,6 +45,14 @@
     <Unit name="N/s">
       <BaseUnit kg="1" m="1" s="-3"/>
       <DisplayUnit name="kN/s" factor="0.001"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+      <DisplayUnit name="MPa/s" factor="1e-6"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -269,334 +277,352 @@
     <ScalarVariable name="dx3_unmod_bucket" valueReference="56" description="All unmodelled terms of dx3/dt for the bucket cylinder (N/s)." causality="output" variability="continuous" initial="calculated">
       <Real unit="N/s" nominal="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_x" valueReference="57" description="Bucket-tip position x, forward from the boom foot (m)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_unmod_boom" valueReference="57" description="Unmodelled joint acceleration of the boom, (M^-1 (N2 + d1))_1 (rad/s2)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_unmod_stick" valueReference="58" description="Unmodelled joint acceleration of the stick (rad/s2)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_unmod_bucket" valueReference="59" description="Unmodelled joint acceleration of the bucket (rad/s2)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="dp_unmod_boom" valueReference="60" description="Unmodelled force rate of the boom cylinder per cap area, dx3_unmod / A1 (Pa/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dp_unmod_stick" valueReference="61" description="Unmodelled force rate of the stick cylinder per cap area (Pa/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dp_unmod_bucket" valueReference="62" description="Unmodelled force rate of the bucket cylinder per cap area (Pa/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_x" valueReference="63" description="Bucket-tip position x, forward from the boom foot (m)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m" nominal="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_z" valueReference="58" description="Bucket-tip position z, up from the boom foot (m)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_z" valueReference="64" description="Bucket-tip position z, up from the boom foot (m)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m" nominal="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_supply" valueReference="59" description="Flow delivered by the supply (pump) into the valves (m3/s)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_supply" valueReference="65" description="Flow delivered by the supply (pump) into the valves (m3/s)." causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="e_pump" valueReference="60" description="Energy delivered by the pump since the start, integral of p_supply * q_supply (J)." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_pump" valueReference="66" description="Energy delivered by the pump since the start, integral of p_supply * q_supply (J)." causality="output" variability="continuous" initial="calculated">
       <Real unit="J" nominal="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="e_mech" valueReference="61" description="Mechanical energy of the arm T + V, V zero at the boom-foot height (J)." causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_mech" valueReference="67" description="Mechanical energy of the arm T + V, V zero at the boom-foot height (J)." causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="s1_boom" valueReference="62" description="Boom cap-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="s1_boom" valueReference="68" description="Boom cap-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="s2_boom" valueReference="63" description="Boom rod-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="s2_boom" valueReference="69" description="Boom rod-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="s1_stick" valueReference="64" description="Stick cap-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="s1_stick" valueReference="70" description="Stick cap-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="s2_stick" valueReference="65" description="Stick rod-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="s2_stick" valueReference="71" description="Stick rod-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="s1_bucket" valueReference="66" description="Bucket cap-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="s1_bucket" valueReference="72" description="Bucket cap-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="s2_bucket" valueReference="67" description="Bucket rod-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="s2_bucket" valueReference="73" description="Bucket rod-side valve opening after the valve lag (1)." causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="n_substeps" valueReference="68" description="RK4 sub-steps taken in the last communication step (4 right-hand sides each)." causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_substeps" valueReference="74" description="RK4 sub-steps taken in the last communication step (4 right-hand sides each)." causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="l_boom" valueReference="69" description="Boom length L1, boom foot to stick joint (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_boom" valueReference="75" description="Boom length L1, boom foot to stick joint (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="50.0" start="4.24"/>
     </ScalarVariable>
-    <ScalarVariable name="l_stick" valueReference="70" description="Stick length L2, stick joint to bucket joint (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_stick" valueReference="76" description="Stick length L2, stick joint to bucket joint (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="50.0" start="3.09"/>
     </ScalarVariable>
-    <ScalarVariable name="l_bucket" valueReference="71" description="Bucket length L3, bucket joint to tip (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_bucket" valueReference="77" description="Bucket length L3, bucket joint to tip (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="20.0" start="1.34"/>
     </ScalarVariable>
-    <ScalarVariable name="m_boom" valueReference="72" description="Boom mass m1 (kg)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_boom" valueReference="78" description="Boom mass m1 (kg)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1.0" max="1000000.0" start="762.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_stick" valueReference="73" description="Stick mass m2 (kg)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_stick" valueReference="79" description="Stick mass m2 (kg)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1.0" max="1000000.0" start="1621.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_bucket" valueReference="74" description="Bucket mass m3 (kg)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_bucket" valueReference="80" description="Bucket mass m3 (kg)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.1" max="1000000.0" start="344.0"/>
     </ScalarVariable>
-    <ScalarVariable name="i_boom" valueReference="75" description="Boom inertia I1 about its centre of mass (kg.m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="i_boom" valueReference="81" description="Boom inertia I1 about its centre of mass (kg.m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" max="100000000.0" start="1336.0"/>
     </ScalarVariable>
-    <ScalarVariable name="i_stick" valueReference="76" description="Stick inertia I2 about its centre of mass (kg.m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="i_stick" valueReference="82" description="Stick inertia I2 about its centre of mass (kg.m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" max="100000000.0" start="2052.0"/>
     </ScalarVariable>
-    <ScalarVariable name="i_bucket" valueReference="77" description="Bucket inertia I3 about its centre of mass (kg.m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="i_bucket" valueReference="83" description="Bucket inertia I3 about its centre of mass (kg.m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" max="100000000.0" start="83.0"/>
     </ScalarVariable>
-    <ScalarVariable name="com_along_boom" valueReference="78" description="Boom centre of mass along the link, as a fraction of L1 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_along_boom" valueReference="84" description="Boom centre of mass along the link, as a fraction of L1 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="com_along_stick" valueReference="79" description="Stick centre of mass along the link, as a fraction of L2 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_along_stick" valueReference="85" description="Stick centre of mass along the link, as a fraction of L2 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="com_along_bucket" valueReference="80" description="Bucket centre of mass along the link, as a fraction of L3 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_along_bucket" valueReference="86" description="Bucket centre of mass along the link, as a fraction of L3 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="com_across_boom" valueReference="81" description="Boom centre of mass across the link (counter-clockwise normal), fraction of L1 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_across_boom" valueReference="87" description="Boom centre of mass across the link (counter-clockwise normal), fraction of L1 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="com_across_stick" valueReference="82" description="Stick centre of mass across the link, fraction of L2 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_across_stick" valueReference="88" description="Stick centre of mass across the link, fraction of L2 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="com_across_bucket" valueReference="83" description="Bucket centre of mass across the link, fraction of L3 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_across_bucket" valueReference="89" description="Bucket centre of mass across the link, fraction of L3 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_boom" valueReference="84" description="Boom joint viscous friction B1 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b_boom" valueReference="90" description="Boom joint viscous friction B1 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="100000000.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_stick" valueReference="85" description="Stick joint viscous friction B2 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b_stick" valueReference="91" description="Stick joint viscous friction B2 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="100000000.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_bucket" valueReference="86" description="Bucket joint viscous friction B3 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b_bucket" valueReference="92" description="Bucket joint viscous friction B3 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="100000000.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gravity" valueReference="87" description="Gravitational acceleration g, along -z (m/s2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravity" valueReference="93" description="Gravitational acceleration g, along -z (m/s2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" max="30.0" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="a1_boom" valueReference="88" description="Boom cylinder cap-side area A11 (m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a1_boom" valueReference="94" description="Boom cylinder cap-side area A11 (m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="1e-5" max="1.0" start="0.0086"/>
     </ScalarVariable>
-    <ScalarVariable name="a2_boom" valueReference="89" description="Boom cylinder rod-side area A12 (m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a2_boom" valueReference="95" description="Boom cylinder rod-side area A12 (m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="1e-5" max="1.0" start="0.0048"/>
     </ScalarVariable>
-    <ScalarVariable name="a1_stick" valueReference="90" description="Stick cylinder cap-side area A21 (m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a1_stick" valueReference="96" description="Stick cylinder cap-side area A21 (m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="1e-5" max="1.0" start="0.0086"/>
     </ScalarVariable>
-    <ScalarVariable name="a2_stick" valueReference="91" description="Stick cylinder rod-side area A22 (m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a2_stick" valueReference="97" description="Stick cylinder rod-side area A22 (m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="1e-5" max="1.0" start="0.0048"/>
     </ScalarVariable>
-    <ScalarVariable name="a1_bucket" valueReference="92" description="Bucket cylinder cap-side area A31 (m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a1_bucket" valueReference="98" description="Bucket cylinder cap-side area A31 (m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="1e-5" max="1.0" start="0.0086"/>
     </ScalarVariable>
-    <ScalarVariable name="a2_bucket" valueReference="93" description="Bucket cylinder rod-side area A32 (m2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a2_bucket" valueReference="99" description="Bucket cylinder rod-side area A32 (m2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="1e-5" max="1.0" start="0.0048"/>
     </ScalarVariable>
-    <ScalarVariable name="retracted_boom" valueReference="94" description="Boom cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="retracted_boom" valueReference="100" description="Boom cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="20.0" start="1.478"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke_boom" valueReference="95" description="Boom cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke_boom" valueReference="101" description="Boom cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="10.0" start="0.745"/>
     </ScalarVariable>
-    <ScalarVariable name="retracted_stick" valueReference="96" description="Stick cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="retracted_stick" valueReference="102" description="Stick cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="20.0" start="1.912"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke_stick" valueReference="97" description="Stick cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke_stick" valueReference="103" description="Stick cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="10.0" start="1.387"/>
     </ScalarVariable>
-    <ScalarVariable name="retracted_bucket" valueReference="98" description="Bucket cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="retracted_bucket" valueReference="104" description="Bucket cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="20.0" start="1.676"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke_bucket" valueReference="99" description="Bucket cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke_bucket" valueReference="105" description="Bucket cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="10.0" start="0.774"/>
     </ScalarVariable>
-    <ScalarVariable name="v_dead1_boom" valueReference="100" description="Boom cylinder cap-side dead volume (at full retraction) (m3)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_dead1_boom" valueReference="106" description="Boom cylinder cap-side dead volume (at full retraction) (m3)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="v_dead2_boom" valueReference="101" description="Boom cylinder rod-side dead volume (at full extension) (m3)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_dead2_boom" valueReference="107" description="Boom cylinder rod-side dead volume (at full extension) (m3)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="v_dead1_stick" valueReference="102" description="Stick cylinder cap-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_dead1_stick" valueReference="108" description="Stick cylinder cap-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="v_dead2_stick" valueReference="103" description="Stick cylinder rod-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_dead2_stick" valueReference="109" description="Stick cylinder rod-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="v_dead1_bucket" valueReference="104" description="Bucket cylinder cap-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_dead1_bucket" valueReference="110" description="Bucket cylinder cap-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="v_dead2_bucket" valueReference="105" description="Bucket cylinder rod-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_dead2_bucket" valueReference="111" description="Bucket cylinder rod-side dead volume (m3)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="c_leak_boom" valueReference="106" description="Boom cylinder internal (cap to rod side) leakage coefficient (m3/(s.Pa))." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_leak_boom" valueReference="112" description="Boom cylinder internal (cap to rod side) leakage coefficient (m3/(s.Pa))." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa)" min="0.0" max="1e-9" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_leak_stick" valueReference="107" description="Stick cylinder internal leakage coefficient (m3/(s.Pa))." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_leak_stick" valueReference="113" description="Stick cylinder internal leakage coefficient (m3/(s.Pa))." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa)" min="0.0" max="1e-9" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_leak_bucket" valueReference="108" description="Bucket cylinder internal leakage coefficient (m3/(s.Pa))." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_leak_bucket" valueReference="114" description="Bucket cylinder internal leakage coefficient (m3/(s.Pa))." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa)" min="0.0" max="1e-9" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_cyl_boom" valueReference="109" description="Boom cylinder viscous friction (N.s/m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b_cyl_boom" valueReference="115" description="Boom cylinder viscous friction (N.s/m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_cyl_stick" valueReference="110" description="Stick cylinder viscous friction (N.s/m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b_cyl_stick" valueReference="116" description="Stick cylinder viscous friction (N.s/m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_cyl_bucket" valueReference="111" description="Bucket cylinder viscous friction (N.s/m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b_cyl_bucket" valueReference="117" description="Bucket cylinder viscous friction (N.s/m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_stop" valueReference="112" description="End-stop contact stiffness of every cylinder (N/m); 0 = no end stops." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_stop" valueReference="118" description="End-stop contact stiffness of every cylinder (N/m); 0 = no end stops." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0.0" max="100000000000.0" start="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_stop" valueReference="113" description="End-stop contact damping (N.s/m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_stop" valueReference="119" description="End-stop contact damping (N.s/m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="1000000000.0" start="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom_cyl_base_x" valueReference="114" description="Boom cylinder cap pin, base frame x (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boom_cyl_base_x" valueReference="120" description="Boom cylinder cap pin, base frame x (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="0.488"/>
     </ScalarVariable>
-    <ScalarVariable name="boom_cyl_base_z" valueReference="115" description="Boom cylinder cap pin, base frame z (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boom_cyl_base_z" valueReference="121" description="Boom cylinder cap pin, base frame z (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="-0.432"/>
     </ScalarVariable>
-    <ScalarVariable name="boom_cyl_rod_x" valueReference="116" description="Boom cylinder rod pin, boom frame x (along the boom) (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boom_cyl_rod_x" valueReference="122" description="Boom cylinder rod pin, boom frame x (along the boom) (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="1.7"/>
     </ScalarVariable>
-    <ScalarVariable name="boom_cyl_rod_z" valueReference="117" description="Boom cylinder rod pin, boom frame z (normal to the boom) (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boom_cyl_rod_z" valueReference="123" description="Boom cylinder rod pin, boom frame z (normal to the boom) (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="0.704"/>
     </ScalarVariable>
-    <ScalarVariable name="stick_cyl_base_x" valueReference="118" description="Stick cylinder cap pin, boom frame x (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stick_cyl_base_x" valueReference="124" description="Stick cylinder cap pin, boom frame x (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="1.796"/>
     </ScalarVariable>
-    <ScalarVariable name="stick_cyl_base_z" valueReference="119" description="Stick cylinder cap pin, boom frame z (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stick_cyl_base_z" valueReference="125" description="Stick cylinder cap pin, boom frame z (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="1.125"/>
     </ScalarVariable>
-    <ScalarVariable name="stick_cyl_rod_x" valueReference="120" description="Stick cylinder rod pin, stick frame x (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stick_cyl_rod_x" valueReference="126" description="Stick cylinder rod pin, stick frame x (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="-0.778"/>
     </ScalarVariable>
-    <ScalarVariable name="stick_cyl_rod_z" valueReference="121" description="Stick cylinder rod pin, stick frame z (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stick_cyl_rod_z" valueReference="127" description="Stick cylinder rod pin, stick frame z (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="0.184"/>
     </ScalarVariable>
-    <ScalarVariable name="bucket_cyl_base_x" valueReference="122" description="Bucket cylinder cap pin, stick frame x (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bucket_cyl_base_x" valueReference="128" description="Bucket cylinder cap pin, stick frame x (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="0.3715"/>
     </ScalarVariable>
-    <ScalarVariable name="bucket_cyl_base_z" valueReference="123" description="Bucket cylinder cap pin, stick frame z (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bucket_cyl_base_z" valueReference="129" description="Bucket cylinder cap pin, stick frame z (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="0.5851"/>
     </ScalarVariable>
-    <ScalarVariable name="rocker_pivot_x" valueReference="124" description="Bucket linkage rocker pivot on the stick, stick frame x (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rocker_pivot_x" valueReference="130" description="Bucket linkage rocker pivot on the stick, stick frame x (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="2.3561"/>
     </ScalarVariable>
-    <ScalarVariable name="rocker_pivot_z" valueReference="125" description="Bucket linkage rocker pivot on the stick, stick frame z (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rocker_pivot_z" valueReference="131" description="Bucket linkage rocker pivot on the stick, stick frame z (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-50.0" max="50.0" start="0.1006"/>
     </ScalarVariable>
-    <ScalarVariable name="rocker_length" valueReference="126" description="Bucket linkage rocker length, pivot to the cylinder&apos;s rod pin (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rocker_length" valueReference="132" description="Bucket linkage rocker length, pivot to the cylinder&apos;s rod pin (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="10.0" start="0.7028"/>
     </ScalarVariable>
-    <ScalarVariable name="coupler_length" valueReference="127" description="Bucket linkage coupler length, rod pin to the bucket pin (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="coupler_length" valueReference="133" description="Bucket linkage coupler length, rod pin to the bucket pin (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="10.0" start="0.6951"/>
     </ScalarVariable>
-    <ScalarVariable name="bucket_pin_x" valueReference="128" description="Bucket linkage pin on the bucket, bucket frame x (along the tip line) (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bucket_pin_x" valueReference="134" description="Bucket linkage pin on the bucket, bucket frame x (along the tip line) (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-10.0" max="10.0" start="-0.4806"/>
     </ScalarVariable>
-    <ScalarVariable name="bucket_pin_z" valueReference="129" description="Bucket linkage pin on the bucket, bucket frame z (m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bucket_pin_z" valueReference="135" description="Bucket linkage pin on the bucket, bucket frame z (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-10.0" max="10.0" start="0.3365"/>
     </ScalarVariable>
-    <ScalarVariable name="coupler_pin_left" valueReference="130" description="Assembly branch of the bucket linkage: rod pin left of the rocker-pivot-to-bucket-pin line (true) or right." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="coupler_pin_left" valueReference="136" description="Assembly branch of the bucket linkage: rod pin left of the rocker-pivot-to-bucket-pin line (true) or right." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="q_rated_boom" valueReference="131" description="Boom valves: flow of one edge fully open at dp_rated (m3/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_rated_boom" valueReference="137" description="Boom valves: flow of one edge fully open at dp_rated (m3/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/s" min="1e-6" max="1.0" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="q_rated_stick" valueReference="132" description="Stick valves: flow of one edge fully open at dp_rated (m3/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_rated_stick" valueReference="138" description="Stick valves: flow of one edge fully open at dp_rated (m3/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/s" min="1e-6" max="1.0" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="q_rated_bucket" valueReference="133" description="Bucket valves: flow of one edge fully open at dp_rated (m3/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_rated_bucket" valueReference="139" description="Bucket valves: flow of one edge fully open at dp_rated (m3/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/s" min="1e-6" max="1.0" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="dp_rated" valueReference="134" description="Pressure drop at which q_rated is rated (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dp_rated" valueReference="140" description="Pressure drop at which q_rated is rated (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="10000.0" max="100000000.0" start="3500000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_valve" valueReference="135" description="Valve opening time constant tau_v (s); 0 = the opening follows the command." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_valve" valueReference="141" description="Valve opening time constant tau_v (s); 0 = the opening follows the command." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="supply_check" valueReference="136" description="Check valve in every supply edge (no flow back into the supply)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="supply_check" valueReference="142" description="Check valve in every supply edge (no flow back into the supply)." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="p_supply" valueReference="137" description="Supply pressure P_s, held by the pump&apos;s pressure compensator (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_supply" valueReference="143" description="Supply pressure P_s, held by the pump&apos;s pressure compensator (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="100000.0" max="100000000.0" start="31500000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_tank" valueReference="138" description="Tank pressure P_t (Pa, gauge)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_tank" valueReference="144" description="Tank pressure P_t (Pa, gauge)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_relief" valueReference="139" description="Relief pressure of every chamber: no chamber pressure exceeds it (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_relief" valueReference="145" description="Relief pressure of every chamber: no chamber pressure exceeds it (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="100000.0" max="100000000.0" start="35000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_vapour" valueReference="140" description="Vapour floor: no chamber pressure falls below it (Pa, gauge)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_vapour" valueReference="146" description="Vapour floor: no chamber pressure falls below it (Pa, gauge)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-101325.0" max="1000000.0" start="-100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dp_reg" valueReference="141" description="Orifice regularisation pressure: laminar below about this drop (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dp_reg" valueReference="147" description="Orifice regularisation pressure: laminar below about this drop (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="1000.0" max="1000000.0" start="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="beta_e" valueReference="142" description="Effective bulk modulus beta_e (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_e" valueReference="148" description="Effective bulk modulus beta_e (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="100000000.0" max="2500000000.0" start="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="unmodelled_on" valueReference="143" description="Switch on the unmodelled dynamics of eq. (56) (delta_mech, delta_hyd)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="unmodelled_on" valueReference="149" description="Switch on the unmodelled dynamics of eq. (56) (delta_mech, delta_hyd)." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_mech" valueReference="144" description="Unmodelled fraction of the mechanics, N2 = -delta (M q&apos;&apos; + C q&apos; + B q&apos; + G) (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_mech" valueReference="150" description="Unmodelled fraction of the mechanics, N2 = -delta (M q&apos;&apos; + C q&apos; + B q&apos; + G) (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-0.5" max="1.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_hyd" valueReference="145" description="Unmodelled fraction of the chamber flows, D_i1 = delta (A_i1 x&apos; - Q_i1) (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_hyd" valueReference="151" description="Unmodelled fraction of the chamber flows, D_i1 = delta (A_i1 x&apos; - Q_i1) (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-0.5" max="1.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_on" valueReference="146" description="Switch on the sinusoidal disturbances of eq. (57)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_on" valueReference="152" description="Switch on the sinusoidal disturbances of eq. (57)." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="d1_amp_boom" valueReference="147" description="Amplitude of the boom disturbance torque d11 (N.m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d1_amp_boom" valueReference="153" description="Amplitude of the boom disturbance torque d11 (N.m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-10000000.0" max="10000000.0" start="20000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d1_amp_stick" valueReference="148" description="Amplitude of the stick disturbance torque d12 (N.m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d1_amp_stick" valueReference="154" description="Amplitude of the stick disturbance torque d12 (N.m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-10000000.0" max="10000000.0" start="4000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d1_amp_bucket" valueReference="149" description="Amplitude of the bucket disturbance torque d13 (N.m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d1_amp_bucket" valueReference="155" description="Amplitude of the bucket disturbance torque d13 (N.m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-10000000.0" max="10000000.0" start="400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d2_amp_boom" valueReference="150" description="Amplitude of the boom force-rate disturbance d21 (N/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d2_amp_boom" valueReference="156" description="Amplitude of the boom force-rate disturbance d21 (N/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/s" min="-100000000.0" max="100000000.0" start="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d2_amp_stick" valueReference="151" description="Amplitude of the stick force-rate disturbance d22 (N/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d2_amp_stick" valueReference="157" description="Amplitude of the stick force-rate disturbance d22 (N/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/s" min="-100000000.0" max="100000000.0" start="20000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d2_amp_bucket" valueReference="152" description="Amplitude of the bucket force-rate disturbance d23 (N/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d2_amp_bucket" valueReference="158" description="Amplitude of the bucket force-rate disturbance d23 (N/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/s" min="-100000000.0" max="100000000.0" start="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dist_omega" valueReference="153" description="Angular frequency of the disturbances (rad/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dist_omega" valueReference="159" description="Angular frequency of the disturbances (rad/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" max="10000.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d2_split" valueReference="154" description="Share sigma of d2 put on the cap side: Delta1 = sigma d2/A1, Delta2 = -(1-sigma) d2/A2." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d2_split" valueReference="160" description="Share sigma of d2 put on the cap side: Delta1 = sigma d2/A1, Delta2 = -(1-sigma) d2/A2." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="q_start_boom" valueReference="155" description="Initial boom angle (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_start_boom" valueReference="161" description="Initial boom angle (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-3.2" max="3.2" start="0.5061454830783556"/>
     </ScalarVariable>
-    <ScalarVariable name="q_start_stick" valueReference="156" description="Initial stick angle (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_start_stick" valueReference="162" description="Initial stick angle (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-3.2" max="3.2" start="-1.24965574442794"/>
     </ScalarVariable>
-    <ScalarVariable name="q_start_bucket" valueReference="157" description="Initial bucket angle (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_start_bucket" valueReference="163" description="Initial bucket angle (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-3.2" max="3.2" start="-0.19198621771937624"/>
     </ScalarVariable>
-    <ScalarVariable name="start_in_equilibrium" valueReference="158" description="Start at rest with the pressures that hold the arm (true), or from p1/p2_start." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="start_in_equilibrium" valueReference="164" description="Start at rest with the pressures that hold the arm (true), or from p1/p2_start." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="p_low_start" valueReference="159" description="Pressure of the lower chamber of each cylinder in the equilibrium start (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_low_start" valueReference="165" description="Pressure of the lower chamber of each cylinder in the equilibrium start (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p1_start_boom" valueReference="160" description="Initial boom cap-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p1_start_boom" valueReference="166" description="Initial boom cap-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_start_boom" valueReference="161" description="Initial boom rod-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_start_boom" valueReference="167" description="Initial boom rod-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p1_start_stick" valueReference="162" description="Initial stick cap-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p1_start_stick" valueReference="168" description="Initial stick cap-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_start_stick" valueReference="163" description="Initial stick rod-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_start_stick" valueReference="169" description="Initial stick rod-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p1_start_bucket" valueReference="164" description="Initial bucket cap-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p1_start_bucket" valueReference="170" description="Initial bucket cap-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_start_bucket" valueReference="165" description="Initial bucket rod-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_start_bucket" valueReference="171" description="Initial bucket rod-side pressure, if not starting in equilibrium (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substep" valueReference="166" description="Largest internal RK4 sub-step (s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_substep" valueReference="172" description="Largest internal RK4 sub-step (s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-8" max="0.01" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -657,6 +683,12 @@
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -714,6 +746,12 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

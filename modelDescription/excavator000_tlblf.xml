@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 000 TLBLF inlet-flow and adaptive return-pressure controller" guid="{3d3a6226-2c76-d4cc-26eb-f3700ce738f3}" description="Per-joint time-varying logarithmic barrier Lyapunov (TLBLF) inlet-flow controller of eqs. (61)-(63) with the TSBLF&apos;s RBF networks and the adaptive return-pressure controller, for the excavator000 plant; outputs the six valve openings" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 000 TLBLF inlet-flow and adaptive return-pressure controller" guid="{0fe55d37-8ce3-0c71-d7dd-4288ab471b80}" description="Per-joint time-varying logarithmic barrier Lyapunov (TLBLF) inlet-flow controller of eqs. (61)-(63) with the TSBLF&apos;s RBF networks and the adaptive return-pressure controller, for the excavator000 plant; outputs the six valve openings" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="excavator000_tlblf" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -256,127 +256,139 @@
     <ScalarVariable name="theta_beta_bucket" valueReference="68" description="bucket estimate theta_beta of the return-pressure loop (Pa)." causality="output" variability="discrete" initial="calculated">
       <Real unit="Pa" nominal="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="barrier_flags" valueReference="69" description="Errors at or beyond their bound at the last sample: bit 3i + k for e_(k+1) of joint i (0 = all inside)." causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="p_held_boom" valueReference="69" description="boom: measured pressure of the chamber the return-pressure loop holds (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_held_stick" valueReference="70" description="stick: measured pressure of the held chamber (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_held_bucket" valueReference="71" description="bucket: measured pressure of the held chamber (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_back_ref" valueReference="72" description="The held chambers&apos; set point P_bd, the parameter p_back as a signal (Pa)." causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="barrier_flags" valueReference="73" description="Errors at or beyond their bound at the last sample: bit 3i + k for e_(k+1) of joint i (0 = all inside)." causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="saturated" valueReference="70" description="Valve openings clamped at the last sample: bit 2i (cap side), 2i + 1 (rod side)." causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="saturated" valueReference="74" description="Valve openings clamped at the last sample: bit 2i (cap side), 2i + 1 (rod side)." causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="k_1" valueReference="71" description="k_i1 of eqs. (27), (31), (40) (1/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k_1" valueReference="75" description="k_i1 of eqs. (27), (31), (40) (1/s)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="9.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_2" valueReference="72" description="k_i2 of eqs. (27), (31), (40) (1/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k_2" valueReference="76" description="k_i2 of eqs. (27), (31), (40) (1/s)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="11.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_lin" valueReference="73" description="TLBLF / SMC: linear gain k of the stabilisers k e (1/s); unused by the TSBLF." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k_lin" valueReference="77" description="TLBLF / SMC: linear gain k of the stabilisers k e (1/s); unused by the TSBLF." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="14.6"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1" valueReference="74" description="gamma1, 0 &lt; gamma1 &lt; 1 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma1" valueReference="78" description="gamma1, 0 &lt; gamma1 &lt; 1 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma2" valueReference="75" description="gamma2 &gt; 1 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma2" valueReference="79" description="gamma2 &gt; 1 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1.01" max="10.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="f1_0" valueReference="76" description="F1(0) (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f1_0" valueReference="80" description="F1(0) (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="1e-6" max="10.0" start="0.11"/>
     </ScalarVariable>
-    <ScalarVariable name="f1_inf" valueReference="77" description="F1 at infinity (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f1_inf" valueReference="81" description="F1 at infinity (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="1e-6" max="10.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="f1_n" valueReference="78" description="Decay rate of F1 (1/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f1_n" valueReference="82" description="Decay rate of F1 (1/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="1000.0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="f2_0" valueReference="79" description="F2(0) (rad/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f2_0" valueReference="83" description="F2(0) (rad/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-6" max="100.0" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="f2_inf" valueReference="80" description="F2 at infinity (rad/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f2_inf" valueReference="84" description="F2 at infinity (rad/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-6" max="100.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="f2_n" valueReference="81" description="Decay rate of F2 (1/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f2_n" valueReference="85" description="Decay rate of F2 (1/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="f3_0" valueReference="82" description="F3(0), in units of x3_scale (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f3_0" valueReference="86" description="F3(0), in units of x3_scale (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-6" max="1000000.0" start="2.3"/>
     </ScalarVariable>
-    <ScalarVariable name="f3_inf" valueReference="83" description="F3 at infinity, in units of x3_scale (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f3_inf" valueReference="87" description="F3 at infinity, in units of x3_scale (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-6" max="1000000.0" start="1.1"/>
     </ScalarVariable>
-    <ScalarVariable name="f3_n" valueReference="84" description="Decay rate of F3 (1/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f3_n" valueReference="88" description="Decay rate of F3 (1/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="1000.0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="x3_scale" valueReference="85" description="Unit of e3 as a cap-side pressure: e3 = (x3 - alpha2)/(A1 x3_scale) (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x3_scale" valueReference="89" description="Unit of e3 as a cap-side pressure: e3 = (x3 - alpha2)/(A1 x3_scale) (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="1.0" max="1000000000.0" start="10000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="w0" valueReference="86" description="Initial weights W0 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w0" valueReference="90" description="Initial weights W0 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000000.0" max="1000000.0" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="eps0" valueReference="87" description="Initial bias estimate eps0 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eps0" valueReference="91" description="Initial bias estimate eps0 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_w" valueReference="88" description="Weight adaptation gain eta_w (1); the paper prints 1." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="eta_w" valueReference="92" description="Weight adaptation gain eta_w (1); the paper prints 1." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_eps" valueReference="89" description="Bias adaptation gain eta_eps (1); the paper prints 200." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="eta_eps" valueReference="93" description="Bias adaptation gain eta_eps (1); the paper prints 200." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w" valueReference="90" description="Weight leakage sigma_w (1/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="sigma_w" valueReference="94" description="Weight leakage sigma_w (1/s)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="1000000.0" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_eps" valueReference="91" description="Bias leakage sigma_eps (1/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="sigma_eps" valueReference="95" description="Bias leakage sigma_eps (1/s)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="1000000.0" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="w_max" valueReference="92" description="Projection bound of every weight |W_k| (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_max" valueReference="96" description="Projection bound of every weight |W_k| (1)." causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000000.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eps1_max" valueReference="93" description="Projection bound of the bias estimate of f1_hat (rad/s2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eps1_max" valueReference="97" description="Projection bound of the bias estimate of f1_hat (rad/s2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" max="1000000000.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eps2_max" valueReference="94" description="Projection bound of the bias estimate of f2_hat, in x3_scale per s (1/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eps2_max" valueReference="98" description="Projection bound of the bias estimate of f2_hat, in x3_scale per s (1/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="1000000000.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rbf_width" valueReference="95" description="Width sigma of the Gaussians of eq. (16), in the input&apos;s unit (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rbf_width" valueReference="99" description="Width sigma of the Gaussians of eq. (16), in the input&apos;s unit (1)." causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-6" max="100.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="p_back" valueReference="96" description="Back pressure of the held chamber P_bd (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_back" valueReference="100" description="Back pressure of the held chamber P_bd (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="100000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp1" valueReference="97" description="k1 of eq. (52) (1/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="kp1" valueReference="101" description="k1 of eq. (52) (1/s)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="30.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp2" valueReference="98" description="k2 of eq. (52) (1/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="kp2" valueReference="102" description="k2 of eq. (52) (1/s)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="12.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_p1" valueReference="99" description="omega_p,11 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_p1" valueReference="103" description="omega_p,11 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_p2" valueReference="100" description="omega_p,22 (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_p2" valueReference="104" description="omega_p,22 (1)." causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_p1" valueReference="101" description="Gamma_p,11 (MPa/s per MPa.L/min)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gamma_p1" valueReference="105" description="Gamma_p,11 (MPa/s per MPa.L/min)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000.0" start="1e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_p2" valueReference="102" description="Gamma_p,22 (per s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gamma_p2" valueReference="106" description="Gamma_p,22 (per s)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000.0" start="0.0022"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_beta_min" valueReference="103" description="Lower projection bound of theta_beta (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta_beta_min" valueReference="107" description="Lower projection bound of theta_beta (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="1000000.0" max="10000000000.0" start="500000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_beta_max" valueReference="104" description="Upper projection bound of theta_beta (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta_beta_max" valueReference="108" description="Upper projection bound of theta_beta (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="1000000.0" max="10000000000.0" start="1500000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_q_max" valueReference="105" description="Projection bound |theta_Q| (Pa.m3/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta_q_max" valueReference="109" description="Projection bound |theta_Q| (Pa.m3/s)." causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000000.0" start="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="switch_band" valueReference="106" description="Hysteresis of the chamber-role switch on the required force alpha2 (N)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="switch_band" valueReference="110" description="Hysteresis of the chamber-role switch on the required force alpha2 (N)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000000.0" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ts" valueReference="107" description="Sample time ts (s); 0 = every communication point." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ts" valueReference="111" description="Sample time ts (s); 0 = every communication point." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_valve" valueReference="108" description="Valve time constant the controller assumes (s); 0 = no compensation." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_valve" valueReference="112" description="Valve time constant the controller assumes (s); 0 = no compensation." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_close" valueReference="109" description="Time constant the compensated valve is made to follow with (s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_close" valueReference="113" description="Time constant the compensated valve is made to follow with (s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="1.0" start="0.01"/>
     </ScalarVariable>
   </ModelVariables>
@@ -427,6 +439,10 @@
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -474,6 +490,10 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

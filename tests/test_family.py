@@ -128,7 +128,24 @@ TLBLF_STICK = ("the TLBLF tracks the stick better than the TSBLF (max 0.0042 aga
 SETTLED = ("the error starts inside the harness's settling band (2 % of the joint's range) and "
            "stays there, so both settling times are 0; the paper's settling criterion is not "
            "given")
+NN_TRACK = ("the networks (one input each, phi(q_i) for f1_hat and phi(q_dot_i) for f2_hat, "
+            "adaptation gains cut to 0.1 / 0.2 for stability) absorb every mismatch of the loop "
+            "(valve-lag residual, valve saturation), not only the unmodelled terms, and start at "
+            "W0 = 0.2 (f1_hat(0) = 0.36 rad/s2 against a true term near 0): RMS error 0.5 to 11 "
+            "times the true term's RMS")
+BUCKET_BACK = ("the bucket's held chamber swings between 0.1 and 8 MPa while its active valve "
+               "saturates bang-bang (about 8 Hz): mean |P - 2 MPa| 1.2 MPa (TSBLF, TLBLF) and "
+               "0.5 MPa (SMC)")
+_NN_FAILS = {
+    "tsblf": ("f1_boom", "f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket"),
+    "tlblf": ("f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket"),
+    "smc": ("f1_boom", "f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket"),
+}
 EXPECTED_FAILURES.update({
+    **{("excavator000_trench", f"excavator000_trench_{c}:bands:{a}"): NN_TRACK
+       for c, axes in _NN_FAILS.items() for a in axes},
+    **{("excavator000_trench", f"excavator000_trench_{c}:bands:p_back_bucket"): BUCKET_BACK
+       for c in _NN_FAILS},
     ("excavator000_trench", "ordering:q_boom.max_abs_error"): INITIAL_OFFSET,
     ("excavator000_trench", "ordering:q_stick.max_abs_error"): TLBLF_STICK,
     ("excavator000_trench", "ordering:q_bucket.max_abs_error"): INITIAL_OFFSET,
@@ -142,7 +159,17 @@ EXPECTED_FAILURES.update({
 def check_results(run: FamilyRun) -> dict[str, list[str]]:
     """Every check of a family run, with its failure messages (empty: it holds)."""
     fam = run.family
-    out = {f"{sc.id}:bands": run.band_failures[sc.id] for sc in fam.scenarios}
+    out: dict[str, list[str]] = {}
+    for sc in fam.scenarios:
+        axes = list(run.metrics.get(sc.id, {}))
+        if len(axes) > 1:
+            # Several axes (seed 000: joints, back pressures, network estimates): one key per
+            # axis, so that an expected failure on one axis hides no other.
+            for axis in axes:
+                out[f"{sc.id}:bands:{axis}"] = [f for f in run.band_failures[sc.id]
+                                                if f.startswith(f"{axis}.")]
+        else:
+            out[f"{sc.id}:bands"] = run.band_failures[sc.id]
     single = Family(**{**fam.__dict__, "orderings": [], "ratios": []})
     # One key per metric when a family ranks a single axis; with several axes (seed 000's
     # joints) the key names the axis too, so that no ordering hides another.

@@ -248,6 +248,14 @@ variables! {
         active_bucket = Var::integer(1).output().discrete(),
         /// bucket estimate theta_beta of the return-pressure loop (Pa).
         theta_beta_bucket = Var::real(1e9).output().discrete().unit(&units::PA).nominal(1e9),
+        /// boom: measured pressure of the chamber the return-pressure loop holds (Pa).
+        p_held_boom = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
+        /// stick: measured pressure of the held chamber (Pa).
+        p_held_stick = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
+        /// bucket: measured pressure of the held chamber (Pa).
+        p_held_bucket = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
+        /// The held chambers' set point P_bd, the parameter p_back as a signal (Pa).
+        p_back_ref = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
 
         // ----- locals --------------------------------------------------------------------
         /// Errors at or beyond their bound at the last sample: bit 3i + k for e_(k+1) of
@@ -441,6 +449,7 @@ const OUT: [[V; 14]; 3] = [
     ],
 ];
 const ACTIVE: [V; 3] = [V::active_boom, V::active_stick, V::active_bucket];
+const P_HELD: [V; 3] = [V::p_held_boom, V::p_held_stick, V::p_held_bucket];
 
 /// RBF centres (eq. (16)): over [-1.5, 1.5].
 const RBF_LO: f64 = -1.5;
@@ -622,6 +631,8 @@ pub struct Excavator000Ctl<const LAW: u8> {
     /// Last sample's errors (e3 in units of x3_scale) and estimates (f̂2 likewise per s).
     e: [[f64; 3]; 3],
     nn_out: [[f64; 2]; 3],
+    /// Measured pressure of each joint's held chamber at the last sample (Pa).
+    p_held: [f64; 3],
     barrier_flags: u32,
     saturated: u32,
 }
@@ -659,6 +670,7 @@ impl<const LAW: u8> Excavator000Ctl<LAW> {
             spool: [[0.0; 2]; 3],
             e: [[0.0; 3]; 3],
             nn_out: [[0.0; 2]; 3],
+            p_held: [p.p_back; 3],
             barrier_flags: 0,
             saturated: 0,
         }
@@ -841,6 +853,7 @@ impl<const LAW: u8> Excavator000Ctl<LAW> {
             self.nn2[i].update(&phi2, s3.drive(), &p.rbf2, dt);
             self.e[i] = [v.e1[i], v.e2[i], e3];
             self.nn_out[i] = [v.f1hat[i], f2hat];
+            self.p_held[i] = p_held;
             for (k, s) in [v.s1[i], v.s2[i], s3].iter().enumerate() {
                 if s.outside {
                     flags |= 1 << (3 * i + k);
@@ -905,7 +918,9 @@ impl<const LAW: u8> Excavator000Ctl<LAW> {
                 values.set_real(*var, x);
             }
             values.set_integer(ACTIVE[i], i32::from(self.active[i].max(1)));
+            values.set_real(P_HELD[i], self.p_held[i]);
         }
+        values.set_real(V::p_back_ref, p.p_back);
         values.set_integer(V::barrier_flags, self.barrier_flags as i32);
         values.set_integer(V::saturated, self.saturated as i32);
     }

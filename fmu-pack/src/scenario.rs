@@ -110,18 +110,21 @@ pub enum Metric {
     /// The spread of |e| about its mean: what seed 002's tables report as sigma.
     StdAbsError,
     Rmse,
+    /// RMSE over the RMS of the reference: how closely an estimate follows what it estimates.
+    RelativeRmse,
     Overshoot,
     SettlingTime,
     BarrierViolations,
 }
 
 impl Metric {
-    pub const ALL: [Metric; 8] = [
+    pub const ALL: [Metric; 9] = [
         Metric::MaxAbsError,
         Metric::MeanAbsError,
         Metric::StdError,
         Metric::StdAbsError,
         Metric::Rmse,
+        Metric::RelativeRmse,
         Metric::Overshoot,
         Metric::SettlingTime,
         Metric::BarrierViolations,
@@ -134,6 +137,7 @@ impl Metric {
             Metric::StdError => "std_error",
             Metric::StdAbsError => "std_abs_error",
             Metric::Rmse => "rmse",
+            Metric::RelativeRmse => "relative_rmse",
             Metric::Overshoot => "overshoot",
             Metric::SettlingTime => "settling_time",
             Metric::BarrierViolations => "barrier_violations",
@@ -187,6 +191,9 @@ pub struct Scenario {
     /// values, e.g. a controller's knowledge of the extra loop delay. The SSP's values are for
     /// the Gauss-Seidel order of `coupling_order`.
     pub jacobi_parameters: Vec<(String, String, Param)>,
+    /// Signals whose value at the stop time is reported (e.g. the pump energy), as
+    /// (name, `component.variable`, unit).
+    pub totals: Vec<(String, String, String)>,
 }
 
 impl Scenario {
@@ -206,6 +213,7 @@ impl Scenario {
             bands: Vec::new(),
             notes: String::new(),
             jacobi_parameters: Vec::new(),
+            totals: Vec::new(),
         }
     }
     /// Adds a component `name`, an instance of model `model`, with parameter values.
@@ -288,6 +296,12 @@ impl Scenario {
     pub fn jacobi_parameter(mut self, component: &str, name: &str, value: Param) -> Scenario {
         self.jacobi_parameters
             .push((component.to_owned(), name.to_owned(), value));
+        self
+    }
+    /// Reports the value of `signal` (a Real output, in `unit`) at the stop time as `name`.
+    pub fn total(mut self, name: &str, signal: &str, unit: &str) -> Scenario {
+        self.totals
+            .push((name.to_owned(), signal.to_owned(), unit.to_owned()));
         self
     }
     pub fn notes(mut self, notes: &str) -> Scenario {
@@ -550,6 +564,26 @@ impl Scenario {
                 }
             }
         }
+        // Totals.
+        for (i, (name, signal, unit)) in self.totals.iter().enumerate() {
+            if name.is_empty() || self.totals[..i].iter().any(|o| &o.0 == name) {
+                p.push(format!("total name {name:?} is empty or repeated"));
+            }
+            match self.resolve(models, signal) {
+                Err(e) => p.push(format!("total {name}: {e}")),
+                Ok((_, _, decl)) => {
+                    if decl.kind != Kind::Real || decl.causality != Causality::Output {
+                        p.push(format!("total {name}: {signal} is not a Real output"));
+                    }
+                    let declared = decl.unit.map(|u| u.name).unwrap_or("");
+                    if declared != unit {
+                        p.push(format!(
+                            "total {name}: {signal} is in {declared:?}, not {unit:?}"
+                        ));
+                    }
+                }
+            }
+        }
         // Bands.
         for b in &self.bands {
             let at = format!("band {} on {}", b.metric.name(), b.axis);
@@ -638,6 +672,11 @@ impl Scenario {
             guids,
             fmpy_parameter_set: crate::ssp::SYSTEM_PARAMETER_SET,
             jacobi_parameters,
+            totals: self
+                .totals
+                .iter()
+                .map(|(name, signal, unit)| TotalJson { name, signal, unit })
+                .collect(),
         };
         serde_json::to_value(&sidecar).map_err(|e| Error(format!("scenario {}: {e}", self.id)))
     }
@@ -706,6 +745,15 @@ struct Sidecar<'a> {
     fmpy_parameter_set: &'static str,
     /// What a Jacobi master sets instead of the SSP's values (see `Scenario::jacobi_parameters`).
     jacobi_parameters: BTreeMap<String, BTreeMap<String, Json>>,
+    /// Signals reported at the stop time (see `Scenario::total`).
+    totals: Vec<TotalJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct TotalJson<'a> {
+    name: &'a str,
+    signal: &'a str,
+    unit: &'a str,
 }
 
 #[derive(Serialize)]

@@ -146,6 +146,46 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
             );
         }
     }
+    // The return-pressure loop (Fig. 11): the held chamber at P_bd = 2 MPa. Band stated
+    // before the run: mean |P_held - P_bd| within 10 % of P_bd on every joint.
+    for j in JOINTS {
+        s = s
+            .axis(
+                &format!("p_back_{j}"),
+                "controller.p_back_ref",
+                &format!("controller.p_held_{j}"),
+                "Pa",
+            )
+            .band(
+                Metric::MeanAbsError,
+                &format!("p_back_{j}"),
+                Limit::Max(0.2e6),
+                "seed 000, Sec. V-B / Fig. 11: the back pressure held at 2 MPa (band: 10 %)",
+            );
+    }
+    // The networks against what they estimate (Figs. 13-14; the plant outputs the true
+    // terms). Band stated before the run: RMS error below half the RMS of the true term.
+    for j in JOINTS {
+        for (name, est, truth, unit) in [
+            ("f1", "nn1", "qdd_unmod", "rad/s2"),
+            ("f2", "nn2", "dp_unmod", "Pa/s"),
+        ] {
+            s = s
+                .axis(
+                    &format!("{name}_{j}"),
+                    &format!("plant.{truth}_{j}"),
+                    &format!("controller.{est}_{j}"),
+                    unit,
+                )
+                .band(
+                    Metric::RelativeRmse,
+                    &format!("{name}_{j}"),
+                    Limit::Max(0.5),
+                    "seed 000, Sec. V-B / Figs. 13-14: the estimates follow the unmodelled terms",
+                );
+        }
+    }
+    s = s.total("pump_energy", "plant.e_pump", "J");
     s.notes(&format!(
         "Seed 000, {label} inlet-flow controller with the adaptive return-pressure controller \
          (P_bd = 2 MPa) on the {} trench ({TRENCH_T} s) from 29, -71.6, -11 deg; h = 1 ms; {}. \

@@ -244,6 +244,21 @@ variables! {
         dx3_unmod_stick = Var::real(0.0).output().unit(&N_PER_S).nominal(1e4),
         /// All unmodelled terms of dx3/dt for the bucket cylinder (N/s).
         dx3_unmod_bucket = Var::real(0.0).output().unit(&N_PER_S).nominal(1e4),
+        // What the seed-000 controllers' networks estimate, in their units (Figs. 13-14): the
+        // joint acceleration the nominal model does not know, M^-1 (N2 + d1), and the force
+        // rate it does not know per cap area, dx3_unmod / A1.
+        /// Unmodelled joint acceleration of the boom, (M^-1 (N2 + d1))_1 (rad/s2).
+        qdd_unmod_boom = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        /// Unmodelled joint acceleration of the stick (rad/s2).
+        qdd_unmod_stick = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        /// Unmodelled joint acceleration of the bucket (rad/s2).
+        qdd_unmod_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        /// Unmodelled force rate of the boom cylinder per cap area, dx3_unmod / A1 (Pa/s).
+        dp_unmod_boom = Var::real(0.0).output().unit(&units::PA_PER_S).nominal(1e6),
+        /// Unmodelled force rate of the stick cylinder per cap area (Pa/s).
+        dp_unmod_stick = Var::real(0.0).output().unit(&units::PA_PER_S).nominal(1e6),
+        /// Unmodelled force rate of the bucket cylinder per cap area (Pa/s).
+        dp_unmod_bucket = Var::real(0.0).output().unit(&units::PA_PER_S).nominal(1e6),
 
         // ----- outputs of the whole machine -------------------------------------------------
         /// Bucket-tip position x, forward from the boom foot (m).
@@ -627,6 +642,8 @@ pub struct Eval {
     pub dq2: [f64; 3],
     pub d2: [f64; 3],
     pub dx3_unmod: [f64; 3],
+    /// `M⁻¹ (N2 + d1)` (rad/s²).
+    pub qdd_unmod: [f64; 3],
 }
 
 impl Params {
@@ -844,6 +861,7 @@ impl Params {
             dq2: [0.0; 3],
             d2,
             dx3_unmod: [0.0; 3],
+            qdd_unmod: [0.0; 3],
         };
         // All cylinder forces on the joints: hydraulic, end stops, cylinder friction.
         let mut tau_cyl = SVector::<f64, 3>::zeros();
@@ -906,10 +924,12 @@ impl Params {
             - self.arm.velocity_torques(&pose, &qd)
             - self.b_joint.component_mul(&qd)
             - self.arm.gravity_torques(&pose);
-        let qdd = m
+        let chol = m
             .cholesky()
-            .ok_or_else(|| "the inertia matrix is not positive definite".to_owned())?
-            .solve(&rhs);
+            .ok_or_else(|| "the inertia matrix is not positive definite".to_owned())?;
+        let qdd = chol.solve(&rhs);
+        let unmod = chol.solve(&(e.n2 + SVector::<f64, 3>::from(d1)));
+        e.qdd_unmod = [unmod[0], unmod[1], unmod[2]];
         for k in 0..3 {
             e.dx[IQ + k] = qd[k];
             e.dx[IQD + k] = qdd[k];
@@ -1086,7 +1106,7 @@ impl Excavator000 {
     fn write_outputs(&self, values: &mut Values<V>, p: &Params, e: &Eval, substeps: u64) {
         use V::*;
         let x = &self.x;
-        let per_joint: [[V; 17]; 3] = [
+        let per_joint: [[V; 19]; 3] = [
             [
                 q_boom,
                 q_dot_boom,
@@ -1105,6 +1125,8 @@ impl Excavator000 {
                 dq2_boom,
                 d2_boom,
                 dx3_unmod_boom,
+                qdd_unmod_boom,
+                dp_unmod_boom,
             ],
             [
                 q_stick,
@@ -1124,6 +1146,8 @@ impl Excavator000 {
                 dq2_stick,
                 d2_stick,
                 dx3_unmod_stick,
+                qdd_unmod_stick,
+                dp_unmod_stick,
             ],
             [
                 q_bucket,
@@ -1143,6 +1167,8 @@ impl Excavator000 {
                 dq2_bucket,
                 d2_bucket,
                 dx3_unmod_bucket,
+                qdd_unmod_bucket,
+                dp_unmod_bucket,
             ],
         ];
         for (i, vars) in per_joint.iter().enumerate() {
@@ -1164,6 +1190,8 @@ impl Excavator000 {
                 e.dq2[i],
                 e.d2[i],
                 e.dx3_unmod[i],
+                e.qdd_unmod[i],
+                e.dx3_unmod[i] / p.cyl[i].a1,
             ];
             for (var, val) in vars.iter().zip(vals) {
                 values.set_real(*var, val);

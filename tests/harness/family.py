@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from . import cosim, master, metrics, plots
+from . import cosim, master, metrics, plots, report
 from .metrics import check_bands
 from .result import SimResult
 from .scenario import Scenario, load_scenario
@@ -168,9 +168,20 @@ def markdown(run: FamilyRun) -> str:
                 ours = f"{vals[mt] * scale:.4g}"
                 p = f"{paper[mt] * scale:.4g}" if mt in paper else ""
                 cells.append(f"{ours} | {p}")
-            verdict = "pass" if not run.band_failures[sc.id] else \
-                f"**{len(run.band_failures[sc.id])} FAIL**"
+            failed = [f for f in run.band_failures[sc.id] if f.startswith(f"{axis}.")]
+            verdict = "pass" if not failed else f"**{len(failed)} FAIL**"
             lines.append(f"| {_label(fam, sc)} | `{sc.id}` | {' | '.join(cells)} | {verdict} |")
+        lines.append("")
+    tot = {sc.id: report.totals(sc, run.results[sc.id]) for sc in fam.scenarios}
+    names = list(dict.fromkeys(n for t in tot.values() for n in t))
+    if names:
+        lines += ["## Totals at the stop time", "",
+                  "| controller | scenario | " + " | ".join(
+                      f"{n} ({next(t[n][1] for t in tot.values() if n in t)})" for n in names)
+                  + " |", "|---|---|" + "---|" * len(names)]
+        for sc in fam.scenarios:
+            cells = [f"{tot[sc.id][n][0]:.4g}" if n in tot[sc.id] else "" for n in names]
+            lines.append(f"| {_label(fam, sc)} | `{sc.id}` | {' | '.join(cells)} |")
         lines.append("")
     lines += ["## Comparisons", ""]
     for o in fam.orderings:

@@ -25,6 +25,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from tqdm import tqdm
 
 from .fmu import Instance, LogCollector, UnpackedFmu
 from .result import SimResult
@@ -100,10 +101,12 @@ def _transfer(inst: Instance, links: list[_Link]) -> None:
 
 def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
         log: LogCollector | None = None,
-        overrides: dict[str, dict[str, ParamValue]] | None = None) -> SimResult:
+        overrides: dict[str, dict[str, ParamValue]] | None = None,
+        progress: bool = False) -> SimResult:
     """Run ``sc`` (components, connections and parameters from ``system``) and record the
     axes' signals plus ``record`` at every communication point, t0 included. ``overrides``
-    (component -> variable -> value) replace parameter values of the scenario, for studies."""
+    (component -> variable -> value) replace parameter values of the scenario, for studies.
+    ``progress`` shows a progress bar of the communication steps on stderr."""
     log = log if log is not None else LogCollector()
     params = effective_parameters(sc, system)
     for comp, values in (overrides or {}).items():
@@ -153,7 +156,9 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
 
         sample(0)
         order = [(insts[nm], links[nm]) for nm in sc.coupling_order]
-        for k in range(n):
+        steps = tqdm(range(n), desc=sc.id, unit="step", disable=not progress,
+                     mininterval=0.5, leave=False)
+        for k in steps:
             t = float(time[k])
             for inst, inst_links in order:
                 _transfer(inst, inst_links)

@@ -8,6 +8,8 @@ mean_abs_error   mu  = (1/N) sum_i |e_i|                             (eq. 40)
 std_error        sigma = sqrt((1/N) sum_i (e_i - mu)^2)              (eq. 40, literally)
 std_abs_error    sqrt((1/N) sum_i (|e_i| - mu)^2), the spread of |e| about mu
 rmse             sqrt((1/N) sum_i e_i^2)
+relative_rmse    rmse / sqrt((1/N) sum_i reference_i^2): how closely an estimate follows the
+                 signal it estimates (inf when the reference is identically 0)
 overshoot        % of the step by which measured passes the final reference (step references)
 settling_time    time from start after which |e| stays within the settling band
 barrier_violations  number of samples with measured outside [lower, upper]
@@ -30,7 +32,7 @@ from .result import SimResult
 from .scenario import Axis, Band, Scenario
 
 METRICS = (
-    "max_abs_error", "mean_abs_error", "std_error", "std_abs_error", "rmse",
+    "max_abs_error", "mean_abs_error", "std_error", "std_abs_error", "rmse", "relative_rmse",
     "overshoot", "settling_time", "barrier_violations",
 )
 Signal = np.ndarray | float
@@ -61,6 +63,13 @@ def std_abs_error(e: np.ndarray) -> float:
 
 def rmse(e: np.ndarray) -> float:
     return float(np.sqrt(np.mean(np.asarray(e) ** 2)))
+
+
+def relative_rmse(e: np.ndarray, reference: np.ndarray) -> float:
+    scale = float(np.sqrt(np.mean(np.square(reference))))
+    if scale == 0.0:
+        return math.inf if rmse(e) > 0.0 else 0.0
+    return rmse(e) / scale
 
 
 def overshoot(reference: np.ndarray, measured: np.ndarray, min_step: float = 1e-12,
@@ -131,6 +140,7 @@ def axis_metrics(result: SimResult, axis: Axis, settle_fraction: float = 0.02) -
         "std_error": std_error(e),
         "std_abs_error": std_abs_error(e),
         "rmse": rmse(e),
+        "relative_rmse": relative_rmse(e, r),
         "overshoot": overshoot(r, y),
         "settling_time": settling_time(result.time, e, band),
     }

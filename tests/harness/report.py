@@ -20,13 +20,31 @@ def _fmt(v: float) -> str:
     return f"{v:.6g}"
 
 
+def totals(sc: Scenario, result: SimResult) -> dict[str, tuple[float, str]]:
+    """The sidecar's ``totals``: {name: (value of the signal at the stop time, unit)}."""
+    out: dict[str, tuple[float, str]] = {}
+    for t in sc.extra.get("totals", []):
+        out[str(t["name"])] = (float(result[str(t["signal"])][-1]), str(t["unit"]))
+    return out
+
+
+def totals_table(values: dict[str, tuple[float, str]]) -> str:
+    """Markdown table of :func:`totals` (empty string when there are none)."""
+    if not values:
+        return ""
+    lines = ["| total (at the stop time) | value | unit |", "|---|---|---|"]
+    lines += [f"| {name} | {_fmt(v)} | {unit} |" for name, (v, unit) in values.items()]
+    return "\n".join(lines)
+
+
 def markdown_table(sc: Scenario, metrics: dict[str, dict[str, float]]) -> str:
     """One row per (axis, metric); bands on that metric are shown with pass/FAIL."""
     lines = ["| axis | metric | value | unit | band | result |", "|---|---|---|---|---|---|"]
     units = {a.name: a.unit for a in sc.axes}
     for axis, values in metrics.items():
         for metric, value in values.items():
-            unit = {"overshoot": "%", "settling_time": "s", "barrier_violations": "samples"}.get(
+            unit = {"overshoot": "%", "settling_time": "s", "barrier_violations": "samples",
+                    "relative_rmse": "1"}.get(
                 metric, units.get(axis, ""))
             bands = [b for b in sc.bands if b.axis == axis and b.metric == metric]
             if not bands:
@@ -52,6 +70,9 @@ def write_reports(sc: Scenario, result: SimResult, metrics: dict[str, dict[str, 
           f"t = {sc.start_time:g}..{sc.stop_time:g} s, step {sc.step:g} s; "
           f"coupling order {' -> '.join(sc.coupling_order)}", "",
           markdown_table(sc, metrics), ""]
+    tot = totals(sc, result)
+    if tot:
+        md += [totals_table(tot), ""]
     md.append("All bands hold." if not failures else
               "Failed bands:\n" + "\n".join(f"- {f}" for f in failures))
     if result.notes:
@@ -66,6 +87,7 @@ def write_reports(sc: Scenario, result: SimResult, metrics: dict[str, dict[str, 
         "bands": [{"metric": b.metric, "axis": b.axis, "band": b.describe(), "source": b.source,
                    "pass": check_band(metrics.get(b.axis, {}).get(b.metric), b) is None}
                   for b in sc.bands],
+        "totals": {name: {"value": v, "unit": u} for name, (v, u) in tot.items()},
         "failures": failures, "notes": result.notes,
         "plots": [p.name for p in plots or []],
     }

@@ -40,7 +40,7 @@ def main(argv: list[str] | None = None) -> int:
             record = master.all_outputs(system)
             result: SimResult
             if args.master == "fmpy":
-                result = master.run(sc, system, record)
+                result = master.run(sc, system, record, progress=True)
             else:
                 result = cosim.run(sc, system, record)
     except Exception as e:  # noqa: BLE001 - the CLI reports any failure of the run
@@ -54,6 +54,10 @@ def main(argv: list[str] | None = None) -> int:
     print(f"## {sc.id} ({result.master})\n")
     print(report.markdown_table(sc, m))
     print()
+    tot = report.totals_table(report.totals(sc, result))
+    if tot:
+        print(tot)
+        print()
     if failures:
         print("FAILED bands:")
         for f in failures:
