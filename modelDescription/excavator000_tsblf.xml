@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 000 TSBLF inlet-flow and adaptive return-pressure controller" guid="{523ec39c-c0e8-edf1-0c66-d91c3eb50752}" description="Per-joint time-varying secant barrier Lyapunov (TSBLF) inlet-flow controller with RBF networks and the adaptive return-pressure controller (P_bd = 2 MPa) for the excavator000 plant; outputs the six valve openings" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 000 TSBLF inlet-flow and adaptive return-pressure controller" guid="{bbc64acd-be4e-8342-f359-9656a1178f84}" description="Per-joint time-varying secant barrier Lyapunov (TSBLF) inlet-flow controller with RBF networks and the adaptive return-pressure controller (P_bd = 2 MPa) for the excavator000 plant; outputs the six valve openings" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="excavator000_tsblf" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -10,6 +10,14 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
       <DisplayUnit name="bar" factor="1e-5"/>
@@ -18,10 +26,6 @@
     <Unit name="1">
       <BaseUnit/>
       <DisplayUnit name="%" factor="100.0"/>
-    </Unit>
-    <Unit name="rad/s2">
-      <BaseUnit s="-2" rad="1"/>
-      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
     </Unit>
     <Unit name="Pa/s">
       <BaseUnit kg="1" m="-1" s="-3"/>
@@ -49,41 +53,41 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="6.25" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="x_d_boom" valueReference="0" description="Reference boom angle x_d (rad; unit not declared: the reference FMU declares m)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_boom" valueReference="0" description="Reference boom angle x_d (rad)." causality="input" variability="continuous">
+      <Real unit="rad" nominal="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_dot_boom" valueReference="1" description="Reference boom rate (rad/s; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_dot_boom" valueReference="1" description="Reference boom rate (rad/s)." causality="input" variability="continuous">
+      <Real unit="rad/s" nominal="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_ddot_boom" valueReference="2" description="Reference boom acceleration (rad/s2; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_ddot_boom" valueReference="2" description="Reference boom acceleration (rad/s2)." causality="input" variability="continuous">
+      <Real unit="rad/s2" nominal="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_dddot_boom" valueReference="3" description="Reference boom jerk (rad/s3; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_dddot_boom" valueReference="3" description="Reference boom jerk (rad/s3)." causality="input" variability="continuous">
+      <Real unit="rad/s3" nominal="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_stick" valueReference="4" description="Reference stick angle x_d (rad; unit not declared: the reference FMU declares m)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_stick" valueReference="4" description="Reference stick angle x_d (rad)." causality="input" variability="continuous">
+      <Real unit="rad" nominal="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_dot_stick" valueReference="5" description="Reference stick rate (rad/s; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_dot_stick" valueReference="5" description="Reference stick rate (rad/s)." causality="input" variability="continuous">
+      <Real unit="rad/s" nominal="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_ddot_stick" valueReference="6" description="Reference stick acceleration (rad/s2; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_ddot_stick" valueReference="6" description="Reference stick acceleration (rad/s2)." causality="input" variability="continuous">
+      <Real unit="rad/s2" nominal="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_dddot_stick" valueReference="7" description="Reference stick jerk (rad/s3; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_dddot_stick" valueReference="7" description="Reference stick jerk (rad/s3)." causality="input" variability="continuous">
+      <Real unit="rad/s3" nominal="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_bucket" valueReference="8" description="Reference bucket angle x_d (rad; unit not declared: the reference FMU declares m)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_bucket" valueReference="8" description="Reference bucket angle x_d (rad)." causality="input" variability="continuous">
+      <Real unit="rad" nominal="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_dot_bucket" valueReference="9" description="Reference bucket rate (rad/s; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_dot_bucket" valueReference="9" description="Reference bucket rate (rad/s)." causality="input" variability="continuous">
+      <Real unit="rad/s" nominal="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_ddot_bucket" valueReference="10" description="Reference bucket acceleration (rad/s2; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_ddot_bucket" valueReference="10" description="Reference bucket acceleration (rad/s2)." causality="input" variability="continuous">
+      <Real unit="rad/s2" nominal="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d_dddot_bucket" valueReference="11" description="Reference bucket jerk (rad/s3; unit not declared)." causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="x_d_dddot_bucket" valueReference="11" description="Reference bucket jerk (rad/s3)." causality="input" variability="continuous">
+      <Real unit="rad/s3" nominal="1.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="q_boom" valueReference="12" description="Measured boom angle q (rad)." causality="input" variability="continuous">
       <Real unit="rad" nominal="1.0" start="0.0"/>

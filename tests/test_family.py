@@ -136,16 +136,19 @@ NN_TRACK = ("the networks (one input each, phi(q_i) for f1_hat and phi(q_dot_i) 
 BUCKET_BACK = ("the bucket's held chamber swings between 0.1 and 8 MPa while its active valve "
                "saturates bang-bang (about 8 Hz): mean |P - 2 MPa| 1.2 MPa (TSBLF, TLBLF) and "
                "0.5 MPa (SMC)")
-_NN_FAILS = {
-    "tsblf": ("f1_boom", "f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket"),
-    "tlblf": ("f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket"),
-    "smc": ("f1_boom", "f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket"),
+_ALL_NN = ("f1_boom", "f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket")
+_NN_FAILS = {  # (family, scenario) -> the network axes that miss the band
+    ("excavator000_trench", "excavator000_trench_tsblf"): _ALL_NN,
+    ("excavator000_trench", "excavator000_trench_tlblf"): _ALL_NN[1:],
+    ("excavator000_trench", "excavator000_trench_smc"): _ALL_NN,
+    ("excavator000_planners", "excavator000_trench_tsblf"): _ALL_NN,
+    ("excavator000_planners", "excavator000_trench_ssa_tsblf"): _ALL_NN,
 }
 EXPECTED_FAILURES.update({
-    **{("excavator000_trench", f"excavator000_trench_{c}:bands:{a}"): NN_TRACK
-       for c, axes in _NN_FAILS.items() for a in axes},
-    **{("excavator000_trench", f"excavator000_trench_{c}:bands:p_back_bucket"): BUCKET_BACK
-       for c in _NN_FAILS},
+    **{(f, f"{sc}:bands:{a}"): NN_TRACK for (f, sc), axes in _NN_FAILS.items() for a in axes},
+    **{(f, f"{sc}:bands:p_back_bucket"): BUCKET_BACK for f, sc in _NN_FAILS},
+    **{("excavator000_trench_nominal", f"excavator000_trench_{c}_nominal:bands:p_back_bucket"):
+       BUCKET_BACK for c in ("tsblf", "tlblf", "smc")},
     ("excavator000_trench", "ordering:q_boom.max_abs_error"): INITIAL_OFFSET,
     ("excavator000_trench", "ordering:q_stick.max_abs_error"): TLBLF_STICK,
     ("excavator000_trench", "ordering:q_bucket.max_abs_error"): INITIAL_OFFSET,

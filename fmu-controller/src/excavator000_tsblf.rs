@@ -88,11 +88,8 @@
 //! openings are those of the last sample. An error at or beyond its bound is evaluated at
 //! ±0.99 F (finite command, event on leaving and on returning).
 //!
-//! **Reference units.** The reference FMU declares its outputs in m (static units), the joint
-//! references are rad. Declaring the controller's reference inputs in m would be false;
-//! they are declared without a unit (the scenario check compares units only when both sides
-//! declare one) and documented as rad. The clean fix is a reference variant with rad outputs
-//! (reference.rs is not this module's).
+//! **Reference.** The inputs `x_d_<joint>` and their three derivatives (rad, rad/s, rad/s2,
+//! rad/s3) are the outputs of the `joint_reference` FMU, named alike.
 
 use crate::excavator000::{
     opening, Barrier, Boundary, Law, Nominal, Rbf, RbfGains, RbfLayer, State, JOINTS,
@@ -107,31 +104,31 @@ use serde::{Deserialize, Serialize};
 variables! {
     /// Variables of the seed-000 TSBLF controller.
     pub enum V {
-        // ----- inputs: the reference (rad; no declared unit, see the module docs) -----
-        /// Reference boom angle x_d (rad; unit not declared: the reference FMU declares m).
-        x_d_boom = Var::real(0.0).input(),
-        /// Reference boom rate (rad/s; unit not declared).
-        x_d_dot_boom = Var::real(0.0).input(),
-        /// Reference boom acceleration (rad/s2; unit not declared).
-        x_d_ddot_boom = Var::real(0.0).input(),
-        /// Reference boom jerk (rad/s3; unit not declared).
-        x_d_dddot_boom = Var::real(0.0).input(),
-        /// Reference stick angle x_d (rad; unit not declared: the reference FMU declares m).
-        x_d_stick = Var::real(0.0).input(),
-        /// Reference stick rate (rad/s; unit not declared).
-        x_d_dot_stick = Var::real(0.0).input(),
-        /// Reference stick acceleration (rad/s2; unit not declared).
-        x_d_ddot_stick = Var::real(0.0).input(),
-        /// Reference stick jerk (rad/s3; unit not declared).
-        x_d_dddot_stick = Var::real(0.0).input(),
-        /// Reference bucket angle x_d (rad; unit not declared: the reference FMU declares m).
-        x_d_bucket = Var::real(0.0).input(),
-        /// Reference bucket rate (rad/s; unit not declared).
-        x_d_dot_bucket = Var::real(0.0).input(),
-        /// Reference bucket acceleration (rad/s2; unit not declared).
-        x_d_ddot_bucket = Var::real(0.0).input(),
-        /// Reference bucket jerk (rad/s3; unit not declared).
-        x_d_dddot_bucket = Var::real(0.0).input(),
+        // ----- inputs: the reference (the joint_reference FMU's outputs) -------------------
+        /// Reference boom angle x_d (rad).
+        x_d_boom = Var::real(0.0).input().unit(&units::RAD).nominal(1.0),
+        /// Reference boom rate (rad/s).
+        x_d_dot_boom = Var::real(0.0).input().unit(&units::RAD_PER_S).nominal(0.1),
+        /// Reference boom acceleration (rad/s2).
+        x_d_ddot_boom = Var::real(0.0).input().unit(&units::RAD_PER_S2).nominal(0.1),
+        /// Reference boom jerk (rad/s3).
+        x_d_dddot_boom = Var::real(0.0).input().unit(&units::RAD_PER_S3).nominal(1.0),
+        /// Reference stick angle x_d (rad).
+        x_d_stick = Var::real(0.0).input().unit(&units::RAD).nominal(1.0),
+        /// Reference stick rate (rad/s).
+        x_d_dot_stick = Var::real(0.0).input().unit(&units::RAD_PER_S).nominal(0.1),
+        /// Reference stick acceleration (rad/s2).
+        x_d_ddot_stick = Var::real(0.0).input().unit(&units::RAD_PER_S2).nominal(0.1),
+        /// Reference stick jerk (rad/s3).
+        x_d_dddot_stick = Var::real(0.0).input().unit(&units::RAD_PER_S3).nominal(1.0),
+        /// Reference bucket angle x_d (rad).
+        x_d_bucket = Var::real(0.0).input().unit(&units::RAD).nominal(1.0),
+        /// Reference bucket rate (rad/s).
+        x_d_dot_bucket = Var::real(0.0).input().unit(&units::RAD_PER_S).nominal(0.1),
+        /// Reference bucket acceleration (rad/s2).
+        x_d_ddot_bucket = Var::real(0.0).input().unit(&units::RAD_PER_S2).nominal(0.1),
+        /// Reference bucket jerk (rad/s3).
+        x_d_dddot_bucket = Var::real(0.0).input().unit(&units::RAD_PER_S3).nominal(1.0),
         // ----- inputs: the plant's measurements -----------------------------------------
         /// Measured boom angle q (rad).
         q_boom = Var::real(0.0).input().unit(&units::RAD).nominal(1.0),
@@ -945,7 +942,7 @@ const INFOS: [ModelInfo; 3] = [
         state_version: 1,
         documentation: "Eqs. (17)-(43) and (52)-(53) of seed 000 with the gains of Sec. V. \
                 Inputs: the joint references x_d_<joint> and their first three derivatives (rad, \
-                rad/s, ...; declared without a unit because the reference generator declares m), \
+                rad/s, rad/s2, rad/s3: the joint_reference FMU's outputs of the same names), \
                 q_<joint>, q_dot_<joint>, p1_<joint>, p2_<joint> from the plant. Outputs: the \
                 openings u1_<joint>, u2_<joint>, the errors e1 (rad), e2 (rad/s), e3 (Pa: x3/A1), \
                 the boundaries bound1..3, the reference q_d and the barriers q_lo = q_d - F1, \

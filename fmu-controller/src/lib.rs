@@ -28,6 +28,7 @@ mod cyl004_test;
 pub mod dual;
 pub mod excavator000;
 pub mod excavator000_tsblf;
+pub mod joint_reference;
 pub mod mlp;
 pub mod oil_temperature;
 pub mod reference;

@@ -483,7 +483,7 @@ pub fn parse_table(text: &str, column: &str, source: &str) -> Result<(Vec<f64>, 
 }
 
 /// Where `table_file` is: relative to the resources folder, or absolute.
-fn table_path(file: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
+pub(crate) fn table_path(file: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
     if file.trim().is_empty() {
         return Err("table_file is empty".to_owned());
     }
@@ -1089,36 +1089,5 @@ mod tests {
         v.set_integer(V::mode, 5);
         let m = Reference { table: None };
         assert!(m.signal(&v, 0.0).unwrap_err().contains("mode = 5"));
-    }
-
-    /// The shipped trench tables (scripts/trench-tables: the planner's 1 ms references at
-    /// 10 ms) reproduce the planner's angles and rates at every 1 ms row.
-    #[test]
-    fn shipped_trench_tables_match_the_planner() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-        for opt in ["issa", "ssa"] {
-            let full =
-                std::fs::read_to_string(root.join(format!("../planner/data/trench_{opt}.csv")))
-                    .unwrap();
-            let small =
-                std::fs::read_to_string(root.join(format!("resources/reference/trench_{opt}.csv")))
-                    .unwrap();
-            for (k, joint) in ["boom", "stick", "bucket"].iter().enumerate() {
-                let (t, y) = parse_table(&small, joint, "small").unwrap();
-                let table = Table::new(t, y, INTERP_NATURAL_SPLINE).unwrap();
-                let (tf, yf) = parse_table(&full, joint, "full").unwrap();
-                let rate = format!("{joint}_dot");
-                let (_, yd) = parse_table(&full, &rate, "full").unwrap();
-                let (mut de, mut dr) = (0.0f64, 0.0f64);
-                for ((t, y), yd) in tf.iter().zip(&yf).zip(&yd) {
-                    let s = table.eval(*t);
-                    de = de.max((s[0] - y).abs());
-                    dr = dr.max((s[1] - yd).abs());
-                }
-                // Natural end conditions bend the first and last interval a little.
-                assert!(de < 1e-6, "{opt} {joint}: angle off by {de:e} rad");
-                assert!(dr < 1e-3, "{opt} {joint} ({k}): rate off by {dr:e} rad/s");
-            }
-        }
     }
 }

@@ -84,6 +84,11 @@ pub const RAD_PER_S2: Unit = unit(
     [0, 0, -2, 0, 0, 0, 0, 1],
     &[du("deg/s2", 180.0 / core::f64::consts::PI)],
 );
+pub const RAD_PER_S3: Unit = unit(
+    "rad/s3",
+    [0, 0, -3, 0, 0, 0, 0, 1],
+    &[du("deg/s3", 180.0 / core::f64::consts::PI)],
+);
 pub const V: Unit = unit("V", [1, 2, -3, -1, 0, 0, 0, 0], &[]);
 pub const A: Unit = unit("A", [0, 0, 0, 1, 0, 0, 0, 0], &[du("mA", 1e3)]);
 pub const K: Unit = unit(

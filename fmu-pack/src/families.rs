@@ -56,7 +56,30 @@ fn excavator000() -> Vec<Family> {
             "seed 000, Sec. V-B: TSBLF settles sooner than TLBLF on every joint",
         );
     }
-    vec![f]
+    let nominal: Vec<String> = CONTROLLERS
+        .iter()
+        .map(|(c, _)| trench_id(c, false))
+        .collect();
+    let mut n = Family::new(
+        "excavator000_trench_nominal",
+        "000",
+        "Seed 000, ISSA trench, nominal plant (no model error, no disturbance): TSBLF, TLBLF, SMC",
+    )
+    .paper_source(
+        "none: the paper compares the controllers with the model error and the disturbances on",
+    );
+    for ((_, label), id) in CONTROLLERS.iter().zip(&nominal) {
+        n = n.scenario(id, label, &[]);
+    }
+    let planners = Family::new(
+        "excavator000_planners",
+        "000",
+        "Seed 000, TSBLF on the ISSA- and on the SSA-planned trench, disturbances on",
+    )
+    .paper_source("seed 000, Sec. IV (the planners) and V-B (the TSBLF's bands)")
+    .scenario(all[0], "TSBLF, ISSA trench", &[])
+    .scenario("excavator000_trench_ssa_tsblf", "TSBLF, SSA trench", &[]);
+    vec![f, n, planners]
 }
 
 /// The paper's figures as (max |e|, mean |e|, sigma) in metres; sigma is the spread of |e|

@@ -114,6 +114,7 @@ pub fn models() -> Vec<Entry> {
         entry::<fmu_controller::excavator000_tsblf::Excavator000Tsblf>("fmu-controller/resources"),
         entry::<fmu_controller::excavator000_tsblf::Excavator000Tlblf>("fmu-controller/resources"),
         entry::<fmu_controller::excavator000_tsblf::Excavator000Smc>("fmu-controller/resources"),
+        entry::<fmu_controller::joint_reference::JointReference>("fmu-controller/resources"),
     ]
 }
 

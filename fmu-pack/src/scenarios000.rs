@@ -9,22 +9,18 @@
 //! `excavator000_trench_<controller>_nominal` (both off) and `excavator000_trench_ssa_tsblf`
 //! (the SSA-planned trench, TSBLF, disturbances on).
 //!
-//! Components: three reference generators in table mode (`reference_<joint>`, column
-//! `boom` / `stick` / `bucket` of the reference FMU's `trench_issa.csv` or `trench_ssa.csv`,
-//! natural cubic spline; scripts/trench-tables makes them from planner/data), the controller
-//! and the plant; coupling order controller, plant, references; h = 1 ms (the controller's ts).
-//!
-//! **Units of the reference.** The reference FMU declares its outputs in m; these columns are
-//! rad. The controllers' reference inputs are declared without a unit (see
-//! fmu-controller/src/excavator000_tsblf.rs), so the connection passes the unit check without a
-//! false declaration; the axes use the controller's echo of the reference (`q_d_<joint>`,
-//! declared rad).
+//! Components: the joint reference (`joint_reference`, the table `trench_issa.csv` or
+//! `trench_ssa.csv` of its resources: the planner's trenches at 10 ms, made by
+//! scripts/trench-tables, natural cubic spline), the controller and the plant; coupling order
+//! controller, plant, reference; h = 1 ms (the controller's ts). The axes use the controller's
+//! echo of the reference extrapolated to the end of the step (`q_d_<joint>`), so that the error
+//! is compared at the instant the plant's angle is.
 //!
 //! Bands (Sec. V-B): TSBLF and TLBLF keep every sample of every joint inside `|e1| < F1(t)`
 //! (the barriers `q_d ± F1` computed by the controller); the SMC is allowed to cross (the paper
 //! says it does) and its count is only reported. The family `excavator000_trench` ranks them.
 
-use crate::scenario::{boolean, integer, string, Bound, Limit, Metric, Scenario};
+use crate::scenario::{boolean, string, Bound, Limit, Metric, Scenario};
 
 /// Horizon (s): the ISSA trench ends at 6.253439 s (the last row of
 /// planner/data/trench_issa.csv, 6.2534 s for the SSA one); whole 1 ms steps below both.
@@ -70,20 +66,13 @@ pub fn all() -> Vec<Scenario> {
 }
 
 fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: bool) -> Scenario {
-    let mut s = Scenario::new(id, "000");
     let table = format!("trench_{planner}.csv");
-    for j in JOINTS {
-        s = s.component(
-            &format!("reference_{j}"),
+    let mut s = Scenario::new(id, "000")
+        .component(
             "reference",
-            [
-                ("mode", integer(2)),
-                ("table_file", string(&table)),
-                ("table_column", string(j)),
-            ],
-        );
-    }
-    s = s
+            "joint_reference",
+            [("table_file", string(&table))],
+        )
         .component(
             "controller",
             &format!("excavator000_{controller}"),
@@ -100,14 +89,9 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
         .plant("plant")
         .controller("controller");
     for j in JOINTS {
-        for (r, x) in [
-            ("r", "x_d"),
-            ("r_dot", "x_d_dot"),
-            ("r_ddot", "x_d_ddot"),
-            ("r_dddot", "x_d_dddot"),
-        ] {
+        for x in ["x_d", "x_d_dot", "x_d_ddot", "x_d_dddot"] {
             s = s.connect(
-                &format!("reference_{j}.{r}"),
+                &format!("reference.{x}_{j}"),
                 &format!("controller.{x}_{j}"),
             );
         }
@@ -118,13 +102,9 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
             s = s.connect(&format!("controller.{u}_{j}"), &format!("plant.{u}_{j}"));
         }
     }
-    s = s.time(0.0, TRENCH_T, STEP).coupling_order(&[
-        "controller",
-        "plant",
-        "reference_boom",
-        "reference_stick",
-        "reference_bucket",
-    ]);
+    s = s
+        .time(0.0, TRENCH_T, STEP)
+        .coupling_order(&["controller", "plant", "reference"]);
     for j in JOINTS {
         s = s
             .axis(
@@ -164,25 +144,28 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
             );
     }
     // The networks against what they estimate (Figs. 13-14; the plant outputs the true
-    // terms). Band stated before the run: RMS error below half the RMS of the true term.
+    // terms). Band stated before the run: RMS error below half the RMS of the true term; on
+    // the nominal plant the true terms are 0 and the estimates show only the loop's mismatch
+    // (axes without a band).
     for j in JOINTS {
         for (name, est, truth, unit) in [
             ("f1", "nn1", "qdd_unmod", "rad/s2"),
             ("f2", "nn2", "dp_unmod", "Pa/s"),
         ] {
-            s = s
-                .axis(
-                    &format!("{name}_{j}"),
-                    &format!("plant.{truth}_{j}"),
-                    &format!("controller.{est}_{j}"),
-                    unit,
-                )
-                .band(
+            s = s.axis(
+                &format!("{name}_{j}"),
+                &format!("plant.{truth}_{j}"),
+                &format!("controller.{est}_{j}"),
+                unit,
+            );
+            if disturbed {
+                s = s.band(
                     Metric::RelativeRmse,
                     &format!("{name}_{j}"),
                     Limit::Max(0.5),
                     "seed 000, Sec. V-B / Figs. 13-14: the estimates follow the unmodelled terms",
                 );
+            }
         }
     }
     s = s.total("pump_energy", "plant.e_pump", "J");
