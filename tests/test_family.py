@@ -37,6 +37,19 @@ def test_ordering_strictly_ascending() -> None:
     assert check_orderings(f, metrics(a=1.0, b=1.0, c=2.0)) != []  # a tie is not "better"
 
 
+def test_ordering_on_the_mean_over_several_axes() -> None:
+    """``a+b`` ranks by the mean of the metric over both axes (seed 000's mean over joints)."""
+    f = fam([Ordering("error_range", "j1+j2", ["x", "y"], "paper")], [])
+
+    def m(x: tuple[float, float], y: tuple[float, float]) -> dict[str, dict[str, dict[str, float]]]:
+        return {s: {"j1": {"error_range": v[0]}, "j2": {"error_range": v[1]}}
+                for s, v in (("x", x), ("y", y))}
+
+    # x is worse on j1 but better on the mean
+    assert check_orderings(f, m((3.0, 1.0), (2.5, 2.0))) == []
+    assert check_orderings(f, m((3.0, 2.0), (2.5, 2.0))) != []
+
+
 def test_ratio_band() -> None:
     r = Ratio("mean_abs_error", "y", "a", "base", 0.38, (0.25, 0.57), "Table 2")
     f = fam([], [r])
@@ -117,14 +130,14 @@ EXPECTED_FAILURES.update({
 # Seed 000 (measured with the harness master on the disturbed ISSA trench; README's seed-000
 # table). All three controllers keep e1 inside F1 at every sample, but the ranking is not the
 # paper's.
-INITIAL_OFFSET = ("max |e| on every joint is the initial offset from the paper's start pose "
-                  "(0.0044 / 0.0042 / 0.0082 rad), the same for every controller, not the "
-                  "transient extremum the paper ranks")
-BARRIER_VALVES = ("on this plant the barrier laws drive the bucket's (and the stick's) valves into "
-                  "saturation, bang-bang at about 8 Hz, where the unbounded SMC does not: the "
-                  "SMC's mean |e| is lower (fmu-controller/src/excavator000_tsblf.rs)")
-TLBLF_STICK = ("the TLBLF tracks the stick better than the TSBLF (max 0.0042 against 0.0099 rad): "
-               "the secant law's fixed-time terms push the stick's force loop against its valves")
+CROSS_TERM = ("the barrier laws cancel the step-2 cross term with b2 K e3 / b3, which for small "
+              "errors scales the velocity error into the force loop by (F3/F2)^2, about 120 at "
+              "steady state with e3 in 10 MPa: it drives the stick's and bucket's valves into "
+              "saturation (bang-bang at about 8 Hz); the unbounded SMC's cross term is about 120 "
+              "times smaller, so its error range is the lowest: transient 0.0103 / 0.0097 / "
+              "0.0088 rad, steady 0.0101 / 0.0073 / 0.0060 rad (TSBLF / TLBLF / SMC)")
+BUCKET_OVERSHOOT = ("the bucket's overshoot is a tie: 0.177 % (TSBLF) against 0.174 % (TLBLF) of "
+                    "its 1.44 rad stroke")
 SETTLED = ("the error starts inside the harness's settling band (2 % of the joint's range) and "
            "stays there, so both settling times are 0; the paper's settling criterion is not "
            "given")
@@ -149,15 +162,13 @@ EXPECTED_FAILURES.update({
     **{(f, f"{sc}:bands:p_back_bucket"): BUCKET_BACK for f, sc in _NN_FAILS},
     **{("excavator000_trench_nominal", f"excavator000_trench_{c}_nominal:bands:p_back_bucket"):
        BUCKET_BACK for c in ("tsblf", "tlblf", "smc")},
-    ("excavator000_trench", "ordering:q_boom.max_abs_error"): INITIAL_OFFSET,
-    ("excavator000_trench", "ordering:q_stick.max_abs_error"): TLBLF_STICK,
-    ("excavator000_trench", "ordering:q_bucket.max_abs_error"): INITIAL_OFFSET,
-    ("excavator000_trench", "ordering:q_stick.mean_abs_error"): TLBLF_STICK,
-    ("excavator000_trench", "ordering:q_bucket.mean_abs_error"): BARRIER_VALVES,
+    **{("excavator000_trench",
+        f"ordering:q_boom_{p}+q_stick_{p}+q_bucket_{p}.error_range"): CROSS_TERM
+       for p in ("transient", "steady")},
+    ("excavator000_trench", "ordering:q_bucket.overshoot"): BUCKET_OVERSHOOT,
     ("excavator000_trench", "ordering:q_stick.settling_time"): SETTLED,
     ("excavator000_trench", "ordering:q_bucket.settling_time"): SETTLED,
 })
-
 
 def check_results(run: FamilyRun) -> dict[str, list[str]]:
     """Every check of a family run, with its failure messages (empty: it holds)."""

@@ -137,3 +137,30 @@ def test_overshoot_of_a_periodic_reference_is_undefined() -> None:
     t = np.linspace(0.0, 2.0, 2001)
     r = np.sin(np.pi * t)  # ends at 2.4e-16, not a step
     assert math.isnan(m.overshoot(r, r + 0.01))
+
+
+def test_error_range_and_relative_rmse() -> None:
+    e = np.array([-1.0, 0.5, 3.0])
+    assert m.error_range(e) == 4.0
+    r = full_period_sine(2.0)
+    # an estimate off by a constant 0.2 of a sine of RMS sqrt(2)
+    assert m.relative_rmse(np.full_like(r, 0.2), r) == pytest.approx(0.2 / math.sqrt(2), rel=1e-9)
+    assert m.relative_rmse(np.zeros(3), np.zeros(3)) == 0.0
+    assert m.relative_rmse(np.ones(3), np.zeros(3)) == math.inf
+
+
+def test_window_restricts_every_metric_and_the_barriers() -> None:
+    t = np.arange(11) * 0.1
+    ref = np.zeros(11)
+    meas = np.where(t < 0.45, 1.0, 0.1)  # large error before 0.45 s, small after
+    hi = np.full(11, 0.5)
+    res = SimResult("fmpy", t, {"c.r": ref, "p.y": meas, "c.hi": hi})
+    whole = m.axis_metrics(res, Axis("y", "c.r", "p.y", upper="c.hi"))
+    late = m.axis_metrics(res, Axis("y", "c.r", "p.y", upper="c.hi", window=(0.5, 1.0)))
+    early = m.axis_metrics(res, Axis("y", "c.r", "p.y", upper="c.hi", window=(0.0, 0.4)))
+    assert whole["max_abs_error"] == 1.0 and whole["barrier_violations"] == 5.0
+    assert late["max_abs_error"] == pytest.approx(0.1) and late["barrier_violations"] == 0.0
+    assert late["error_range"] == pytest.approx(0.0)
+    assert early["mean_abs_error"] == 1.0 and early["barrier_violations"] == 5.0
+    with pytest.raises(ValueError, match="no sample"):
+        m.axis_metrics(res, Axis("y", "c.r", "p.y", window=(2.0, 3.0)))

@@ -13,12 +13,12 @@ pub fn all() -> Vec<Family> {
 }
 
 /// Seed 000, Sec. V-B: TSBLF, TLBLF and SMC on the ISSA trench with the 5 % model error and the
-/// disturbances on. The paper reports the mean over the joints of the error's range (max - min)
-/// in the transient and the steady phase (TSBLF 0.01 / 0.001, TLBLF 0.026 / 0.01, SMC 0.06 /
-/// 0.04; printed "mm" for angles) and the TSBLF's overshoot and time to settle against the
-/// TLBLF's; none of them is a metric of ours one to one, so the family ranks the controllers as
-/// the paper does, per joint, on the mean and max |e| (TSBLF < TLBLF < SMC) and on the settling
-/// time (TSBLF < TLBLF), stated before the controllers were run on the trench.
+/// disturbances on, ranked as the paper ranks them: the mean over the joints of the error's
+/// range (max - min) in the transient and in the steady phase, TSBLF < TLBLF < SMC (paper
+/// 0.01 / 0.026 / 0.06 and 0.001 / 0.01 / 0.04, printed "mm" for angles; the phases split at
+/// [`crate::scenarios000::TRANSIENT_END`]), and per joint the TSBLF's overshoot and time to
+/// settle below the TLBLF's (paper: -28.6 / -93.8 / -85.7 % and -28.3 / -39.4 / -85.5 %).
+/// Stated before the controllers were run on the trench in the harness.
 fn excavator000() -> Vec<Family> {
     use crate::scenarios000::{trench_id, CONTROLLERS, JOINTS};
     let ids: Vec<String> = CONTROLLERS
@@ -39,22 +39,29 @@ fn excavator000() -> Vec<Family> {
     for ((_, label), id) in CONTROLLERS.iter().zip(&all) {
         f = f.scenario(id, label, &[]);
     }
+    for phase in ["transient", "steady"] {
+        let joints: Vec<String> = JOINTS.iter().map(|j| format!("q_{j}_{phase}")).collect();
+        f = f.ordering(
+            Metric::ErrorRange,
+            &joints.join("+"),
+            &all,
+            &format!(
+                "seed 000, Sec. V-B: mean over the joints of the error extremum (max - min) in \
+                 the {phase} phase, TSBLF < TLBLF < SMC"
+            ),
+        );
+    }
     for j in JOINTS {
         let axis = format!("q_{j}");
-        for metric in [Metric::MeanAbsError, Metric::MaxAbsError] {
+        for metric in [Metric::Overshoot, Metric::SettlingTime] {
             f = f.ordering(
                 metric,
                 &axis,
-                &all,
-                "seed 000, Sec. V-B: the error extremum TSBLF < TLBLF < SMC",
+                &all[..2],
+                "seed 000, Sec. V-B: the TSBLF's overshoot and time to settle below the TLBLF's \
+                 on every joint",
             );
         }
-        f = f.ordering(
-            Metric::SettlingTime,
-            &axis,
-            &all[..2],
-            "seed 000, Sec. V-B: TSBLF settles sooner than TLBLF on every joint",
-        );
     }
     let nominal: Vec<String> = CONTROLLERS
         .iter()

@@ -25,6 +25,8 @@ pub struct PaperRow {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ordering {
     pub metric: Metric,
+    /// An axis, or several joined by `+`: then the mean of the metric over them (seed 000
+    /// ranks its controllers by the mean over the three joints).
     pub axis: String,
     pub ascending: Vec<String>,
     pub source: String,
@@ -154,8 +156,10 @@ impl Family {
         };
         let axis = |id: &str, axis: &str, what: &str, p: &mut Vec<String>| {
             if let Some(s) = find(id) {
-                if !s.axes.iter().any(|a| a.name == axis) {
-                    p.push(format!("{what}: scenario {id:?} has no axis {axis:?}"));
+                for part in axis.split('+') {
+                    if !s.axes.iter().any(|a| a.name == part) {
+                        p.push(format!("{what}: scenario {id:?} has no axis {part:?}"));
+                    }
                 }
             }
         };

@@ -98,6 +98,9 @@ pub struct Axis {
     /// Lower/upper barriers for the `barrier_violations` metric.
     pub lower: Option<Bound>,
     pub upper: Option<Bound>,
+    /// Time window `[from, to]` (s) the axis's metrics are computed over; `None`: the whole
+    /// run. A windowed axis is a second view of signals another axis shows whole.
+    pub window: Option<(f64, f64)>,
 }
 
 /// The metrics a band can limit.
@@ -105,6 +108,8 @@ pub struct Axis {
 pub enum Metric {
     MaxAbsError,
     MeanAbsError,
+    /// max e − min e: the spread of the signed error (seed 000's "error extremum").
+    ErrorRange,
     /// Eq. (40) of seed 002 literally: the signed error about the mean |e|.
     StdError,
     /// The spread of |e| about its mean: what seed 002's tables report as sigma.
@@ -118,9 +123,10 @@ pub enum Metric {
 }
 
 impl Metric {
-    pub const ALL: [Metric; 9] = [
+    pub const ALL: [Metric; 10] = [
         Metric::MaxAbsError,
         Metric::MeanAbsError,
+        Metric::ErrorRange,
         Metric::StdError,
         Metric::StdAbsError,
         Metric::Rmse,
@@ -134,6 +140,7 @@ impl Metric {
         match self {
             Metric::MaxAbsError => "max_abs_error",
             Metric::MeanAbsError => "mean_abs_error",
+            Metric::ErrorRange => "error_range",
             Metric::StdError => "std_error",
             Metric::StdAbsError => "std_abs_error",
             Metric::Rmse => "rmse",
@@ -271,7 +278,15 @@ impl Scenario {
             unit: unit.to_owned(),
             lower: None,
             upper: None,
+            window: None,
         });
+        self
+    }
+    /// Restricts the metrics of the axis added last to `[from, to]` (s).
+    pub fn window(mut self, from: f64, to: f64) -> Scenario {
+        if let Some(axis) = self.axes.last_mut() {
+            axis.window = Some((from, to));
+        }
         self
     }
     /// Sets the barriers of the axis added last.
@@ -522,6 +537,19 @@ impl Scenario {
             if a.name.is_empty() || self.axes[..i].iter().any(|o| o.name == a.name) {
                 p.push(format!("axis name {:?} is empty or repeated", a.name));
             }
+            if let Some((from, to)) = a.window {
+                if !(from.is_finite()
+                    && to.is_finite()
+                    && self.start_time <= from
+                    && from < to
+                    && to <= self.stop_time)
+                {
+                    p.push(format!(
+                        "axis {}: window [{from}, {to}] s must lie in [{}, {}] s and not be empty",
+                        a.name, self.start_time, self.stop_time
+                    ));
+                }
+            }
             let mut signals = vec![("reference", &a.reference), ("measured", &a.measured)];
             for (what, bound) in [("lower", &a.lower), ("upper", &a.upper)] {
                 match bound {
@@ -766,6 +794,8 @@ struct AxisJson<'a> {
     lower: Option<Json>,
     #[serde(skip_serializing_if = "Option::is_none")]
     upper: Option<Json>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    window: Option<[f64; 2]>,
 }
 
 fn bound_json(b: &Option<Bound>) -> Option<Json> {
@@ -784,6 +814,7 @@ impl<'a> From<&'a Axis> for AxisJson<'a> {
             unit: &a.unit,
             lower: bound_json(&a.lower),
             upper: bound_json(&a.upper),
+            window: a.window.map(|(from, to)| [from, to]),
         }
     }
 }

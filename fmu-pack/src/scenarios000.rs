@@ -27,6 +27,10 @@ use crate::scenario::{boolean, string, Bound, Limit, Metric, Scenario};
 pub const TRENCH_T: f64 = 6.253;
 /// Communication step (s).
 pub const STEP: f64 = 1e-3;
+/// End of the transient phase (s) for the paper's "error extremum in the transient and in the
+/// steady phase" (it gives no instant): two time constants of F1's 0.8 1/s decay, where F1 has
+/// fallen from 0.11 to 0.024 rad.
+pub const TRANSIENT_END: f64 = 2.5;
 /// The joints, in the plant's and the tables' names.
 pub const JOINTS: [&str; 3] = ["boom", "stick", "bucket"];
 /// The controllers: (model identifier suffix, label).
@@ -117,6 +121,20 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
                 Some(Bound::Signal(format!("controller.q_lo_{j}"))),
                 Some(Bound::Signal(format!("controller.q_hi_{j}"))),
             );
+        // The same signals in the transient and in the steady phase (metrics only).
+        for (phase, from, to) in [
+            ("transient", 0.0, TRANSIENT_END),
+            ("steady", TRANSIENT_END, TRENCH_T),
+        ] {
+            s = s
+                .axis(
+                    &format!("q_{j}_{phase}"),
+                    &format!("controller.q_d_{j}"),
+                    &format!("plant.q_{j}"),
+                    "rad",
+                )
+                .window(from, to);
+        }
         if controller != "smc" {
             s = s.band(
                 Metric::BarrierViolations,
@@ -200,5 +218,20 @@ mod tests {
         for sc in all {
             sc.validate(&models).unwrap();
         }
+    }
+
+    /// A phase window must lie inside the run; the transient and steady windows do.
+    #[test]
+    fn phase_windows_lie_inside_the_run() {
+        let models = registry::models();
+        let mut sc = all().remove(0);
+        let windows: Vec<_> = sc.axes.iter().filter_map(|a| a.window).collect();
+        assert_eq!(
+            windows,
+            [(0.0, TRANSIENT_END), (TRANSIENT_END, TRENCH_T)].repeat(3)
+        );
+        sc.axes[1].window = Some((TRANSIENT_END, TRENCH_T + 1.0));
+        let p = sc.problems(&models);
+        assert!(p.iter().any(|m| m.contains("window")), "{p:?}");
     }
 }

@@ -81,11 +81,18 @@ def load_family(path: str | Path) -> Family:
 Metrics = dict[str, dict[str, dict[str, float]]]  # scenario -> axis -> metric -> value
 
 
+def metric_value(m: Metrics, scenario: str, axis: str, metric: str) -> float:
+    """``metric`` of ``axis`` in ``scenario``; an axis of several names joined by ``+`` is the
+    mean of the metric over them."""
+    parts = axis.split("+")
+    return sum(m[scenario][a][metric] for a in parts) / len(parts)
+
+
 def check_orderings(fam: Family, m: Metrics) -> list[str]:
     """A message for every ordering not strictly ascending."""
     failures = []
     for o in fam.orderings:
-        values = [m[s][o.axis][o.metric] for s in o.ascending]
+        values = [metric_value(m, s, o.axis, o.metric) for s in o.ascending]
         if not all(a < b for a, b in zip(values, values[1:])):
             shown = " < ".join(f"{s} {v:.4g}" for s, v in zip(o.ascending, values))
             failures.append(f"ordering {o.axis}.{o.metric} does not hold: {shown} "
@@ -185,7 +192,7 @@ def markdown(run: FamilyRun) -> str:
         lines.append("")
     lines += ["## Comparisons", ""]
     for o in fam.orderings:
-        values = [run.metrics[s][o.axis][o.metric] for s in o.ascending]
+        values = [metric_value(run.metrics, s, o.axis, o.metric) for s in o.ascending]
         ok = all(a < b for a, b in zip(values, values[1:]))
         lines.append(f"- ordering {o.axis}.{o.metric}: "
                      + " < ".join(f"{s}" for s in o.ascending)

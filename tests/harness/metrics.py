@@ -5,6 +5,7 @@ i = 1..N (t0 included). Metric names (used by the sidecar's ``bands``):
 
 max_abs_error    M_e = max_i |e_i|                                   (eq. 40 of seed 002)
 mean_abs_error   mu  = (1/N) sum_i |e_i|                             (eq. 40)
+error_range      max_i e_i - min_i e_i (seed 000's "error extremum")
 std_error        sigma = sqrt((1/N) sum_i (e_i - mu)^2)              (eq. 40, literally)
 std_abs_error    sqrt((1/N) sum_i (|e_i| - mu)^2), the spread of |e| about mu
 rmse             sqrt((1/N) sum_i e_i^2)
@@ -32,7 +33,7 @@ from .result import SimResult
 from .scenario import Axis, Band, Scenario
 
 METRICS = (
-    "max_abs_error", "mean_abs_error", "std_error", "std_abs_error", "rmse", "relative_rmse",
+    "max_abs_error", "mean_abs_error", "error_range", "std_error", "std_abs_error", "rmse", "relative_rmse",
     "overshoot", "settling_time", "barrier_violations",
 )
 Signal = np.ndarray | float
@@ -40,6 +41,10 @@ Signal = np.ndarray | float
 
 def max_abs_error(e: np.ndarray) -> float:
     return float(np.max(np.abs(e)))
+
+
+def error_range(e: np.ndarray) -> float:
+    return float(np.max(e) - np.min(e))
 
 
 def mean_abs_error(e: np.ndarray) -> float:
@@ -132,21 +137,33 @@ def axis_metrics(result: SimResult, axis: Axis, settle_fraction: float = 0.02) -
     """All metrics of one axis. The settling band is ``settle_fraction`` of the reference's
     range (max - min over the run)."""
     r, y = result[axis.reference], result[axis.measured]
+    time = result.time
+    keep = np.ones(len(time), dtype=bool)
+    if axis.window is not None:
+        # Inclusive, with a tolerance of a small fraction of a step for the float grid.
+        tol = 1e-9 * max(1.0, float(np.max(np.abs(time))))
+        keep = (time >= axis.window[0] - tol) & (time <= axis.window[1] + tol)
+        if not np.any(keep):
+            raise ValueError(f"axis {axis.name}: no sample in its window {axis.window}")
+        r, y, time = r[keep], y[keep], time[keep]
     e = y - r
     band = settle_fraction * float(np.max(r) - np.min(r))
     out = {
         "max_abs_error": max_abs_error(e),
         "mean_abs_error": mean_abs_error(e),
+        "error_range": error_range(e),
         "std_error": std_error(e),
         "std_abs_error": std_abs_error(e),
         "rmse": rmse(e),
         "relative_rmse": relative_rmse(e, r),
         "overshoot": overshoot(r, y),
-        "settling_time": settling_time(result.time, e, band),
+        "settling_time": settling_time(time, e, band),
     }
     if axis.lower is not None or axis.upper is not None:
+        def cut(b: Signal | None) -> Signal | None:
+            return b[keep] if isinstance(b, np.ndarray) else b
         out["barrier_violations"] = float(barrier_violations(
-            y, _bound(result, axis.lower), _bound(result, axis.upper)))
+            y, cut(_bound(result, axis.lower)), cut(_bound(result, axis.upper))))
     return out
 
 

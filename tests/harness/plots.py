@@ -70,8 +70,9 @@ def plot_axis(sc: Scenario, result: SimResult, axis: Axis, path: Path) -> Path:
 
 
 def plot_all(sc: Scenario, result: SimResult, out_dir: Path, suffix: str = "") -> list[Path]:
+    # A windowed axis is a second view of signals a whole axis shows: no plot of its own.
     return [plot_axis(sc, result, ax, out_dir / f"{sc.id}{suffix}_{ax.name}.png")
-            for ax in sc.axes]
+            for ax in sc.axes if ax.window is None]
 
 
 def plot_family(name: str, scenarios: Sequence[Scenario], results: Mapping[str, SimResult],
@@ -79,7 +80,7 @@ def plot_family(name: str, scenarios: Sequence[Scenario], results: Mapping[str, 
     """Per axis of the first scenario: every scenario's error on one panel and its control
     input on another, labelled with ``labels`` (the controllers)."""
     paths = []
-    for axis in scenarios[0].axes:
+    for axis in (a for a in scenarios[0].axes if a.window is None):
         fig, axs = plt.subplots(2, 1, sharex=True, figsize=(8, 5.2))
         unit = f" [{axis.unit}]" if axis.unit else ""
         for i, (sc, label) in enumerate(zip(scenarios, labels)):

@@ -38,6 +38,8 @@ class Axis:
     unit: str = ""
     lower: str | float | None = None
     upper: str | float | None = None
+    # Time window [from, to] (s) of the axis's metrics; None: the whole run.
+    window: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -125,6 +127,7 @@ def _axis(d: dict[str, Any]) -> Axis:
         unit=str(d.get("unit", "")),
         lower=d.get("lower"),
         upper=d.get("upper"),
+        window=(float(d["window"][0]), float(d["window"][1])) if "window" in d else None,
     )
 
 
