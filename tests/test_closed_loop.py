@@ -149,3 +149,42 @@ def test_every_servo_scenario_holds_its_bands_in_libcosim(dist: Path, scenario_i
         assert failures, f"XPASS: remove the expected failure ({reason})"
         pytest.xfail(reason)
     assert failures == []
+
+
+# --- the seed-000 trench in libcosim -------------------------------------------------------------
+
+TRENCH = "excavator000_trench_tsblf"
+TRENCH_JACOBI = ("libcosim's extra step of loop delay (a Jacobi master) leaves the TSBLF's narrow "
+                 "margin: the transient agrees with the harness master, then the boom and stick "
+                 "oscillate and leave F1 from about 2.5 s (2570 / 2287 / 138 samples outside). "
+                 "The controller's valve-lag compensation has the same margin in the Rust tests "
+                 "(tau_close 5 ms and 15 ms both leave F1), and a delay compensation would have "
+                 "to predict the plant one step ahead")
+
+
+@pytest.fixture(scope="module")
+def trench_runs(dist: Path) -> tuple[Scenario, SimResult, SimResult]:
+    sc = load_scenario(dist / f"{TRENCH}.json")
+    with extracted_ssp(sc.ssp) as system:
+        return sc, master.run(sc, system), cosim.run(sc, system)
+
+
+def test_trench_transient_agrees_in_both_masters(
+        trench_runs: tuple[Scenario, SimResult, SimResult]) -> None:
+    """libcosim runs the excavator SSP (three FMUs, 30 connections) and agrees with the harness
+    master on every joint's transient within ``AGREEMENT``."""
+    sc, ours, theirs = trench_runs
+    a, b = metrics.compute_metrics(ours, sc), metrics.compute_metrics(theirs, sc)
+    for joint in ("boom", "stick", "bucket"):
+        axis = f"q_{joint}_transient"
+        for k in COMPARED:
+            assert b[axis][k] == pytest.approx(a[axis][k], rel=AGREEMENT), (axis, k)
+
+
+def test_trench_holds_its_barrier_bands_in_libcosim(
+        trench_runs: tuple[Scenario, SimResult, SimResult]) -> None:
+    sc, _, theirs = trench_runs
+    m = metrics.compute_metrics(theirs, sc)
+    failures = metrics.check_bands(m, [b for b in sc.bands if b.metric == "barrier_violations"])
+    assert failures, f"XPASS: remove the expected failure ({TRENCH_JACOBI})"
+    pytest.xfail(TRENCH_JACOBI)

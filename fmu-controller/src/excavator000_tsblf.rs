@@ -923,6 +923,14 @@ impl<const LAW: u8> Excavator000Ctl<LAW> {
     }
 }
 
+/// The trench's experiment (6.25 s at the controllers' 1 ms sample).
+const TRENCH_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+    start_time: 0.0,
+    stop_time: 6.25,
+    step_size: 1e-3,
+    tolerance: 1e-6,
+};
+
 /// The three controllers' static facts, by `LAW` index.
 const INFOS: [ModelInfo; 3] = [
     ModelInfo {
@@ -933,12 +941,7 @@ const INFOS: [ModelInfo; 3] = [
                           (P_bd = 2 MPa) for the excavator000 plant; outputs the six valve \
                           openings",
         seed: "000",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 6.25,
-            step_size: 1e-3,
-            tolerance: 1e-6,
-        },
+        default_experiment: TRENCH_EXPERIMENT,
         state_version: 1,
         documentation: "Eqs. (17)-(43) and (52)-(53) of seed 000 with the gains of Sec. V. \
                 Inputs: the joint references x_d_<joint> and their first three derivatives (rad, \
@@ -960,12 +963,7 @@ const INFOS: [ModelInfo; 3] = [
                       return-pressure controller, for the excavator000 plant; outputs the six \
                       valve openings",
         seed: "000",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 6.25,
-            step_size: 1e-3,
-            tolerance: 1e-6,
-        },
+        default_experiment: TRENCH_EXPERIMENT,
         state_version: 1,
         documentation: "Seed 000's TLBLF comparison, eqs. (61)-(63): the TSBLF controller's \
             cascade with V = ln(F^2 / (F^2 - e^2)) / 2 per error, stabilisers k_lin e and the \
@@ -981,12 +979,7 @@ const INFOS: [ModelInfo; 3] = [
                       the adaptive return-pressure controller, for the excavator000 plant; \
                       outputs the six valve openings",
         seed: "000",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 6.25,
-            step_size: 1e-3,
-            tolerance: 1e-6,
-        },
+        default_experiment: TRENCH_EXPERIMENT,
         state_version: 1,
         documentation: "Seed 000's SMC comparison, eqs. (58)-(60): the TSBLF controller's \
             cascade with V = e^2 / 2 per error (no bound, no F_dot / F term), stabilisers \
