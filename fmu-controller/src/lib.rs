@@ -31,6 +31,7 @@ pub mod excavator000_tsblf;
 pub mod joint_reference;
 pub mod mlp;
 pub mod oil_temperature;
+pub mod pressure_adapter;
 pub mod reference;
 pub mod sampling;
 pub mod servo;

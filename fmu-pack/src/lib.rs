@@ -20,6 +20,7 @@ pub mod scenarios;
 pub mod scenarios000;
 pub mod scenarios003;
 pub mod scenarios004;
+pub mod scenarios_swap;
 pub mod ssp;
 
 #[cfg(test)]

@@ -115,6 +115,7 @@ pub fn models() -> Vec<Entry> {
         entry::<fmu_controller::excavator000_tsblf::Excavator000Tlblf>("fmu-controller/resources"),
         entry::<fmu_controller::excavator000_tsblf::Excavator000Smc>("fmu-controller/resources"),
         entry::<fmu_controller::joint_reference::JointReference>("fmu-controller/resources"),
+        entry::<fmu_controller::pressure_adapter::PressureAdapter>("fmu-controller/resources"),
     ]
 }
 

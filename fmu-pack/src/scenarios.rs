@@ -19,6 +19,7 @@ pub fn all() -> Vec<Scenario> {
     v.extend(crate::scenarios000::all());
     v.extend(crate::scenarios003::all());
     v.extend(crate::scenarios004::all());
+    v.extend(crate::scenarios_swap::all());
     v
 }
 

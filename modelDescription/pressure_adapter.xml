@@ -1,0 +1,65 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Pressure adapter (servo load pressure &lt;-&gt; cylinder chamber pressures)" guid="{31a8550e-14e1-1fc0-f3fd-84a31bc322cf}" description="p_load = p1 - area_ratio p2; pa, pb = p_t + (p_s - p_t +/- p_load_in)/2: lets a seed-002 servo controller run on the seed-004 cylinder and back" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="pressure_adapter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: mode switches, saturations, resets"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="p1" valueReference="0" description="Cap-side chamber pressure p1 of a differential cylinder (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p2" valueReference="1" description="Rod-side chamber pressure p2 of a differential cylinder (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_load_in" valueReference="2" description="Load pressure P_L of a symmetric ram (Pa)." causality="input" variability="continuous">
+      <Real unit="Pa" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_load" valueReference="3" description="Load pressure seen by a symmetric-ram controller, p1 − area_ratio · p2 (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="pa" valueReference="4" description="Chamber A pressure of the symmetric ram, p_t + (p_s − p_t + p_load_in)/2 (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="pb" valueReference="5" description="Chamber B pressure of the symmetric ram, p_t + (p_s − p_t − p_load_in)/2 (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="area_ratio" valueReference="6" description="Area ratio A2/A1 of the differential cylinder (1); 1 = symmetric." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="10.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_s" valueReference="7" description="Supply pressure of the symmetric ram&apos;s valve (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" max="1000000000.0" start="21000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_t" valueReference="8" description="Tank pressure of the symmetric ram&apos;s valve (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" max="1000000000.0" start="0.0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
