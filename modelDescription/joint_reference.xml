@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Joint reference of a planned excavator motion" guid="{c1ab14f8-3f2c-f7d4-83b9-7c24293704ab}" description="Boom, stick and bucket reference angles from a CSV table (default: the planned ISSA trench of seed 000) with their first three derivatives, in rad" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Joint reference of a planned excavator motion" guid="{4c809b20-5204-e986-067f-55b5f83828f0}" description="Boom, stick and bucket reference angles from a CSV table (default: the planned ISSA trench of seed 000) with their first three derivatives, in rad" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="joint_reference" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -17,6 +17,10 @@
     <Unit name="rad/s3">
       <BaseUnit s="-3" rad="1"/>
       <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -79,6 +83,9 @@
     </ScalarVariable>
     <ScalarVariable name="interpolation" valueReference="16" description="Interpolation: 0 = linear, 1 = natural cubic spline, 2 = monotone cubic." causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="time_scale" valueReference="17" description="Time scale of the motion: the table&apos;s instant t_table is t / time_scale, so 2 plays the planned motion at half speed (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="100.0" start="1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -235,6 +235,7 @@ def test_control_inputs_stay_within_the_valve_range(dist: Path,
     """Every controller's command is finite and inside its declared range (the valve's) at every
     sample, in every scenario of every family."""
     import math
+    import re
 
     import fmpy
     import numpy as np
@@ -244,12 +245,16 @@ def test_control_inputs_stay_within_the_valve_range(dist: Path,
         for sc in run.family.scenarios:
             comp = sc.controller  # the component name; its model is sc.components[comp]
             md = fmpy.read_model_description(str(dist / f"{sc.components[comp]}.fmu"))
-            var = next(v for v in md.modelVariables if v.name == "u")
-            lo = float(var.min) if var.min is not None else -math.inf
-            hi = float(var.max) if var.max is not None else math.inf
-            assert math.isfinite(lo) and math.isfinite(hi), f"{sc.controller}.u has no range"
-            u = run.results[sc.id][f"{comp}.u"]
-            assert np.all(np.isfinite(u)), sc.id
-            assert lo <= u.min() and u.max() <= hi, (sc.id, u.min(), u.max(), lo, hi)
-            checked += 1
+            # The commands: `u`, or one per joint or valve edge (`u1`, `u2`; `u1_boom`, ...).
+            commands = [v for v in md.modelVariables if v.causality == "output"
+                        and re.fullmatch(r"u(\d+(_\w+)?)?", v.name)]
+            assert commands, f"{sc.controller} has no command output"
+            for var in commands:
+                lo = float(var.min) if var.min is not None else -math.inf
+                hi = float(var.max) if var.max is not None else math.inf
+                assert math.isfinite(lo) and math.isfinite(hi), f"{comp}.{var.name} has no range"
+                u = run.results[sc.id][f"{comp}.{var.name}"]
+                assert np.all(np.isfinite(u)), sc.id
+                assert lo <= u.min() and u.max() <= hi, (sc.id, var.name, u.min(), u.max(), lo, hi)
+                checked += 1
     assert checked > 0

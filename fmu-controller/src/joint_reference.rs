@@ -57,6 +57,9 @@ variables! {
         column_bucket = Var::string("bucket").parameter(),
         /// Interpolation: 0 = linear, 1 = natural cubic spline, 2 = monotone cubic.
         interpolation = Var::integer(INTERP_NATURAL_SPLINE).parameter().range(0.0, 2.0),
+        /// Time scale of the motion: the table's instant t_table is t / time_scale, so 2 plays
+        /// the planned motion at half speed (1).
+        time_scale = Var::real(1.0).parameter().unit(&units::ONE).range(0.01, 100.0),
     }
 }
 
@@ -87,6 +90,8 @@ const COLUMNS: [V; 3] = [V::column_boom, V::column_stick, V::column_bucket];
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct JointReference {
     tables: Option<[Table; 3]>,
+    /// `time_scale`, read at initialisation.
+    time_scale: f64,
 }
 
 impl JointReference {
@@ -109,13 +114,17 @@ impl JointReference {
             .map_err(|_| "three tables expected".to_owned())
     }
 
-    /// `[x_d, ẋ_d, ẍ_d, x⃛_d]` of each joint at `t`.
+    /// `[x_d, ẋ_d, ẍ_d, x⃛_d]` of each joint at `t`: the table's at `t / time_scale`, the k-th
+    /// derivative divided by `time_scale^k`.
     pub fn signals(&self, t: f64) -> Result<[Signal; 3], String> {
         let tables = self
             .tables
             .as_ref()
             .ok_or_else(|| "no table loaded (initialise first)".to_owned())?;
-        let s = [tables[0].eval(t), tables[1].eval(t), tables[2].eval(t)];
+        let c = self.time_scale;
+        let scaled = |s: Signal| [s[0], s[1] / c, s[2] / (c * c), s[3] / (c * c * c)];
+        let tt = t / c;
+        let s = [tables[0].eval(tt), tables[1].eval(tt), tables[2].eval(tt)].map(scaled);
         if s.iter().flatten().all(|x| x.is_finite()) {
             Ok(s)
         } else {
@@ -152,18 +161,23 @@ impl Model for JointReference {
             column_<joint> of the CSV file table_file (header row, first column time in s, \
             strictly increasing; # lines are comments; relative to the resources folder, which \
             holds trench_issa.csv and trench_ssa.csv, the planner's seed-000 trenches at 10 ms). \
-            Linear, natural cubic spline (default) or monotone cubic; held with zero derivatives \
-            outside the table's time range. A missing or malformed file fails the \
+            Linear, natural cubic spline (default) or monotone cubic; time_scale stretches the \
+            motion in time (2: half speed); held with zero derivatives outside the table's time \
+            range. A missing or malformed file fails the \
             initialisation with a message naming the line. After a step to t + h the outputs \
             are those of t + h.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
-        Ok(JointReference { tables: None })
+        Ok(JointReference {
+            tables: None,
+            time_scale: 1.0,
+        })
     }
 
     fn initialize(&mut self, values: &mut Values<V>, ctx: &mut Ctx<'_>) -> Result<(), String> {
         self.tables = Some(Self::load(values, ctx.resources)?);
+        self.time_scale = values.real(V::time_scale);
         let s = self.signals(ctx.start_time)?;
         Self::write_outputs(values, &s);
         Ok(())
@@ -243,6 +257,15 @@ mod tests {
         let s = m.signals(1.5).unwrap();
         assert_eq!(values.real(V::x_d_stick), s[1][0]);
         assert_eq!(values.real(V::x_d_dddot_bucket), s[2][3]);
+
+        // Half speed: the same angle at twice the time, the rate halved, the jerk / 8.
+        let mut slow = Values::<V>::start();
+        slow.set_real(V::time_scale, 2.0);
+        let mut h = JointReference::instantiate(&slow, &mut ctx).unwrap();
+        h.initialize(&mut slow, &mut ctx).unwrap();
+        let (a, b) = (m.signals(1.5).unwrap()[0], h.signals(3.0).unwrap()[0]);
+        assert_eq!(b[0], a[0]);
+        assert!((b[1] - a[1] / 2.0).abs() < 1e-15 && (b[3] - a[3] / 8.0).abs() < 1e-12);
 
         let mut bad = Values::<V>::start();
         bad.set_string(V::column_stick, "arm");

@@ -265,10 +265,18 @@ pub fn run_scenario(path: &Path) -> Result<Run, String> {
         Common::exit_initialization_mode(inst).map_err(|e| err("fmi2ExitInitializationMode", e))?;
     }
 
-    // The axes: (name, (component, vr) of reference and measured).
+    // The axes: (name, (component, vr) of reference and measured), and their time windows.
     let mut axes = Vec::new();
+    let mut windows: BTreeMap<String, (f64, f64)> = BTreeMap::new();
     for ax in j["axes"].as_array().ok_or("sidecar: no axes")? {
         let name = text(ax, "name")?.to_owned();
+        if let Some(w) = ax.get("window") {
+            let pair = w
+                .as_array()
+                .and_then(|w| Some((w.first()?.as_f64()?, w.get(1)?.as_f64()?)))
+                .ok_or_else(|| format!("sidecar: axis {name}: window is not [from, to]"))?;
+            windows.insert(name.clone(), pair);
+        }
         let mut ends = Vec::new();
         for key in ["reference", "measured"] {
             let (c, v) = split(text(ax, key)?)?;
@@ -315,9 +323,24 @@ pub fn run_scenario(path: &Path) -> Result<Run, String> {
     }
     drop(insts);
 
+    // A windowed axis: the samples at `start + h k` inside `[from, to]` (inclusive, to the
+    // harness's tolerance).
+    let tol = 1e-9 * start.abs().max((start + h * n as f64).abs()).max(1.0);
     let metrics = series
         .iter()
-        .map(|(name, (r, y))| (name.clone(), axis_metrics(r, y)))
+        .map(|(name, (r, y))| {
+            let keep: Vec<usize> = (0..r.len())
+                .filter(|&k| {
+                    windows.get(name).is_none_or(|&(from, to)| {
+                        let t = start + h * k as f64;
+                        t >= from - tol && t <= to + tol
+                    })
+                })
+                .collect();
+            let r: Vec<f64> = keep.iter().map(|&k| r[k]).collect();
+            let y: Vec<f64> = keep.iter().map(|&k| y[k]).collect();
+            (name.clone(), axis_metrics(&r, &y))
+        })
         .collect();
     Ok(Run {
         scenario: id,
