@@ -170,6 +170,21 @@ EXPECTED_FAILURES.update({
     ("excavator000_trench", "ordering:q_bucket.settling_time"): SETTLED,
 })
 
+
+# Seed 001 (measured with the harness master; README's seed-001 table). The plant has none of
+# the rig's unmodelled effects (valve dynamics and dead band, seal friction, sensor noise: all
+# off or absent), and C2's nominal model is the plant's geometry less the payload, which its
+# RBF and theta estimates learn within the first seconds.
+PPC_EXACT = ("C2 on this plant is far better relative to C1 than on the rig: mean |e| 1.4 % (boom) "
+             "and 4.4 % (arm) of the PI's against the paper's 38.7 % and 38.2 %, spread 6.3 % and "
+             "12.4 % against 40.3 % and 39.2 %; below the band, never above. The PI itself is "
+             "3.4 times better than on the rig (mean 0.18 against 0.61 deg)")
+EXPECTED_FAILURES.update({
+    ("manip001_sine", f"ratio:manip001_sine_ppc:{a}.{m}"): PPC_EXACT
+    for a in ("q1", "q2") for m in ("mean_abs_error", "std_abs_error")
+})
+
+
 def check_results(run: FamilyRun) -> dict[str, list[str]]:
     """Every check of a family run, with its failure messages (empty: it holds)."""
     fam = run.family
@@ -193,7 +208,11 @@ def check_results(run: FamilyRun) -> dict[str, list[str]]:
         out[key] = check_orderings(
             Family(**{**single.__dict__, "orderings": [o]}), run.metrics)
     for r in fam.ratios:
-        out[f"ratio:{r.scenario}"] = check_ratios(
+        # A scenario with several ratios (seed 001: mu and sigma of two joints) gets one key per
+        # ratio, so that no ratio hides another.
+        several = sum(1 for o in fam.ratios if o.scenario == r.scenario) > 1
+        key = f"ratio:{r.scenario}:{r.axis}.{r.metric}" if several else f"ratio:{r.scenario}"
+        out[key] = check_ratios(
             Family(**{**single.__dict__, "ratios": [r]}), run.metrics)
     return out
 

@@ -9,6 +9,7 @@ pub fn all() -> Vec<Family> {
     v.extend(boom003());
     v.extend(cyl004());
     v.extend(excavator000());
+    v.extend(manip001());
     v
 }
 
@@ -302,6 +303,72 @@ fn cyl004() -> Vec<Family> {
         }
     }
     out
+}
+
+/// Seed 001, Table 2: C1 (PI) and C2 (prescribed performance + RBF) on the Sec. 5 sines with
+/// the 20 kg sandbag. Bands stated before tuning (issue 9): C2 better than C1 on Me, μ and σ of
+/// both joints, and the ratios C2/C1 of μ (paper: −61.3 % boom, −61.8 % arm) and of σ (−59.7 %,
+/// −60.8 %) within a factor 1.5 of the paper's, as for seeds 002 and 004. C3 (the actor-critic
+/// compensator) is not built yet; its rows of Table 2 are in scenarios001::TABLE2.
+fn manip001() -> Vec<Family> {
+    use crate::scenarios001::{sine_id, JOINTS, TABLE2};
+    let (pi, ppc) = (sine_id("pi"), sine_id("ppc"));
+    let deg = std::f64::consts::PI / 180.0;
+    let paper = |row: usize, j: usize| {
+        let [me, mu, sigma] = TABLE2[row][j];
+        [
+            (Metric::MaxAbsError, me * deg),
+            (Metric::MeanAbsError, mu * deg),
+            (Metric::StdAbsError, sigma * deg),
+        ]
+    };
+    // The family's paper figures are per scenario; both joints' rows go on the same scenario,
+    // so the scenario carries the boom's (the arm's differ in the third decimal) and the ratio
+    // checks below carry each joint's own.
+    let mut f = Family::new(
+        "manip001_sine",
+        "001",
+        "Seed 001, Sec. 5 sines with a 20 kg payload: C1 (PI), C2 (prescribed performance + RBF)",
+    )
+    .paper_source("seed 001, Table 2 (Me, mu, sigma of |e| in deg; boom row, arm in the checks)")
+    .scenario(&pi, "C1 (PI)", &paper(0, 0))
+    .scenario(&ppc, "C2 (PPC + RBF)", &paper(1, 0));
+    for (j, axis) in JOINTS.iter().enumerate() {
+        let joint = ["boom", "arm"][j];
+        for metric in [
+            Metric::MaxAbsError,
+            Metric::MeanAbsError,
+            Metric::StdAbsError,
+        ] {
+            f = f.ordering(
+                metric,
+                axis,
+                &[&ppc, &pi],
+                &format!("seed 001, Table 2, {joint}: C2 < C1"),
+            );
+        }
+        for (metric, k, name) in [
+            (Metric::MeanAbsError, 1, "mu"),
+            (Metric::StdAbsError, 2, "sigma"),
+        ] {
+            let (c1, c2) = (TABLE2[0][j][k], TABLE2[1][j][k]);
+            let ratio = c2 / c1;
+            f = f.ratio(
+                metric,
+                axis,
+                &ppc,
+                &pi,
+                ratio,
+                ratio_band(ratio),
+                &format!(
+                    "seed 001, Table 2, {joint}: {name} C2 / C1 = {c2} / {c1} = {ratio:.3} \
+                     ({:.1} % reduction); band: within a factor 1.5",
+                    100.0 * (1.0 - ratio)
+                ),
+            );
+        }
+    }
+    vec![f]
 }
 
 #[cfg(test)]

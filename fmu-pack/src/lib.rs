@@ -18,6 +18,7 @@ pub mod registry;
 pub mod scenario;
 pub mod scenarios;
 pub mod scenarios000;
+pub mod scenarios001;
 pub mod scenarios003;
 pub mod scenarios004;
 pub mod scenarios_swap;

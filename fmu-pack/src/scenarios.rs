@@ -17,6 +17,7 @@ pub fn all() -> Vec<Scenario> {
     v.extend(servo_sine());
     v.extend(servo_multisine());
     v.extend(crate::scenarios000::all());
+    v.extend(crate::scenarios001::all());
     v.extend(crate::scenarios003::all());
     v.extend(crate::scenarios004::all());
     v.extend(crate::scenarios_swap::all());

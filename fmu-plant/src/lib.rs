@@ -5,5 +5,6 @@
 pub mod boom003;
 pub mod cyl004;
 pub mod excavator000;
+pub mod manip001;
 pub mod servo002;
 pub mod units;

@@ -280,6 +280,62 @@ impl<const N: usize> Arm<N> {
     }
 }
 
+impl Link {
+    /// The composite rigid body of this link and a point mass `mass` (kg) fixed at `at` (link
+    /// frame, m): mass `m + m_p`, centre of mass the weighted mean, inertia about it by the
+    /// parallel-axis theorem. Seed 001's payload (a 20 kg sandbag at the bucket teeth) is such a
+    /// point mass on the last link.
+    pub fn with_point_mass(self, mass: f64, at: [f64; 2]) -> Link {
+        let total = self.mass + mass;
+        if total.is_nan() || total <= 0.0 {
+            return self;
+        }
+        let c = [
+            (self.mass * self.com[0] + mass * at[0]) / total,
+            (self.mass * self.com[1] + mass * at[1]) / total,
+        ];
+        let d2 = |p: [f64; 2]| (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2);
+        Link {
+            length: self.length,
+            mass: total,
+            inertia: self.inertia + self.mass * d2(self.com) + mass * d2(at),
+            com: c,
+        }
+    }
+}
+
+/// `M`, `C q̇` and `G` of the first two joints of a three-link arm whose third joint is locked
+/// (seed 001: boom and arm move, the bucket is held at a fixed angle). With `q̇_3 = q̈_3 = 0` the
+/// locking torque acts on joint 3 only, so the first two rows of eq. (1) are the 2×2 upper-left
+/// block of `M` and the first two entries of `C q̇` and `G`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwoJoint {
+    pub pose: Pose<3>,
+    /// Inertia matrix (kg m²).
+    pub m: nalgebra::Matrix2<f64>,
+    /// Coriolis and centrifugal torques `C(q, q̇) q̇` (N m).
+    pub c_qd: nalgebra::Vector2<f64>,
+    /// Gravity torques `G(q)` (N m).
+    pub g: nalgebra::Vector2<f64>,
+}
+
+impl Arm<3> {
+    /// [`TwoJoint`] at the joint angles `q` (rad) and rates `qd` (rad/s), the third joint
+    /// locked at `q3` (rad).
+    pub fn two_joint(&self, q: [f64; 2], qd: [f64; 2], q3: f64) -> TwoJoint {
+        let pose = self.pose(&SVector::<f64, 3>::new(q[0], q[1], q3));
+        let m3 = self.mass_matrix(&pose);
+        let h = self.velocity_torques(&pose, &SVector::<f64, 3>::new(qd[0], qd[1], 0.0));
+        let g = self.gravity_torques(&pose);
+        TwoJoint {
+            pose,
+            m: m3.fixed_view::<2, 2>(0, 0).into_owned(),
+            c_qd: nalgebra::Vector2::new(h[0], h[1]),
+            g: nalgebra::Vector2::new(g[0], g[1]),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -477,5 +533,44 @@ mod tests {
             energy(&x)
         );
         assert!((x[0] - x0[0]).abs() > 0.1, "the arm must actually swing");
+    }
+
+    /// A point mass merged into a link moves the centre of mass and the inertia so that the
+    /// arm's M and G equal those of the link plus a separate point mass (a massless, zero-length
+    /// fourth link carrying it); locking joint 3 leaves the 2×2 block of the free joints.
+    #[test]
+    fn point_mass_and_locked_joint() {
+        let base = arm3();
+        let mut merged = base;
+        merged.links[2] = base.links[2].with_point_mass(20.0, [1.34, 0.0]);
+        let carried = Arm {
+            links: [
+                base.links[0],
+                base.links[1],
+                base.links[2],
+                Link {
+                    length: 0.0,
+                    mass: 20.0,
+                    inertia: 0.0,
+                    com: [0.0, 0.0],
+                },
+            ],
+            gravity: base.gravity,
+        };
+        let q = v3(0.5, -1.2, -0.4);
+        let q4 = SVector::<f64, 4>::new(0.5, -1.2, -0.4, 0.0);
+        let (pm, pc) = (merged.pose(&q), carried.pose(&q4));
+        let (mm, mc) = (merged.mass_matrix(&pm), carried.mass_matrix(&pc));
+        assert!(
+            (mm - mc.fixed_view::<3, 3>(0, 0)).abs().max() < 1e-9,
+            "{mm} {mc}"
+        );
+        let (gm, gc) = (merged.gravity_torques(&pm), carried.gravity_torques(&pc));
+        assert!((gm - gc.fixed_rows::<3>(0)).abs().max() < 1e-9);
+        let two = merged.two_joint([0.5, -1.2], [0.3, -0.8], -0.4);
+        assert_eq!(two.m, mm.fixed_view::<2, 2>(0, 0).into_owned());
+        let h = merged.velocity_torques(&pm, &v3(0.3, -0.8, 0.0));
+        assert!((two.c_qd[0] - h[0]).abs() < 1e-12 && (two.c_qd[1] - h[1]).abs() < 1e-12);
+        assert_eq!(two.g[1], gm[1]);
     }
 }

@@ -13,6 +13,7 @@ pub mod cylinder;
 pub mod hinge;
 pub mod integrate;
 pub mod ludv;
+pub mod manipulator;
 pub mod oil;
 pub mod orifice;
 pub mod signal;
@@ -20,4 +21,4 @@ pub mod valve;
 
 pub use integrate::{integrate, rk4_step, SubSteps, MAX_SUBSTEPS};
 pub use orifice::{orifice_flow, orifice_line_flow, reg_sqrt};
-pub use signal::{dead_zone, lag_rate, lag_step, saturate, sign};
+pub use signal::{dead_zone, lag_rate, lag_step, saturate, sign, uniform_noise};

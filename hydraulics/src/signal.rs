@@ -60,6 +60,23 @@ pub fn lag_step(y: f64, u: f64, tau: f64, dt: f64) -> f64 {
     }
 }
 
+/// Seeded, counter-based uniform noise in `[-1, 1)`: a SplitMix64 hash of `(seed, sample,
+/// channel)`. No generator state: the value of a sample depends only on its three keys, so a
+/// plant that keys it by its communication point reproduces the same noise after an FMU state
+/// is restored, whatever happened in between. Used for the seeded sensor noise of the plants
+/// (seed 001: ±0.5 mm position, ±0.07 MPa pressure); the caller scales it to its amplitude.
+pub fn uniform_noise(seed: u64, sample: u64, channel: u64) -> f64 {
+    let mix = |mut z: u64| {
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    };
+    let golden = 0x9e37_79b9_7f4a_7c15_u64;
+    let z = mix(mix(mix(seed.wrapping_add(golden)) ^ sample.wrapping_mul(golden)) ^ channel);
+    // The top 53 bits as a fraction in [0, 1), mapped to [-1, 1).
+    (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -95,5 +112,23 @@ mod tests {
         assert_eq!(lag_step(0.3, 1.0, 0.0, 0.01), 1.0);
         assert_eq!(lag_rate(0.0, 1.0, 0.5), 2.0);
         assert_eq!(lag_rate(0.0, 1.0, 0.0), 0.0);
+    }
+
+    /// Deterministic in its keys, inside [-1, 1), about uniform (mean ~0, variance ~1/3), and
+    /// different for a different seed, sample or channel.
+    #[test]
+    fn uniform_noise_is_seeded_and_uniform() {
+        assert_eq!(uniform_noise(7, 100, 2), uniform_noise(7, 100, 2));
+        assert_ne!(uniform_noise(7, 100, 2), uniform_noise(8, 100, 2));
+        assert_ne!(uniform_noise(7, 100, 2), uniform_noise(7, 101, 2));
+        assert_ne!(uniform_noise(7, 100, 2), uniform_noise(7, 100, 3));
+        let n = 100_000;
+        let xs: Vec<f64> = (0..n).map(|k| uniform_noise(1, k, 0)).collect();
+        assert!(xs.iter().all(|x| (-1.0..1.0).contains(x)));
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n as f64;
+        assert!(mean.abs() < 0.01, "{mean}");
+        assert!((var - 1.0 / 3.0).abs() < 0.01, "{var}");
+        assert!(xs.iter().any(|x| *x > 0.99) && xs.iter().any(|x| *x < -0.99));
     }
 }

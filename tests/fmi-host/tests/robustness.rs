@@ -133,6 +133,23 @@ fn exercise(identifier: &str) -> Exercise {
                 },
             ],
         },
+        "manip001" => Exercise {
+            bounds: Some(manip001_bounds),
+            // A run with small dead volumes takes many sub-steps: 5 % keeps the test short.
+            share: 5,
+            steps: 200,
+            // The hinges: the pins, the cylinders' retracted lengths and strokes, and the boom
+            // length (which places the arm's joint) describe one assembled machine; drawn, they
+            // practically never put the start pose inside both strokes (4987 of 5000 draws
+            // refused). Links' masses, inertias and the other lengths, areas, volumes, valves,
+            // pressures, stops, friction, disturbance, noise widths and numerics are drawn.
+            held: &["pin1_", "pin2_", "retracted", "stroke", "l1"],
+            // `Manip001::validate`: p_tank < p_supply.
+            rules: &[Rule {
+                names: &["p_tank", "p_supply"],
+                holds: |p| p[0] < p[1],
+            }],
+        },
         // A plant without bounds yet (boom003): a few runs for finiteness.
         _ => plain(None, 5),
     }
@@ -528,6 +545,27 @@ struct Outcome {
     bounds_checked: usize,
     /// Steps run (fewer than the exercise's when the sub-step budget ran out).
     steps: usize,
+}
+
+/// Seed 001 (`fmu-plant/src/manip001.rs`): every chamber pressure stays in `[p_tank,
+/// p_relief]` (the relief and the cavitation floor are limits on the state), with the sensor
+/// noise's half-width `noise_p` on either side when the noise is on (a boolean, not drawn: off).
+fn manip001_bounds(d: &Draw, t: &Trace) -> Result<usize, String> {
+    let p = |n: &str| param(d, n);
+    let (lo, hi) = (p("p_tank"), p("p_relief"));
+    let tol = 1e-9 * hi;
+    let mut checked = 0;
+    for name in ["p11", "p12", "p21", "p22"] {
+        let (min, max) = (t.lowest(name), t.highest(name));
+        if min < lo - tol || max > hi + tol {
+            return Err(format!(
+                "{name} ranged over [{min:e}, {max:e}] Pa, outside [p_tank, p_relief] = \
+                 [{lo:e}, {hi:e}] Pa"
+            ));
+        }
+        checked += 1;
+    }
+    Ok(checked)
 }
 
 fn run_draw(

@@ -1,0 +1,200 @@
+//! Seed-001 scenarios: the two-joint manipulator `manip001` under C1 (PI, `manip001_pi`) and C2
+//! (prescribed performance + RBF, `manip001_ppc`) on the sinusoidal references of Sec. 5 with
+//! the 20 kg sandbag at the bucket teeth.
+//!
+//! Ids: `manip001_sine_pi`, `manip001_sine_ppc`.
+//!
+//! - Reference (Sec. 5, as the text copy reads): `q_d = [10 sin(0.2 t + 8) + 25,
+//!   25 sin(0.2 t + 10.5) − 59.8]` deg. With these signs the boom swings over 15..35 deg and
+//!   the arm over −84.8..−34.8 deg (relative to the boom), inside both cylinders' strokes with
+//!   the notes' hinges; a lost minus sign on a 25 or 59.8 would put the arm above the boom or
+//!   beyond its stroke, so the printed signs are kept. Two instances of the project's reference
+//!   generator in its sine mode (`offset + a sin(ω t + φ)`), amplitudes and offsets in rad
+//!   (the generator declares m; the controllers' reference inputs are unit-less, rad).
+//! - Length: [`STOP`] = 62.8 s, two periods of the 0.2 rad/s sine (the paper's run length is
+//!   not stated). The plant starts at rest on the reference's t = 0 pose, held.
+//! - Step: 10 ms, the controllers' sample time (Sec. 5); the plant integrates inside the step.
+//! - Payload: the plant's default 20 kg at the teeth; the controllers' models carry none.
+//! - Sensor noise: off (the plant's default). With the rig's ±0.5 mm / ±0.07 MPa on, C2
+//!   diverges (its backward-differenced α̇1, α̇2 amplify the noise; it holds at ±0.01 mm; see
+//!   fmu-controller/src/manip001_test.rs); the PI holds 0.69 / 0.18 deg (boom Me / μ).
+//!
+//! Bands: Table 2 of the paper (Me, μ, σ of |e| in deg) as upper limits per controller, stated
+//! before tuning, and for C2 no sample outside its prescribed band `q_d ± k_a1(t)`. The ratios
+//! C2/C1 are the family `manip001_sine` (families.rs).
+
+use crate::scenario::{integer, real, Bound, Limit, Metric, Scenario};
+use std::f64::consts::PI;
+
+const DEG: f64 = PI / 180.0;
+/// Length of the runs (s): two periods of the reference.
+pub const STOP: f64 = 62.8;
+/// Communication step (s): the controllers' 10 ms sample.
+pub const STEP: f64 = 0.01;
+/// Reference angular frequency (rad/s).
+pub const OMEGA: f64 = 0.2;
+/// `(offset, amplitude (deg), phase (rad))` of the boom and arm references.
+pub const REFERENCE: [(f64, f64, f64); 2] = [(25.0, 10.0, 8.0), (-59.8, 25.0, 10.5)];
+/// Table 2 of seed 001: `(Me, μ, σ)` in deg, rows C1, C2, C3, columns boom, arm.
+pub const TABLE2: [[[f64; 3]; 2]; 3] = [
+    [[1.6104, 0.6107, 0.5701], [1.6073, 0.6046, 0.5658]],
+    [[0.7913, 0.2364, 0.2296], [0.7924, 0.2309, 0.2217]],
+    [[0.7026, 0.2136, 0.2108], [0.7043, 0.2136, 0.2102]],
+];
+/// The joints' axis names.
+pub const JOINTS: [&str; 2] = ["q1", "q2"];
+
+/// Every seed-001 scenario.
+pub fn all() -> Vec<Scenario> {
+    vec![
+        scenario("pi", "manip001_pi", 0),
+        scenario("ppc", "manip001_ppc", 1),
+    ]
+}
+
+/// The scenario id of controller `suffix` ("pi", "ppc").
+pub fn sine_id(suffix: &str) -> String {
+    format!("manip001_sine_{suffix}")
+}
+
+fn scenario(suffix: &str, model: &str, row: usize) -> Scenario {
+    let id = sine_id(suffix);
+    let label = ["C1 (PI)", "C2 (prescribed performance + RBF)"][row];
+    let mut s = Scenario::new(&id, "001");
+    for (j, (offset, amplitude, phase)) in REFERENCE.iter().enumerate() {
+        s = s.component(
+            &format!("reference{}", j + 1),
+            "reference",
+            [
+                ("mode", integer(0)),
+                ("offset", real(offset * DEG)),
+                ("amplitude1", real(amplitude * DEG)),
+                ("omega1", real(OMEGA)),
+                ("phase1", real(*phase)),
+            ],
+        );
+    }
+    let q_start = |j: usize| {
+        let (o, a, p) = REFERENCE[j];
+        (o + a * p.sin()) * DEG
+    };
+    s = s
+        .component("controller", model, [])
+        .component(
+            "plant",
+            "manip001",
+            [
+                ("q1_start", real(q_start(0))),
+                ("q2_start", real(q_start(1))),
+            ],
+        )
+        .plant("plant")
+        .controller("controller");
+    for j in 1..=2 {
+        s = s
+            .connect(&format!("reference{j}.r"), &format!("controller.q{j}_d"))
+            .connect(
+                &format!("reference{j}.r_dot"),
+                &format!("controller.q{j}_d_dot"),
+            )
+            .connect(
+                &format!("reference{j}.r_ddot"),
+                &format!("controller.q{j}_d_ddot"),
+            )
+            .connect(&format!("plant.q{j}"), &format!("controller.q{j}"))
+            .connect(&format!("plant.q{j}_dot"), &format!("controller.q{j}_dot"))
+            .connect(&format!("controller.u{j}"), &format!("plant.u{j}"));
+    }
+    for p in ["p11", "p12", "p21", "p22"] {
+        s = s.connect(&format!("plant.{p}"), &format!("controller.{p}"));
+    }
+    s = s.time(0.0, STOP, STEP).coupling_order(&[
+        "controller",
+        "plant",
+        "reference1",
+        "reference2",
+    ]);
+    for (j, axis) in JOINTS.iter().enumerate() {
+        s = s.axis(
+            axis,
+            &format!("controller.{axis}_ref"),
+            &format!("controller.{axis}_meas"),
+            "rad",
+        );
+        if row == 1 {
+            s = s.barriers(
+                Some(Bound::Signal(format!("controller.{axis}_lower"))),
+                Some(Bound::Signal(format!("controller.{axis}_upper"))),
+            );
+        }
+        let joint = ["boom", "arm"][j];
+        let [me, mu, sigma] = TABLE2[row][j];
+        for (metric, value, name) in [
+            (Metric::MaxAbsError, me, "Me"),
+            (Metric::MeanAbsError, mu, "mu"),
+            (Metric::StdAbsError, sigma, "sigma"),
+        ] {
+            s = s.band(
+                metric,
+                axis,
+                Limit::Max(value * DEG),
+                &format!(
+                    "seed 001, Table 2, {} {joint}: {name} = {value} deg",
+                    ["C1", "C2"][row]
+                ),
+            );
+        }
+        if row == 1 {
+            s = s.band(
+                Metric::BarrierViolations,
+                axis,
+                Limit::Max(0.0),
+                "seed 001, eq. (10)-(11): the error stays inside k_a1(t) at every sample",
+            );
+        }
+    }
+    s.notes(&format!(
+        "Seed 001, {label} ({model}) on the manip001 boom and arm with the 20 kg sandbag at \
+         the teeth (unknown to the controller). Reference q_d = [10 sin(0.2 t + 8) + 25, \
+         25 sin(0.2 t + 10.5) - 59.8] deg as printed (Sec. 5), two periods (62.8 s), the arm \
+         at rest on the reference at t = 0; h = 10 ms = the controllers' sample time. Sensor \
+         noise off. Two reference generators in sine mode carry rad (declared m) into the \
+         controller's unit-less reference inputs; the axes are the controller's sampled \
+         reference and measurement (rad). Bands: Table 2 (Me, mu, sigma in deg) as upper \
+         limits{}; the C2/C1 ratios are the family manip001_sine.",
+        if row == 1 {
+            ", and no sample outside q_d +/- k_a1(t)"
+        } else {
+            ""
+        }
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::registry;
+
+    #[test]
+    fn every_seed_001_scenario_validates() {
+        let models = registry::models();
+        let s = all();
+        assert_eq!(s.len(), 2);
+        for sc in &s {
+            sc.validate(&models).unwrap();
+        }
+        // The bands are Table 2's printed decimals.
+        assert_eq!(s[0].bands[0].limit, Limit::Max(1.6104 * DEG));
+        assert_eq!(s[1].bands[2].limit, Limit::Max(0.2296 * DEG));
+        assert_eq!(s[1].bands[3].metric, Metric::BarrierViolations);
+    }
+
+    /// The reference's t = 0 pose is the plant's start (34.894, -81.793 deg).
+    #[test]
+    fn the_plant_starts_on_the_reference() {
+        let (o, a, p) = REFERENCE[1];
+        assert!(((o + a * p.sin()) - -81.793).abs() < 1e-3);
+        let (o, a, p) = REFERENCE[0];
+        assert!(((o + a * p.sin()) - 34.894).abs() < 1e-3);
+    }
+}

@@ -1,0 +1,351 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 two-joint hydraulic manipulator" guid="{6c46d798-8a65-eaaf-650b-25f38f6928d1}" description="Boom and arm of the excavator-derived manipulator of seed 001, eqs. (1)-(6) with Table 1: Lagrange mechanics with the bucket locked and a payload at the teeth, two differential cylinders on proportional valves (eq. (5)), irregular disturbance torques, seeded sensor noise" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="manip001" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="t" factor="0.001"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000.0"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000.0"/>
+      <DisplayUnit name="cm3" factor="1000000.0"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="m3/(s.V.Pa0.5)"/>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: mode switches, saturations, resets"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="u1" valueReference="0" description="Boom proportional-valve command u1 (V): + extends the boom cylinder (raises the boom)." causality="input" variability="continuous">
+      <Real unit="V" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u2" valueReference="1" description="Arm proportional-valve command u2 (V): + extends the arm cylinder (folds the arm in, q2 falls)." causality="input" variability="continuous">
+      <Real unit="V" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_d1" valueReference="2" description="External disturbance torque on the boom joint (N.m), added to the internal one." causality="input" variability="continuous">
+      <Real unit="N.m" nominal="100.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_d2" valueReference="3" description="External disturbance torque on the arm joint (N.m), added to the internal one." causality="input" variability="continuous">
+      <Real unit="N.m" nominal="100.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q1" valueReference="4" description="Boom angle q1 from the horizontal (rad), from the cylinder sensor." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q2" valueReference="5" description="Arm angle q2 relative to the boom (rad), from the cylinder sensor." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q1_dot" valueReference="6" description="Boom angular rate (rad/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q2_dot" valueReference="7" description="Arm angular rate (rad/s)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="p11" valueReference="8" description="Boom cylinder cap-side pressure P11 (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p12" valueReference="9" description="Boom cylinder rod-side pressure P12 (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p21" valueReference="10" description="Arm cylinder cap-side pressure P21 (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p22" valueReference="11" description="Arm cylinder rod-side pressure P22 (Pa)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_ha1" valueReference="12" description="Boom cylinder stroke x_ha1 from full retraction (m), as the sensor reads it." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_ha2" valueReference="13" description="Arm cylinder stroke x_ha2 from full retraction (m), as the sensor reads it." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q1_true" valueReference="14" description="True boom angle (rad), without sensor noise." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q2_true" valueReference="15" description="True arm angle (rad), without sensor noise." causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1" valueReference="16" description="Boom cylinder force x3 = A11 P11 - A12 P12 (N), true pressures." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2" valueReference="17" description="Arm cylinder force x3 = A21 P21 - A22 P22 (N), true pressures." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="j_ha1" valueReference="18" description="Boom cylinder lever J_ha1 = dx_ha1/dq1 (m/rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="j_ha2" valueReference="19" description="Arm cylinder lever J_ha2 = dx_ha2/dq2 (m/rad)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_dist1" valueReference="20" description="Disturbance torque on the boom joint, internal plus input (N.m)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_dist2" valueReference="21" description="Disturbance torque on the arm joint, internal plus input (N.m)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_x" valueReference="22" description="Bucket tip x, forward from the boom foot (m)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_z" valueReference="23" description="Bucket tip z, up from the boom foot (m)." causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="l1" valueReference="24" description="Boom length L1 (m), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.05" max="20.0" start="1.806"/>
+    </ScalarVariable>
+    <ScalarVariable name="l2" valueReference="25" description="Arm length L2 (m), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.05" max="20.0" start="1.151"/>
+    </ScalarVariable>
+    <ScalarVariable name="l3" valueReference="26" description="Bucket length L3, bucket joint to teeth (m), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="10.0" start="0.535"/>
+    </ScalarVariable>
+    <ScalarVariable name="m1" valueReference="27" description="Boom mass m1 (kg), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.1" max="100000.0" start="86.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="m2" valueReference="28" description="Arm mass m2 (kg), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.1" max="100000.0" start="64.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m3" valueReference="29" description="Bucket mass m3 (kg), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.1" max="100000.0" start="43.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="i1" valueReference="30" description="Boom inertia I1 about its centre of mass (kg.m2), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="1000000.0" start="28.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="i2" valueReference="31" description="Arm inertia I2 about its centre of mass (kg.m2), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="1000000.0" start="10.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="i3" valueReference="32" description="Bucket inertia I3 about its centre of mass (kg.m2), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="1000000.0" start="1.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_fraction" valueReference="33" description="Centres of mass along each link as a fraction of its length (1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_bucket" valueReference="34" description="Bucket angle relative to the arm, held fixed (rad)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.2" max="3.2" start="-0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_payload" valueReference="35" description="Payload mass at the bucket tip (kg)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.0" max="1000.0" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="b1" valueReference="36" description="Viscous friction of the boom joint B1 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="b2" valueReference="37" description="Viscous friction of the arm joint B2 (N.m.s/rad)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="a11" valueReference="38" description="Boom cylinder cap-side area A11 (m2), Table 1 (63 mm bore)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-5" max="1.0" start="0.00312"/>
+    </ScalarVariable>
+    <ScalarVariable name="a12" valueReference="39" description="Boom cylinder rod-side area A12 (m2), Table 1 (printed 2.4e-3; 63/30 mm gives 2.41e-3)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-5" max="1.0" start="0.0024"/>
+    </ScalarVariable>
+    <ScalarVariable name="a21" valueReference="40" description="Arm cylinder cap-side area A21 (m2), Table 1 (55 mm bore)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-5" max="1.0" start="0.00238"/>
+    </ScalarVariable>
+    <ScalarVariable name="a22" valueReference="41" description="Arm cylinder rod-side area A22 (m2), Table 1 (55/30 mm)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-5" max="1.0" start="0.0017"/>
+    </ScalarVariable>
+    <ScalarVariable name="retracted1" valueReference="42" description="Boom cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="20.0" start="0.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="stroke1" valueReference="43" description="Boom cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="retracted2" valueReference="44" description="Arm cylinder pin-to-pin length fully retracted (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="20.0" start="0.68"/>
+    </ScalarVariable>
+    <ScalarVariable name="stroke2" valueReference="45" description="Arm cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="10.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin1_base_x" valueReference="46" description="Boom cylinder cap pin x in the base frame (m). Notes: OpenHydraulics x0.254." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="0.208"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin1_base_z" valueReference="47" description="Boom cylinder cap pin z in the base frame (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="-0.184"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin1_rod_x" valueReference="48" description="Boom cylinder rod pin along the boom (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="0.724"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin1_rod_z" valueReference="49" description="Boom cylinder rod pin across the boom (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin2_base_x" valueReference="50" description="Arm cylinder cap pin along the boom (m). Notes: L1 - 0.910 (OpenHydraulics x0.315)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="0.896"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin2_base_z" valueReference="51" description="Arm cylinder cap pin across the boom (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="0.419"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin2_rod_x" valueReference="52" description="Arm cylinder rod pin along the arm (m), behind the arm joint." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="-0.29"/>
+    </ScalarVariable>
+    <ScalarVariable name="pin2_rod_z" valueReference="53" description="Arm cylinder rod pin across the arm (m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10.0" max="10.0" start="0.068"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_dead" valueReference="54" description="Dead volume at each end of either cylinder, hoses included (m3). Notes: 3e-4." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta_e" valueReference="55" description="Effective bulk modulus beta_e (Pa), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="10000000.0" max="10000000000.0" start="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_stop" valueReference="56" description="End-stop stiffness (N/m); 0 = no end stops." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="100000000000.0" start="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_stop" valueReference="57" description="End-stop damping (N.s/m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="200000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kv1" valueReference="58" description="Boom valve flow gain k_v1 (m3/(s.V.Pa0.5)), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.V.Pa0.5)" min="0.0" max="1e-5" start="3.3e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="kv2" valueReference="59" description="Arm valve flow gain k_v2 (m3/(s.V.Pa0.5)), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.V.Pa0.5)" min="0.0" max="1e-5" start="3.3e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_supply" valueReference="60" description="Supply pressure P_s (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="100000.0" max="100000000.0" start="11000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tank" valueReference="61" description="Return pressure P_r (Pa, gauge), Table 1." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" max="10000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_relief" valueReference="62" description="Chamber relief pressure (Pa): pressures stay at or below it." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="100000.0" max="100000000.0" start="27000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dp_reg" valueReference="63" description="Orifice regularisation pressure (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="100.0" max="1000000.0" start="100000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist_amp1" valueReference="64" description="Peak of the internal irregular disturbance torque on the boom (N.m); 0 = off." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist_amp2" valueReference="65" description="Peak of the internal irregular disturbance torque on the arm (N.m); 0 = off." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist_seed" valueReference="66" description="Seed of the irregular disturbance&apos;s frequencies and phases." causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_on" valueReference="67" description="Sensor noise on (position and pressure sensors)." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="68" description="Seed of the sensor noise." causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_x" valueReference="69" description="Half-width of the uniform displacement-sensor noise (m). Sec. 5: about 0.5 mm." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.1" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_p" valueReference="70" description="Half-width of the uniform pressure-sensor noise (Pa). Sec. 5: about 0.07 MPa." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" max="10000000.0" start="70000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q1_start" valueReference="71" description="Initial boom angle (rad)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1.6" max="1.6" start="0.6090151891909014"/>
+    </ScalarVariable>
+    <ScalarVariable name="q2_start" valueReference="72" description="Initial arm angle (rad)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.2" max="3.2" start="-1.427557155083722"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_low_start" valueReference="73" description="Initial pressure of the unloaded chamber of each cylinder (Pa)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" max="100000000.0" start="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_substep" valueReference="74" description="Largest internal RK4 sub-step (s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
