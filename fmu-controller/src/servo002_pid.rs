@@ -400,35 +400,15 @@ mod tests {
     use super::*;
     use crate::servo_test::{Loop, Stats, SINE};
 
-    struct Run {
-        model: Servo002Pid,
-        values: Values<V>,
-        events: Vec<String>,
-        t: f64,
+    type Run = fmu_core::testing::Run<Servo002Pid>;
+
+    /// What these tests read and set on a [`Run`] beyond `get`.
+    trait RunExt {
+        fn set_error(&mut self, e: f64);
+        fn u(&self) -> f64;
     }
 
-    impl Run {
-        fn new(set: impl FnOnce(&mut Values<V>)) -> Run {
-            let mut values = Values::<V>::start();
-            set(&mut values);
-            let mut events = Vec::new();
-            let mut ctx = Ctx::new(None, 0.0, &mut events);
-            let mut model = Servo002Pid::instantiate(&values, &mut ctx).unwrap();
-            model.initialize(&mut values, &mut ctx).unwrap();
-            Run {
-                model,
-                values,
-                events,
-                t: 0.0,
-            }
-        }
-        fn step(&mut self, h: f64) {
-            let mut ctx = Ctx::new(None, 0.0, &mut self.events);
-            self.model
-                .step(&mut self.values, self.t, h, &mut ctx)
-                .unwrap();
-            self.t += h;
-        }
+    impl RunExt for Run {
         fn set_error(&mut self, e: f64) {
             self.values.set_real(V::x_d, 0.0);
             self.values.set_real(V::y, e);

@@ -14,6 +14,7 @@ pub mod instance;
 pub mod model;
 pub mod resource;
 pub mod state;
+pub mod testing;
 pub mod units;
 pub mod vars;
 

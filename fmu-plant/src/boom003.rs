@@ -555,38 +555,7 @@ impl Model for Boom003 {
 mod tests {
     use super::*;
 
-    struct Run {
-        model: Boom003,
-        values: Values<V>,
-        t: f64,
-    }
-
-    impl Run {
-        fn new(set: impl FnOnce(&mut Values<V>)) -> Run {
-            let mut values = Values::<V>::start();
-            set(&mut values);
-            let mut events = Vec::new();
-            let mut ctx = Ctx::new(None, 0.0, &mut events);
-            let mut model = Boom003::instantiate(&values, &mut ctx).unwrap();
-            model.initialize(&mut values, &mut ctx).unwrap();
-            Run {
-                model,
-                values,
-                t: 0.0,
-            }
-        }
-        fn step(&mut self, h: f64) {
-            let mut events = Vec::new();
-            let mut ctx = Ctx::new(None, 0.0, &mut events);
-            self.model
-                .step(&mut self.values, self.t, h, &mut ctx)
-                .unwrap();
-            self.t += h;
-        }
-        fn get(&self, v: V) -> f64 {
-            self.values.real(v)
-        }
-    }
+    type Run = fmu_core::testing::Run<Boom003>;
 
     #[test]
     fn declarations_are_valid() {

@@ -741,39 +741,7 @@ mod tests {
 
     const C: f64 = ZERO_CELSIUS;
 
-    struct Run {
-        model: Cyl004,
-        values: Values<V>,
-        events: Vec<String>,
-        t: f64,
-    }
-
-    impl Run {
-        fn new(set: impl FnOnce(&mut Values<V>)) -> Run {
-            let mut values = Values::<V>::start();
-            set(&mut values);
-            let mut events = Vec::new();
-            let mut ctx = Ctx::new(None, 0.0, &mut events);
-            let mut model = Cyl004::instantiate(&values, &mut ctx).unwrap();
-            model.initialize(&mut values, &mut ctx).unwrap();
-            Run {
-                model,
-                values,
-                events,
-                t: 0.0,
-            }
-        }
-        fn step(&mut self, h: f64) {
-            let mut ctx = Ctx::new(None, 0.0, &mut self.events);
-            self.model
-                .step(&mut self.values, self.t, h, &mut ctx)
-                .unwrap();
-            self.t += h;
-        }
-        fn get(&self, v: V) -> f64 {
-            self.values.real(v)
-        }
-    }
+    type Run = fmu_core::testing::Run<Cyl004>;
 
     #[test]
     fn declarations_are_valid() {

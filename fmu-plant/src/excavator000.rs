@@ -1433,35 +1433,15 @@ impl Model for Excavator000 {
 mod tests {
     use super::*;
 
-    struct Run {
-        model: Excavator000,
-        values: Values<V>,
-        events: Vec<String>,
-        t: f64,
+    type Run = fmu_core::testing::Run<Excavator000>;
+
+    /// What these tests read and set on a [`Run`] beyond `get`.
+    trait RunExt {
+        fn set_u(&mut self, u: [f64; 6]);
+        fn q(&self) -> [f64; 3];
     }
 
-    impl Run {
-        fn new(set: impl FnOnce(&mut Values<V>)) -> Run {
-            let mut values = Values::<V>::start();
-            set(&mut values);
-            let mut events = Vec::new();
-            let mut ctx = Ctx::new(None, 0.0, &mut events);
-            let mut model = Excavator000::instantiate(&values, &mut ctx).unwrap();
-            model.initialize(&mut values, &mut ctx).unwrap();
-            Run {
-                model,
-                values,
-                events,
-                t: 0.0,
-            }
-        }
-        fn step(&mut self, h: f64) {
-            let mut ctx = Ctx::new(None, 0.0, &mut self.events);
-            self.model
-                .step(&mut self.values, self.t, h, &mut ctx)
-                .unwrap();
-            self.t += h;
-        }
+    impl RunExt for Run {
         fn set_u(&mut self, u: [f64; 6]) {
             for (v, x) in U_IN.iter().zip(u) {
                 self.values.set_real(*v, x);

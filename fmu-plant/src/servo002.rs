@@ -438,35 +438,14 @@ impl Model for Servo002 {
 mod tests {
     use super::*;
 
-    struct Run {
-        model: Servo002,
-        values: Values<V>,
-        events: Vec<String>,
-        t: f64,
+    type Run = fmu_core::testing::Run<Servo002>;
+
+    /// What these tests read and set on a [`Run`] beyond `get`.
+    trait RunExt {
+        fn y(&self) -> f64;
     }
 
-    impl Run {
-        fn new(set: impl FnOnce(&mut Values<V>)) -> Run {
-            let mut values = Values::<V>::start();
-            set(&mut values);
-            let mut events = Vec::new();
-            let mut ctx = Ctx::new(None, 0.0, &mut events);
-            let mut model = Servo002::instantiate(&values, &mut ctx).unwrap();
-            model.initialize(&mut values, &mut ctx).unwrap();
-            Run {
-                model,
-                values,
-                events,
-                t: 0.0,
-            }
-        }
-        fn step(&mut self, h: f64) {
-            let mut ctx = Ctx::new(None, 0.0, &mut self.events);
-            self.model
-                .step(&mut self.values, self.t, h, &mut ctx)
-                .unwrap();
-            self.t += h;
-        }
+    impl RunExt for Run {
         fn y(&self) -> f64 {
             self.values.real(V::y)
         }
