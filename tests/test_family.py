@@ -183,6 +183,30 @@ EXPECTED_FAILURES.update({
     ("manip001_sine", f"ratio:manip001_sine_ppc:{a}.{m}"): PPC_EXACT
     for a in ("q1", "q2") for m in ("mean_abs_error", "std_abs_error")
 })
+# C3 (measured with the harness master, the shipped weights.json of scripts/train-001). Its
+# compensator is bounded at 0.05 V (larger bounds diverge under the per-sample updates) and on
+# this noise- and disturbance-free plant C2 leaves it almost nothing to compensate: C3 is
+# within 1 % .. 25 % of C2, better on boom Me and sigma and arm Me, worse on both means and
+# the arm's sigma.
+C3_VS_C1 = ("C3 is far better relative to C1 than on the rig, as C2 is: mean |e| 1.4 % (boom) "
+            "and 5.1 % (arm) of the PI's against the paper's 35.0 % and 35.3 %; spread 6.3 % and "
+            "15.4 % against 37.0 % and 37.2 %; below the band, never above")
+C3_MEAN = ("C3 does not beat C2 on the mean error: boom 0.0026 against 0.0025 deg (C3/C2 1.045; "
+           "libcosim 1.024), arm 0.0085 against 0.0073 deg (1.162; libcosim 1.213); paper 0.904 "
+           "and 0.925")
+C3_ARM_SIGMA = ("C3's arm spread is above C2's: 0.0178 against 0.0143 deg (C3/C2 1.243; libcosim "
+                "1.130); paper 0.948")
+_AC, _PPC, _PI = "manip001_sine_ac", "manip001_sine_ppc", "manip001_sine_pi"
+EXPECTED_FAILURES.update({
+    **{("manip001_sine", f"ratio:{_AC}:{a}.{m}/{_PI}"): C3_VS_C1
+       for a in ("q1", "q2") for m in ("mean_abs_error", "std_abs_error")},
+    ("manip001_sine", f"ratio:{_AC}:q1.mean_abs_error/{_PPC}"): C3_MEAN,
+    ("manip001_sine", f"ratio:{_AC}:q2.mean_abs_error/{_PPC}"): C3_MEAN,
+    ("manip001_sine", f"ratio:{_AC}:q2.std_abs_error/{_PPC}"): C3_ARM_SIGMA,
+    ("manip001_sine", f"ordering:q1.mean_abs_error:{_AC}<{_PPC}<{_PI}"): C3_MEAN,
+    ("manip001_sine", f"ordering:q2.mean_abs_error:{_AC}<{_PPC}<{_PI}"): C3_MEAN,
+    ("manip001_sine", f"ordering:q2.std_abs_error:{_AC}<{_PPC}<{_PI}"): C3_ARM_SIGMA,
+})
 
 
 def check_results(run: FamilyRun) -> dict[str, list[str]]:
@@ -205,6 +229,10 @@ def check_results(run: FamilyRun) -> dict[str, list[str]]:
     several_axes = len({o.axis for o in fam.orderings}) > 1
     for o in fam.orderings:
         key = f"ordering:{o.axis}.{o.metric}" if several_axes else f"ordering:{o.metric}"
+        # Several orderings of one metric and axis (seed 001: C2 < C1 and C3 < C2 < C1): the
+        # key names the scenarios too.
+        if sum(1 for p in fam.orderings if (p.axis, p.metric) == (o.axis, o.metric)) > 1:
+            key += ":" + "<".join(o.ascending)
         out[key] = check_orderings(
             Family(**{**single.__dict__, "orderings": [o]}), run.metrics)
     for r in fam.ratios:
@@ -212,6 +240,10 @@ def check_results(run: FamilyRun) -> dict[str, list[str]]:
         # ratio, so that no ratio hides another.
         several = sum(1 for o in fam.ratios if o.scenario == r.scenario) > 1
         key = f"ratio:{r.scenario}:{r.axis}.{r.metric}" if several else f"ratio:{r.scenario}"
+        # Ratios of one scenario against several baselines (seed 001: C3 / C1 and C3 / C2).
+        if sum(1 for o in fam.ratios if (o.scenario, o.axis, o.metric) == (r.scenario, r.axis,
+                                                                         r.metric)) > 1:
+            key += f"/{r.baseline}"
         out[key] = check_ratios(
             Family(**{**single.__dict__, "ratios": [r]}), run.metrics)
     return out

@@ -30,10 +30,12 @@ pub mod excavator000;
 pub mod excavator000_tsblf;
 pub mod joint_reference;
 pub mod manip001;
+pub mod manip001_ac;
 pub mod manip001_pi;
 pub mod manip001_ppc;
 #[cfg(test)]
 mod manip001_test;
+pub mod manip001_train;
 pub mod mlp;
 pub mod oil_temperature;
 pub mod pressure_adapter;

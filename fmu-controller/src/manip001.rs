@@ -1,5 +1,6 @@
 //! The seed-001 manipulator family's shared controller interface (C1 PI `manip001_pi`, C2
-//! prescribed performance + RBF `manip001_ppc`), declared once by [`manip001_variables`]:
+//! prescribed performance + RBF `manip001_ppc`, C3 = C2 + actor-critic compensator
+//! `manip001_ac`), declared once by [`manip001_variables`]:
 //!
 //! | signal | causality | unit | meaning |
 //! |---|---|---|---|

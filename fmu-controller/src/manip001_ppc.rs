@@ -50,16 +50,17 @@
 //! uncertainty the networks compensate. Barrier safety: a z at or beyond its bound is counted
 //! in `violations` and evaluated at 0.999 of the bound so the law stays finite.
 
-use crate::manip001::{manip001_inputs, manip001_outputs, manip001_variables, Inputs};
+use crate::manip001::{manip001_inputs, manip001_outputs, Inputs};
 use crate::sampling::SampleClock;
 use crate::servo::{report_saturation, saturation_side};
-use fmu_core::{units, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var};
+use fmu_core::{Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values};
 use fmu_plant::manip001::{plant_manipulator, Manipulator, V as P};
 use hydraulics::saturate;
 use nalgebra::{Matrix2, SMatrix, Vector2};
 use serde::{Deserialize, Serialize};
 
-const DEG: f64 = core::f64::consts::PI / 180.0;
+/// Radians per degree.
+pub const DEG: f64 = core::f64::consts::PI / 180.0;
 /// Degrees per radian: the barriers' angle unit.
 const S1: f64 = 180.0 / core::f64::consts::PI;
 /// Newtons per kN: the barriers' force unit.
@@ -77,138 +78,156 @@ pub const NODES: usize = 32;
 /// RBF inputs: q, q̇, q_d, q̇_d, α (two joints each).
 const INPUTS: usize = 10;
 
-manip001_variables! {
+/// Declares a controller with C2's variables: the shared interface, C2's outputs and
+/// parameters in this order (same value references as `manip001_ppc`), then `$extra`. C3
+/// (`manip001_ac`) declares its own variables after these, so that its values' first
+/// [`V::DECLS`] entries are C2's and C2's core runs on them unchanged.
+macro_rules! ppc_variables {
+    (
+        $(#[$meta:meta])*
+        pub enum $name:ident { $($extra:tt)* }
+    ) => {
+        $crate::manip001::manip001_variables! {
+            $(#[$meta])*
+            pub enum $name {
+                // ----- outputs: bounds, errors, estimates -------------------------------------------
+                /// Bound k_a1(t) of the angle errors |e| (rad).
+                k_a1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD).nominal(0.01),
+                /// Bound k_a2(t) of the rate errors |z2| (rad/s).
+                k_a2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
+                /// Bound k_a3(t) of the force errors |z3| (N).
+                k_a3 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
+                /// Boom rate error z2 = q1_dot - alpha1 (rad/s).
+                z2_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
+                /// Arm rate error z2 (rad/s).
+                z2_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
+                /// Boom force error z3 = x3 - alpha2 (N).
+                z3_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
+                /// Arm force error z3 (N).
+                z3_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
+                /// Network part of f1_hat, boom (rad/s2): the unmodelled-error estimate of Fig. 12.
+                f1_hat_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S2),
+                /// Network part of f1_hat, arm (rad/s2).
+                f1_hat_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S2),
+                /// Network part of f2_hat, boom (N/s).
+                f2_hat_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&$crate::manip001_ppc::N_PER_S).nominal(1e4),
+                /// Network part of f2_hat, arm (N/s).
+                f2_hat_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&$crate::manip001_ppc::N_PER_S).nominal(1e4),
+                /// Lower edge q1_d - k_a1 of the boom's prescribed band (rad), for the scenarios' axes.
+                q1_lower = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                /// Upper edge q1_d + k_a1 of the boom's band (rad).
+                q1_upper = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                /// Lower edge q2_d - k_a1 of the arm's band (rad).
+                q2_lower = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                /// Upper edge q2_d + k_a1 of the arm's band (rad).
+                q2_upper = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                /// Samples so far with an error at or beyond its bound (any joint, z1).
+                violations = ::fmu_core::Var::integer(0).output().discrete(),
+
+                // ----- parameters: bounds (Sec. 5; declared in SI, the paper's deg, deg/s, kN) -------
+                /// k_a1 at t = 0 minus its final value (rad): 0.8 deg.
+                ka1_decay = ::fmu_core::Var::real(0.8 * $crate::manip001_ppc::DEG).parameter().unit(&::fmu_core::units::RAD).range(0.0, 10.0),
+                /// Final k_a1 (rad): 0.8 deg.
+                ka1_final = ::fmu_core::Var::real(0.8 * $crate::manip001_ppc::DEG).parameter().unit(&::fmu_core::units::RAD).range(1e-6, 10.0),
+                /// Decay rate of k_a1 (1/s).
+                ka1_rate = ::fmu_core::Var::real(0.7).parameter().unit(&::fmu_core::units::PER_S).range(0.0, 100.0),
+                /// k_a2 at t = 0 minus its final value (rad/s): 1.3 deg/s.
+                ka2_decay = ::fmu_core::Var::real(1.3 * $crate::manip001_ppc::DEG).parameter().unit(&::fmu_core::units::RAD_PER_S).range(0.0, 10.0),
+                /// Final k_a2 (rad/s): 1.6 deg/s.
+                ka2_final = ::fmu_core::Var::real(1.6 * $crate::manip001_ppc::DEG).parameter().unit(&::fmu_core::units::RAD_PER_S).range(1e-6, 10.0),
+                /// Decay rate of k_a2 (1/s).
+                ka2_rate = ::fmu_core::Var::real(0.8).parameter().unit(&::fmu_core::units::PER_S).range(0.0, 100.0),
+                /// k_a3 at t = 0 minus its final value (N): 1.8 kN.
+                ka3_decay = ::fmu_core::Var::real(1.8e3).parameter().unit(&::fmu_core::units::N).range(0.0, 1e7),
+                /// Final k_a3 (N): 2.1 kN.
+                ka3_final = ::fmu_core::Var::real(2.1e3).parameter().unit(&::fmu_core::units::N).range(1e-3, 1e7),
+                /// Decay rate of k_a3 (1/s).
+                ka3_rate = ::fmu_core::Var::real(0.4).parameter().unit(&::fmu_core::units::PER_S).range(0.0, 100.0),
+
+                // ----- parameters: gains (Sec. 5) -----------------------------------------------------
+                // Sec. 5 prints 16. With gamma1 < 1 the step-1 gain grows without bound as z1 -> 0
+                // (Phi ~ z^(2 gamma1 - 1)), and at the 10 ms sample the loop diverges for k11 >= 8
+                // (grid on manip001 with the scenario, gamma1 0.8: k11 = 1 mean |e| 0.014/0.064 deg,
+                // 4: 0.0025/0.0073 deg, 8 and 16 diverge; manip001_test.rs). 4 is the largest that holds.
+                /// k11 (1/s): step 1's gain of the L^gamma1 term (Sec. 5: 16).
+                k11 = ::fmu_core::Var::real(4.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
+                /// k21 (1/s): step 2's gain of the L^gamma1 term, Sec. 5 diag(16, 16).
+                k21 = ::fmu_core::Var::real(16.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
+                /// k31 (1/s): step 3's gain of the L^gamma1 term, Sec. 5 diag(16, 16).
+                k31 = ::fmu_core::Var::real(16.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
+                /// k12 = k22 = k32 (1/s): the gain of the L^gamma2 terms, Sec. 5 (24, 24).
+                k_2 = ::fmu_core::Var::real(24.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
+                // The printed 1.2 violates 0 < gamma1 < 1 (eq. (15)); seed 000's 0.8 satisfies it.
+                /// Exponent gamma1, 0 < gamma1 < 1 (printed 1.2).
+                gamma1 = ::fmu_core::Var::real(0.8).tunable().unit(&::fmu_core::units::ONE).range(0.01, 5.0),
+                /// Exponent gamma2 > 1, Sec. 5: 3.
+                gamma2 = ::fmu_core::Var::real(3.0).tunable().unit(&::fmu_core::units::ONE).range(1.0, 10.0),
+
+                // ----- parameters: RBF networks (Sec. 5; rates in the paper's units) -----------------
+                /// Initial value of every network weight W1, W2 (Sec. 5: 0.2).
+                w0 = ::fmu_core::Var::real(0.2).parameter().range(-1e3, 1e3),
+                /// Weight adaptation rate eta_w (Sec. 5: 1).
+                eta_w = ::fmu_core::Var::real(1.0).tunable().range(0.0, 1e6),
+                /// Approximation-error adaptation rate eta_theta1 of f1 (Sec. 5: 210).
+                eta_v = ::fmu_core::Var::real(210.0).tunable().range(0.0, 1e6),
+                /// Approximation-error adaptation rate eta_theta2 of f2 (Sec. 5: 210).
+                eta_v2 = ::fmu_core::Var::real(210.0).tunable().range(0.0, 1e6),
+                /// Weight adaptation rate eta_w2 of f2 (Sec. 5: 1).
+                eta_w2 = ::fmu_core::Var::real(1.0).tunable().range(0.0, 1e6),
+                /// Leakage sigma_theta (1/s) (Sec. 5: 0.16).
+                sigma_v = ::fmu_core::Var::real(0.16).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e3),
+                // Not printed: taken equal to sigma_theta.
+                /// Weight leakage sigma_w (1/s).
+                sigma_w = ::fmu_core::Var::real(0.16).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e3),
+                /// Lowest RBF centre (Sec. 5: -1.5).
+                centre_min = ::fmu_core::Var::real(-1.5).parameter().range(-1e3, 1e3),
+                /// Highest RBF centre (Sec. 5: 1.5).
+                centre_max = ::fmu_core::Var::real(1.5).parameter().range(-1e3, 1e3),
+                // Not printed: wide enough that the 10-dimensional input reaches several centres.
+                /// RBF width b: phi = exp(-|X - mu|^2 / b^2).
+                rbf_width = ::fmu_core::Var::real(2.0).parameter().range(1e-3, 1e3),
+                /// Compute the known parts of f1, f2 (alpha dots, cross terms) instead of learning them.
+                analytic_terms = ::fmu_core::Var::boolean(true).parameter(),
+                // Off: the z2-z3 cross term (k_a3^2 - z3^2)(Bm^T a2) is about 1.7e3 kN/s at the start
+                // (the barriers' units make it large) and its one-sample delay at 10 ms destabilises
+                // the force loop (manip001_test.rs: on, every run diverges).
+                /// Include the backstepping cross terms in the computed parts of f1, f2.
+                cross_terms = ::fmu_core::Var::boolean(false).parameter(),
+                // 10 ms sampling: the backward differences of alpha1, alpha2 smoothed over two samples.
+                /// Filter time constant of the alpha1 and alpha2 rates (s); 0 = raw backward difference.
+                tau_alpha2 = ::fmu_core::Var::real(0.02).parameter().unit(&::fmu_core::units::S).range(0.0, 10.0),
+
+                // ----- parameters: nominal model -------------------------------------------------------
+                // The sandbag is the uncertainty: the nominal model carries none.
+                /// Payload of the nominal model (kg).
+                m_payload_nominal = ::fmu_core::Var::real(0.0).parameter().unit(&::fmu_core::units::KG).range(0.0, 1000.0),
+                /// Nominal supply pressure (Pa), as the plant's default.
+                p_supply = ::fmu_core::Var::real(11e6).parameter().unit(&::fmu_core::units::PA).range(1e5, 1e8),
+                /// Nominal bulk modulus (Pa), Table 1.
+                beta_e = ::fmu_core::Var::real(1e9).parameter().unit(&::fmu_core::units::PA).range(1e7, 1e10),
+                /// Nominal valve gain k_v (m3/(s.V.Pa0.5)), Table 1 (both valves).
+                kv = ::fmu_core::Var::real(3.3e-8).parameter().unit(&::fmu_core::units::ORIFICE_GAIN_PER_V).range(1e-12, 1e-5),
+                /// Nominal viscous friction of the boom joint (N.m.s/rad), the plant's default.
+                b1 = ::fmu_core::Var::real(200.0).parameter().unit(&::fmu_core::units::N_M_S_PER_RAD).range(0.0, 1e6),
+                /// Nominal viscous friction of the arm joint (N.m.s/rad), the plant's default.
+                b2 = ::fmu_core::Var::real(100.0).parameter().unit(&::fmu_core::units::N_M_S_PER_RAD).range(0.0, 1e6),
+                /// Sample time ts (s), Sec. 5: 10 ms; 0 = every communication point.
+                ts = ::fmu_core::Var::real(0.01).parameter().unit(&::fmu_core::units::S).range(0.0, 1.0),
+                $($extra)*
+            }
+        }
+    };
+}
+pub(crate) use ppc_variables;
+
+ppc_variables! {
     /// Variables of the seed-001 prescribed-performance controller (after the interface).
-    pub enum V {
-        // ----- outputs: bounds, errors, estimates -------------------------------------------
-        /// Bound k_a1(t) of the angle errors |e| (rad).
-        k_a1 = Var::real(0.0).output().discrete().unit(&units::RAD).nominal(0.01),
-        /// Bound k_a2(t) of the rate errors |z2| (rad/s).
-        k_a2 = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
-        /// Bound k_a3(t) of the force errors |z3| (N).
-        k_a3 = Var::real(0.0).output().discrete().unit(&units::N).nominal(1e3),
-        /// Boom rate error z2 = q1_dot - alpha1 (rad/s).
-        z2_1 = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
-        /// Arm rate error z2 (rad/s).
-        z2_2 = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
-        /// Boom force error z3 = x3 - alpha2 (N).
-        z3_1 = Var::real(0.0).output().discrete().unit(&units::N).nominal(1e3),
-        /// Arm force error z3 (N).
-        z3_2 = Var::real(0.0).output().discrete().unit(&units::N).nominal(1e3),
-        /// Network part of f1_hat, boom (rad/s2): the unmodelled-error estimate of Fig. 12.
-        f1_hat_1 = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S2),
-        /// Network part of f1_hat, arm (rad/s2).
-        f1_hat_2 = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S2),
-        /// Network part of f2_hat, boom (N/s).
-        f2_hat_1 = Var::real(0.0).output().discrete().unit(&N_PER_S).nominal(1e4),
-        /// Network part of f2_hat, arm (N/s).
-        f2_hat_2 = Var::real(0.0).output().discrete().unit(&N_PER_S).nominal(1e4),
-        /// Lower edge q1_d - k_a1 of the boom's prescribed band (rad), for the scenarios' axes.
-        q1_lower = Var::real(0.0).local().discrete().unit(&units::RAD),
-        /// Upper edge q1_d + k_a1 of the boom's band (rad).
-        q1_upper = Var::real(0.0).local().discrete().unit(&units::RAD),
-        /// Lower edge q2_d - k_a1 of the arm's band (rad).
-        q2_lower = Var::real(0.0).local().discrete().unit(&units::RAD),
-        /// Upper edge q2_d + k_a1 of the arm's band (rad).
-        q2_upper = Var::real(0.0).local().discrete().unit(&units::RAD),
-        /// Samples so far with an error at or beyond its bound (any joint, z1).
-        violations = Var::integer(0).output().discrete(),
-
-        // ----- parameters: bounds (Sec. 5; declared in SI, the paper's deg, deg/s, kN) -------
-        /// k_a1 at t = 0 minus its final value (rad): 0.8 deg.
-        ka1_decay = Var::real(0.8 * DEG).parameter().unit(&units::RAD).range(0.0, 10.0),
-        /// Final k_a1 (rad): 0.8 deg.
-        ka1_final = Var::real(0.8 * DEG).parameter().unit(&units::RAD).range(1e-6, 10.0),
-        /// Decay rate of k_a1 (1/s).
-        ka1_rate = Var::real(0.7).parameter().unit(&units::PER_S).range(0.0, 100.0),
-        /// k_a2 at t = 0 minus its final value (rad/s): 1.3 deg/s.
-        ka2_decay = Var::real(1.3 * DEG).parameter().unit(&units::RAD_PER_S).range(0.0, 10.0),
-        /// Final k_a2 (rad/s): 1.6 deg/s.
-        ka2_final = Var::real(1.6 * DEG).parameter().unit(&units::RAD_PER_S).range(1e-6, 10.0),
-        /// Decay rate of k_a2 (1/s).
-        ka2_rate = Var::real(0.8).parameter().unit(&units::PER_S).range(0.0, 100.0),
-        /// k_a3 at t = 0 minus its final value (N): 1.8 kN.
-        ka3_decay = Var::real(1.8e3).parameter().unit(&units::N).range(0.0, 1e7),
-        /// Final k_a3 (N): 2.1 kN.
-        ka3_final = Var::real(2.1e3).parameter().unit(&units::N).range(1e-3, 1e7),
-        /// Decay rate of k_a3 (1/s).
-        ka3_rate = Var::real(0.4).parameter().unit(&units::PER_S).range(0.0, 100.0),
-
-        // ----- parameters: gains (Sec. 5) -----------------------------------------------------
-        // Sec. 5 prints 16. With gamma1 < 1 the step-1 gain grows without bound as z1 -> 0
-        // (Phi ~ z^(2 gamma1 - 1)), and at the 10 ms sample the loop diverges for k11 >= 8
-        // (grid on manip001 with the scenario, gamma1 0.8: k11 = 1 mean |e| 0.014/0.064 deg,
-        // 4: 0.0025/0.0073 deg, 8 and 16 diverge; manip001_test.rs). 4 is the largest that holds.
-        /// k11 (1/s): step 1's gain of the L^gamma1 term (Sec. 5: 16).
-        k11 = Var::real(4.0).tunable().unit(&units::PER_S).range(0.0, 1e5),
-        /// k21 (1/s): step 2's gain of the L^gamma1 term, Sec. 5 diag(16, 16).
-        k21 = Var::real(16.0).tunable().unit(&units::PER_S).range(0.0, 1e5),
-        /// k31 (1/s): step 3's gain of the L^gamma1 term, Sec. 5 diag(16, 16).
-        k31 = Var::real(16.0).tunable().unit(&units::PER_S).range(0.0, 1e5),
-        /// k12 = k22 = k32 (1/s): the gain of the L^gamma2 terms, Sec. 5 (24, 24).
-        k_2 = Var::real(24.0).tunable().unit(&units::PER_S).range(0.0, 1e5),
-        // The printed 1.2 violates 0 < gamma1 < 1 (eq. (15)); seed 000's 0.8 satisfies it.
-        /// Exponent gamma1, 0 < gamma1 < 1 (printed 1.2).
-        gamma1 = Var::real(0.8).tunable().unit(&units::ONE).range(0.01, 5.0),
-        /// Exponent gamma2 > 1, Sec. 5: 3.
-        gamma2 = Var::real(3.0).tunable().unit(&units::ONE).range(1.0, 10.0),
-
-        // ----- parameters: RBF networks (Sec. 5; rates in the paper's units) -----------------
-        /// Initial value of every network weight W1, W2 (Sec. 5: 0.2).
-        w0 = Var::real(0.2).parameter().range(-1e3, 1e3),
-        /// Weight adaptation rate eta_w (Sec. 5: 1).
-        eta_w = Var::real(1.0).tunable().range(0.0, 1e6),
-        /// Approximation-error adaptation rate eta_theta1 of f1 (Sec. 5: 210).
-        eta_v = Var::real(210.0).tunable().range(0.0, 1e6),
-        /// Approximation-error adaptation rate eta_theta2 of f2 (Sec. 5: 210).
-        eta_v2 = Var::real(210.0).tunable().range(0.0, 1e6),
-        /// Weight adaptation rate eta_w2 of f2 (Sec. 5: 1).
-        eta_w2 = Var::real(1.0).tunable().range(0.0, 1e6),
-        /// Leakage sigma_theta (1/s) (Sec. 5: 0.16).
-        sigma_v = Var::real(0.16).tunable().unit(&units::PER_S).range(0.0, 1e3),
-        // Not printed: taken equal to sigma_theta.
-        /// Weight leakage sigma_w (1/s).
-        sigma_w = Var::real(0.16).tunable().unit(&units::PER_S).range(0.0, 1e3),
-        /// Lowest RBF centre (Sec. 5: -1.5).
-        centre_min = Var::real(-1.5).parameter().range(-1e3, 1e3),
-        /// Highest RBF centre (Sec. 5: 1.5).
-        centre_max = Var::real(1.5).parameter().range(-1e3, 1e3),
-        // Not printed: wide enough that the 10-dimensional input reaches several centres.
-        /// RBF width b: phi = exp(-|X - mu|^2 / b^2).
-        rbf_width = Var::real(2.0).parameter().range(1e-3, 1e3),
-        /// Compute the known parts of f1, f2 (alpha dots, cross terms) instead of learning them.
-        analytic_terms = Var::boolean(true).parameter(),
-        // Off: the z2-z3 cross term (k_a3^2 - z3^2)(Bm^T a2) is about 1.7e3 kN/s at the start
-        // (the barriers' units make it large) and its one-sample delay at 10 ms destabilises
-        // the force loop (manip001_test.rs: on, every run diverges).
-        /// Include the backstepping cross terms in the computed parts of f1, f2.
-        cross_terms = Var::boolean(false).parameter(),
-        // 10 ms sampling: the backward differences of alpha1, alpha2 smoothed over two samples.
-        /// Filter time constant of the alpha1 and alpha2 rates (s); 0 = raw backward difference.
-        tau_alpha2 = Var::real(0.02).parameter().unit(&units::S).range(0.0, 10.0),
-
-        // ----- parameters: nominal model -------------------------------------------------------
-        // The sandbag is the uncertainty: the nominal model carries none.
-        /// Payload of the nominal model (kg).
-        m_payload_nominal = Var::real(0.0).parameter().unit(&units::KG).range(0.0, 1000.0),
-        /// Nominal supply pressure (Pa), as the plant's default.
-        p_supply = Var::real(11e6).parameter().unit(&units::PA).range(1e5, 1e8),
-        /// Nominal bulk modulus (Pa), Table 1.
-        beta_e = Var::real(1e9).parameter().unit(&units::PA).range(1e7, 1e10),
-        /// Nominal valve gain k_v (m3/(s.V.Pa0.5)), Table 1 (both valves).
-        kv = Var::real(3.3e-8).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(1e-12, 1e-5),
-        /// Nominal viscous friction of the boom joint (N.m.s/rad), the plant's default.
-        b1 = Var::real(200.0).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
-        /// Nominal viscous friction of the arm joint (N.m.s/rad), the plant's default.
-        b2 = Var::real(100.0).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
-        /// Sample time ts (s), Sec. 5: 10 ms; 0 = every communication point.
-        ts = Var::real(0.01).parameter().unit(&units::S).range(0.0, 1.0),
-    }
+    pub enum V {}
 }
 
 /// Controller parameters of one sample.
 #[derive(Debug, Clone, Copy)]
-struct Params {
+pub(crate) struct Params {
     /// `[decay, final, rate]` of k_a1 (deg), k_a2 (deg/s), k_a3 (kN).
     ka: [[f64; 3]; 3],
     /// `[k11, k21, k31]` and `k_j2`.
@@ -224,12 +243,12 @@ struct Params {
     analytic: bool,
     cross: bool,
     tau_alpha2: f64,
-    ts: f64,
-    man: Manipulator,
+    pub(crate) ts: f64,
+    pub(crate) man: Manipulator,
 }
 
 impl Params {
-    fn read(v: &Values<V>) -> Params {
+    pub(crate) fn read(v: &Values<V>) -> Params {
         let mut pv = Values::<P>::start();
         pv.set_real(P::m_payload, v.real(V::m_payload_nominal));
         pv.set_real(P::p_supply, v.real(V::p_supply));
@@ -319,13 +338,13 @@ fn limit(z: f64, kb: f64) -> f64 {
 /// included.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Manip001Ppc {
-    clock: SampleClock,
-    t0: f64,
+    pub(crate) clock: SampleClock,
+    pub(crate) t0: f64,
     /// Time of the last sample.
-    t_last: Option<f64>,
+    pub(crate) t_last: Option<f64>,
     /// Network weights W1, W2 (column i: joint i), row-major `NODES × 2`.
-    w1: Vec<[f64; 2]>,
-    w2: Vec<[f64; 2]>,
+    pub(crate) w1: Vec<[f64; 2]>,
+    pub(crate) w2: Vec<[f64; 2]>,
     /// Approximation-error estimates ϑ1 (deg/s²), ϑ2 (kN/s).
     v1: [f64; 2],
     v2: [f64; 2],
@@ -335,17 +354,17 @@ pub struct Manip001Ppc {
     /// α2 of the last sample (kN) and its filtered rate (kN/s).
     alpha2: Option<[f64; 2]>,
     alpha2_dot: [f64; 2],
-    u: [f64; 2],
+    pub(crate) u: [f64; 2],
     /// Reference and measurement of the last sample, `[q1_d, q1, q2_d, q2]`.
-    seen: [f64; 4],
+    pub(crate) seen: [f64; 4],
     /// Last sample's diagnostics: bounds (SI), z2 (rad/s), z3 (N), network parts (SI).
-    diag: [f64; 11],
+    pub(crate) diag: [f64; 11],
     violations: i32,
-    saturated: [i8; 2],
+    pub(crate) saturated: [i8; 2],
 }
 
 impl Manip001Ppc {
-    fn fresh(t0: f64, w0: f64) -> Manip001Ppc {
+    pub(crate) fn fresh(t0: f64, w0: f64) -> Manip001Ppc {
         Manip001Ppc {
             clock: SampleClock::new(t0),
             t0,
@@ -368,6 +387,19 @@ impl Manip001Ppc {
 
     /// One sample at `t`; returns the unsaturated commands (V).
     fn sample(&mut self, p: &Params, inp: &Inputs, t: f64) -> Result<[f64; 2], String> {
+        self.sample_with(p, inp, t, [0.0; 2])
+    }
+
+    /// One sample at `t` with an additive command `fd` (V) per joint, eq. (30)'s
+    /// `u = g1⁻¹[..] + F_D` (C3's disturbance compensator; zero for C2); returns the
+    /// unsaturated commands (V).
+    pub(crate) fn sample_with(
+        &mut self,
+        p: &Params,
+        inp: &Inputs,
+        t: f64,
+        fd: [f64; 2],
+    ) -> Result<[f64; 2], String> {
         let tau = t - self.t0;
         let dt = self.t_last.map_or(0.0, |tl| t - tl);
         let man = &p.man;
@@ -511,7 +543,8 @@ impl Manip001Ppc {
             };
             let kv = man.valves[i].k / man.u_max;
             let g1 = man.beta * kv * (c.a1 * r1 / v1 + c.a2 * r2 / v2) / KN;
-            u_unsat[i] = num / g1;
+            // Eq. (27) for C2; eq. (30) adds C3's compensator F_D (V) outside g1⁻¹.
+            u_unsat[i] = num / g1 + fd[i];
             self.u[i] = saturate(u_unsat[i], -U_MAX, U_MAX);
         }
         // ----- adaptation, eqs. (21) and (29), forward Euler over the elapsed time -----------
@@ -549,7 +582,7 @@ impl Manip001Ppc {
         Ok(u_unsat)
     }
 
-    fn write_outputs(&self, values: &mut Values<V>) {
+    pub(crate) fn write_outputs(&self, values: &mut Values<V>) {
         let inp = Inputs {
             r: [[self.seen[0], 0.0, 0.0], [self.seen[2], 0.0, 0.0]],
             q: [self.seen[1], self.seen[3]],

@@ -392,3 +392,96 @@ fn sensor_noise_breaks_c2_not_c1() {
     show("C2 PPC, 0.01 mm / 0.07 MPa noise", &m);
     assert_eq!(c.outside, 0);
 }
+
+/// C3 (`manip001_ac`) in the loop, with the shipped offline weights.
+pub struct Ac {
+    c: crate::manip001_ac::Manip001Ac,
+    pub v: Values<crate::manip001_ac::V>,
+    /// Samples where |e_i| >= k_a1 (checked at every step).
+    pub outside: usize,
+}
+
+fn ac_resources() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/manip001_ac")
+}
+
+impl Ac {
+    pub fn new(set: impl FnOnce(&mut Values<crate::manip001_ac::V>)) -> Ac {
+        let mut v = Values::<crate::manip001_ac::V>::start();
+        set(&mut v);
+        overrides(&mut v, "MANIP001_AC");
+        let mut events = Vec::new();
+        let res = ac_resources();
+        let mut ctx = Ctx::new(Some(&res), 0.0, &mut events);
+        Ac {
+            c: crate::manip001_ac::Manip001Ac::instantiate(&v, &mut ctx).unwrap(),
+            v,
+            outside: 0,
+        }
+    }
+}
+
+impl Loop for Ac {
+    fn control(&mut self, t: f64, r: [[f64; 3]; 2], m: [f64; 8], first: bool) -> [f64; 2] {
+        use crate::manip001_ac::V as C;
+        set_inputs!(self.v, C, r, m);
+        let mut events = Vec::new();
+        let res = ac_resources();
+        let mut ctx = Ctx::new(Some(&res), 0.0, &mut events);
+        if first {
+            self.c.initialize(&mut self.v, &mut ctx).unwrap();
+        }
+        self.c.step(&mut self.v, t, h(), &mut ctx).unwrap();
+        let kb = self.v.real(C::k_a1);
+        if self.v.real(C::e1).abs() >= kb || self.v.real(C::e2).abs() >= kb {
+            self.outside += 1;
+        }
+        if std::env::var("MANIP001_TRACE").is_ok()
+            && ((t / h()).round() as usize).is_multiple_of(trace_every())
+        {
+            println!(
+                "  ac fd {:.4} {:.4} V q_hat {:.4} delta {:.5}",
+                self.v.real(C::fd1),
+                self.v.real(C::fd2),
+                self.v.real(C::q_hat),
+                self.v.real(C::stage_cost)
+            );
+        }
+        [self.v.real(C::u1), self.v.real(C::u2)]
+    }
+}
+
+/// C3 with F_D held at zero (`fd_max` tiny, adaptation off) is C2: the same commands sample
+/// by sample (C2's code runs on C3's values). And C3 with the shipped weights, online and
+/// frozen, stays inside k_a1(t) over a short run (2 s, cheap in debug; `MANIP001_STOP` sets
+/// the length, the README's figures are the scenarios' 62.8 s through the FMUs).
+#[test]
+fn ac_reduces_to_c2_and_holds_its_bounds() {
+    use crate::manip001_ac::V as A;
+    let short = 0.5;
+    let mut c2 = Ppc::new(|_| {});
+    let m2 = run(&mut c2, short, |_| {});
+    let mut c3 = Ac::new(|v| {
+        v.set_real(A::fd_max, 1e-6);
+        v.set_boolean(A::adapt_online, false);
+    });
+    let m3 = run(&mut c3, short, |_| {});
+    for j in 0..2 {
+        assert!(
+            (m2.mean[j] - m3.mean[j]).abs() < 1e-4 * m2.mean[j],
+            "{m2:?} {m3:?}"
+        );
+    }
+    let stop = std::env::var("MANIP001_STOP")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(2.0);
+    for adapt in [true, false] {
+        let mut c = Ac::new(|v| v.set_boolean(A::adapt_online, adapt));
+        let m = run(&mut c, stop, |_| {});
+        show(&format!("C3 adapt_online = {adapt}"), &m);
+        assert_eq!(c.outside, 0);
+        assert_eq!(c.v.integer(A::violations), 0);
+        assert!(c.v.real(A::fd1).abs() <= 0.05 && c.v.real(A::fd2).abs() <= 0.05);
+    }
+}

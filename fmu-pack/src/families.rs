@@ -308,11 +308,15 @@ fn cyl004() -> Vec<Family> {
 /// Seed 001, Table 2: C1 (PI) and C2 (prescribed performance + RBF) on the Sec. 5 sines with
 /// the 20 kg sandbag. Bands stated before tuning (issue 9): C2 better than C1 on Me, μ and σ of
 /// both joints, and the ratios C2/C1 of μ (paper: −61.3 % boom, −61.8 % arm) and of σ (−59.7 %,
-/// −60.8 %) within a factor 1.5 of the paper's, as for seeds 002 and 004. C3 (the actor-critic
-/// compensator) is not built yet; its rows of Table 2 are in scenarios001::TABLE2.
+/// −60.8 %) within a factor 1.5 of the paper's, as for seeds 002 and 004. C3 (C2 + the
+/// actor-critic compensator, `manip001_sine_ac`): C3 < C2 and C3 < C1 on Me, μ and σ of both
+/// joints, and the ratios C3/C1 (μ: −65 % boom, −64.7 % arm; σ: −63 %, −62.8 %) and C3/C2
+/// (μ: −9.6 %, −7.5 %; σ: −8.2 %, −5.2 %) from Table 2's figures, same band. The ablation
+/// `manip001_sine_ac_frozen` (offline weights, no online adaptation) is reported next to them.
 fn manip001() -> Vec<Family> {
     use crate::scenarios001::{sine_id, JOINTS, TABLE2};
     let (pi, ppc) = (sine_id("pi"), sine_id("ppc"));
+    let (ac, frozen) = (sine_id("ac"), sine_id("ac_frozen"));
     let deg = std::f64::consts::PI / 180.0;
     let paper = |row: usize, j: usize| {
         let [me, mu, sigma] = TABLE2[row][j];
@@ -328,11 +332,14 @@ fn manip001() -> Vec<Family> {
     let mut f = Family::new(
         "manip001_sine",
         "001",
-        "Seed 001, Sec. 5 sines with a 20 kg payload: C1 (PI), C2 (prescribed performance + RBF)",
+        "Seed 001, Sec. 5 sines with a 20 kg payload: C1 (PI), C2 (prescribed performance + RBF), \
+         C3 (C2 + actor-critic compensator; online and frozen)",
     )
     .paper_source("seed 001, Table 2 (Me, mu, sigma of |e| in deg; boom row, arm in the checks)")
     .scenario(&pi, "C1 (PI)", &paper(0, 0))
-    .scenario(&ppc, "C2 (PPC + RBF)", &paper(1, 0));
+    .scenario(&ppc, "C2 (PPC + RBF)", &paper(1, 0))
+    .scenario(&ac, "C3 (C2 + actor-critic, online)", &paper(2, 0))
+    .scenario(&frozen, "C3 frozen (offline weights)", &paper(2, 0));
     for (j, axis) in JOINTS.iter().enumerate() {
         let joint = ["boom", "arm"][j];
         for metric in [
@@ -346,26 +353,36 @@ fn manip001() -> Vec<Family> {
                 &[&ppc, &pi],
                 &format!("seed 001, Table 2, {joint}: C2 < C1"),
             );
+            f = f.ordering(
+                metric,
+                axis,
+                &[&ac, &ppc, &pi],
+                &format!("seed 001, Table 2, {joint}: C3 < C2 < C1"),
+            );
         }
         for (metric, k, name) in [
             (Metric::MeanAbsError, 1, "mu"),
             (Metric::StdAbsError, 2, "sigma"),
         ] {
-            let (c1, c2) = (TABLE2[0][j][k], TABLE2[1][j][k]);
-            let ratio = c2 / c1;
-            f = f.ratio(
-                metric,
-                axis,
-                &ppc,
-                &pi,
-                ratio,
-                ratio_band(ratio),
-                &format!(
-                    "seed 001, Table 2, {joint}: {name} C2 / C1 = {c2} / {c1} = {ratio:.3} \
-                     ({:.1} % reduction); band: within a factor 1.5",
-                    100.0 * (1.0 - ratio)
-                ),
-            );
+            for (num, den, a, b) in [(&ppc, &pi, 1, 0), (&ac, &pi, 2, 0), (&ac, &ppc, 2, 1)] {
+                let (x, y) = (TABLE2[a][j][k], TABLE2[b][j][k]);
+                let ratio = x / y;
+                f = f.ratio(
+                    metric,
+                    axis,
+                    num,
+                    den,
+                    ratio,
+                    ratio_band(ratio),
+                    &format!(
+                        "seed 001, Table 2, {joint}: {name} C{} / C{} = {x} / {y} = {ratio:.3} \
+                         ({:.1} % reduction); band: within a factor 1.5",
+                        a + 1,
+                        b + 1,
+                        100.0 * (1.0 - ratio)
+                    ),
+                );
+            }
         }
     }
     vec![f]

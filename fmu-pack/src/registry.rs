@@ -109,6 +109,7 @@ pub fn models() -> Vec<Entry> {
         entry::<fmu_plant::manip001::Manip001>("fmu-plant/resources"),
         entry::<fmu_controller::manip001_pi::Manip001Pi>("fmu-controller/resources"),
         entry::<fmu_controller::manip001_ppc::Manip001Ppc>("fmu-controller/resources"),
+        entry::<fmu_controller::manip001_ac::Manip001Ac>("fmu-controller/resources"),
         entry::<fmu_controller::cyl004_fl::Cyl004Fl>("fmu-controller/resources"),
         entry::<fmu_controller::cyl004_fl::Cyl004FlNn>("fmu-controller/resources"),
         entry::<fmu_controller::cyl004_pid::Cyl004Pid>("fmu-controller/resources"),

@@ -1,8 +1,10 @@
-//! Seed-001 scenarios: the two-joint manipulator `manip001` under C1 (PI, `manip001_pi`) and C2
-//! (prescribed performance + RBF, `manip001_ppc`) on the sinusoidal references of Sec. 5 with
-//! the 20 kg sandbag at the bucket teeth.
+//! Seed-001 scenarios: the two-joint manipulator `manip001` under C1 (PI, `manip001_pi`), C2
+//! (prescribed performance + RBF, `manip001_ppc`) and C3 (C2 + actor-critic compensator,
+//! `manip001_ac`, online and frozen) on the sinusoidal references of Sec. 5 with the 20 kg
+//! sandbag at the bucket teeth.
 //!
-//! Ids: `manip001_sine_pi`, `manip001_sine_ppc`.
+//! Ids: `manip001_sine_pi`, `manip001_sine_ppc`, `manip001_sine_ac` (C3, online adaptation)
+//! and `manip001_sine_ac_frozen` (C3 with `adapt_online` = false: the ablation).
 //!
 //! - Reference (Sec. 5, as the text copy reads): `q_d = [10 sin(0.2 t + 8) + 25,
 //!   25 sin(0.2 t + 10.5) − 59.8]` deg. With these signs the boom swings over 15..35 deg and
@@ -20,10 +22,10 @@
 //!   fmu-controller/src/manip001_test.rs); the PI holds 0.69 / 0.18 deg (boom Me / μ).
 //!
 //! Bands: Table 2 of the paper (Me, μ, σ of |e| in deg) as upper limits per controller, stated
-//! before tuning, and for C2 no sample outside its prescribed band `q_d ± k_a1(t)`. The ratios
-//! C2/C1 are the family `manip001_sine` (families.rs).
+//! before tuning, and for C2 and C3 no sample outside the prescribed band `q_d ± k_a1(t)`. The
+//! ratios C2/C1, C3/C1 and C3/C2 are the family `manip001_sine` (families.rs).
 
-use crate::scenario::{integer, real, Bound, Limit, Metric, Scenario};
+use crate::scenario::{boolean, integer, real, Bound, Limit, Metric, Scenario};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -47,8 +49,10 @@ pub const JOINTS: [&str; 2] = ["q1", "q2"];
 /// Every seed-001 scenario.
 pub fn all() -> Vec<Scenario> {
     vec![
-        scenario("pi", "manip001_pi", 0),
-        scenario("ppc", "manip001_ppc", 1),
+        scenario("pi", "manip001_pi", 0, true),
+        scenario("ppc", "manip001_ppc", 1, true),
+        scenario("ac", "manip001_ac", 2, true),
+        scenario("ac_frozen", "manip001_ac", 2, false),
     ]
 }
 
@@ -57,9 +61,18 @@ pub fn sine_id(suffix: &str) -> String {
     format!("manip001_sine_{suffix}")
 }
 
-fn scenario(suffix: &str, model: &str, row: usize) -> Scenario {
+/// `adapt`: C3's `adapt_online` (the ablation runs it off: the offline weights frozen).
+fn scenario(suffix: &str, model: &str, row: usize, adapt: bool) -> Scenario {
     let id = sine_id(suffix);
-    let label = ["C1 (PI)", "C2 (prescribed performance + RBF)"][row];
+    let label = [
+        "C1 (PI)",
+        "C2 (prescribed performance + RBF)",
+        if adapt {
+            "C3 (C2 + actor-critic compensator, online adaptation)"
+        } else {
+            "C3 (C2 + actor-critic compensator, frozen at the offline weights)"
+        },
+    ][row];
     let mut s = Scenario::new(&id, "001");
     for (j, (offset, amplitude, phase)) in REFERENCE.iter().enumerate() {
         s = s.component(
@@ -79,7 +92,15 @@ fn scenario(suffix: &str, model: &str, row: usize) -> Scenario {
         (o + a * p.sin()) * DEG
     };
     s = s
-        .component("controller", model, [])
+        .component(
+            "controller",
+            model,
+            if row == 2 {
+                vec![("adapt_online", boolean(adapt))]
+            } else {
+                vec![]
+            },
+        )
         .component(
             "plant",
             "manip001",
@@ -121,7 +142,7 @@ fn scenario(suffix: &str, model: &str, row: usize) -> Scenario {
             &format!("controller.{axis}_meas"),
             "rad",
         );
-        if row == 1 {
+        if row >= 1 {
             s = s.barriers(
                 Some(Bound::Signal(format!("controller.{axis}_lower"))),
                 Some(Bound::Signal(format!("controller.{axis}_upper"))),
@@ -140,11 +161,11 @@ fn scenario(suffix: &str, model: &str, row: usize) -> Scenario {
                 Limit::Max(value * DEG),
                 &format!(
                     "seed 001, Table 2, {} {joint}: {name} = {value} deg",
-                    ["C1", "C2"][row]
+                    ["C1", "C2", "C3"][row]
                 ),
             );
         }
-        if row == 1 {
+        if row >= 1 {
             s = s.band(
                 Metric::BarrierViolations,
                 axis,
@@ -161,11 +182,19 @@ fn scenario(suffix: &str, model: &str, row: usize) -> Scenario {
          noise off. Two reference generators in sine mode carry rad (declared m) into the \
          controller's unit-less reference inputs; the axes are the controller's sampled \
          reference and measurement (rad). Bands: Table 2 (Me, mu, sigma in deg) as upper \
-         limits{}; the C2/C1 ratios are the family manip001_sine.",
-        if row == 1 {
+         limits{}; the ratios between the controllers are the family manip001_sine.{}",
+        if row >= 1 {
             ", and no sample outside q_d +/- k_a1(t)"
         } else {
             ""
+        },
+        if row == 2 {
+            format!(
+                " C3's offline weights: resources/manip001_ac/weights.json (scripts/train-001); \
+                 adapt_online = {adapt}."
+            )
+        } else {
+            String::new()
         }
     ))
 }
@@ -179,7 +208,7 @@ mod tests {
     fn every_seed_001_scenario_validates() {
         let models = registry::models();
         let s = all();
-        assert_eq!(s.len(), 2);
+        assert_eq!(s.len(), 4);
         for sc in &s {
             sc.validate(&models).unwrap();
         }
