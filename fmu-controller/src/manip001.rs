@@ -108,6 +108,33 @@ pub(crate) use manip001_variables;
 /// Number of variables of the shared interface (the first ones of every controller).
 pub const INTERFACE_LEN: usize = 22;
 
+/// The valve commands' limit, ±10 V (the interface's `u1`, `u2` range).
+pub const U_MAX: f64 = 10.0;
+
+/// Logs each joint's change of saturation side (boom, arm) under the controller's `name`, for
+/// the commands `u` of the sample at `t` and their unsaturated values `u_unsat`; returns the
+/// sides now.
+pub fn report_joint_saturation(
+    name: &str,
+    before: [i8; 2],
+    u: [f64; 2],
+    u_unsat: [f64; 2],
+    t: f64,
+    ctx: &mut fmu_core::Ctx<'_>,
+) -> [i8; 2] {
+    core::array::from_fn(|i| {
+        crate::servo::report_saturation(
+            &format!("{name} {}", ["boom", "arm"][i]),
+            before[i],
+            crate::servo::saturation_side(u_unsat[i], -U_MAX, U_MAX),
+            u[i],
+            u_unsat[i],
+            t,
+            ctx,
+        )
+    })
+}
+
 /// The interface inputs at one communication point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inputs {
@@ -165,3 +192,24 @@ macro_rules! manip001_outputs {
     }};
 }
 pub(crate) use manip001_outputs;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A change of side is logged once, per joint, with the controller's and the joint's name.
+    #[test]
+    fn joint_saturation_is_logged_on_change() {
+        let mut events = Vec::new();
+        {
+            let mut ctx = fmu_core::Ctx::new(None, 0.0, &mut events);
+            let s = report_joint_saturation("c", [0, 0], [10.0, 1.0], [12.0, 1.0], 0.5, &mut ctx);
+            assert_eq!(s, [1, 0]);
+            let s = report_joint_saturation("c", s, [10.0, -10.0], [11.0, -20.0], 0.6, &mut ctx);
+            assert_eq!(s, [1, -1]);
+        }
+        assert_eq!(events.len(), 2, "{events:?}");
+        assert!(events[0].starts_with("c boom: command saturated at u_max"));
+        assert!(events[1].starts_with("c arm: command saturated at u_min"));
+    }
+}

@@ -41,9 +41,8 @@
 //!   checked. With `adapt_online` (default) both networks keep learning by (42)-(49); off,
 //!   F_D uses the offline weights unchanged (the ablation). The weights are FMU state.
 
-use crate::manip001::manip001_inputs;
+use crate::manip001::{manip001_inputs, report_joint_saturation};
 use crate::manip001_ppc::{self, ppc_variables, Manip001Ppc, Params};
-use crate::servo::{report_saturation, saturation_side};
 use fmu_core::{Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, VariableSet};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -547,17 +546,14 @@ impl Model for Manip001Ac {
                      at t = {t} s"
                 )));
             }
-            for (i, &uu) in u_unsat.iter().enumerate() {
-                next.core.saturated[i] = report_saturation(
-                    ["manip001_ac boom", "manip001_ac arm"][i],
-                    self.core.saturated[i],
-                    saturation_side(uu, -10.0, 10.0),
-                    next.core.u[i],
-                    uu,
-                    t,
-                    ctx,
-                );
-            }
+            next.core.saturated = report_joint_saturation(
+                "manip001_ac",
+                self.core.saturated,
+                next.core.u,
+                u_unsat,
+                t,
+                ctx,
+            );
             *self = next;
         }
         self.write_outputs(values);

@@ -14,9 +14,10 @@
 //! leaves in its definition of u. Integration: forward Euler over the time actually elapsed
 //! between samples, frozen while the command is saturated and the error would wind it further.
 
-use crate::manip001::{manip001_inputs, manip001_outputs, manip001_variables, Inputs};
+use crate::manip001::{
+    manip001_inputs, manip001_outputs, manip001_variables, report_joint_saturation, Inputs, U_MAX,
+};
 use crate::sampling::SampleClock;
-use crate::servo::{report_saturation, saturation_side};
 use fmu_core::units::Unit;
 use fmu_core::{units, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var};
 use hydraulics::saturate;
@@ -34,9 +35,6 @@ pub const V_PER_RAD_S: Unit = Unit {
     base: [1, 2, -4, -1, 0, 0, 0, -1],
     display: &[],
 };
-
-/// Largest valve command (V).
-const U_MAX: f64 = 10.0;
 
 manip001_variables! {
     /// Variables of the seed-001 PI (after the shared interface).
@@ -204,17 +202,8 @@ impl Model for Manip001Pi {
                     "manip001_pi: the command became non-finite at t = {t} s"
                 )));
             }
-            for (i, &uu) in u_unsat.iter().enumerate() {
-                next.saturated[i] = report_saturation(
-                    ["manip001_pi boom", "manip001_pi arm"][i],
-                    self.saturated[i],
-                    saturation_side(uu, -U_MAX, U_MAX),
-                    next.u[i],
-                    uu,
-                    t,
-                    ctx,
-                );
-            }
+            next.saturated =
+                report_joint_saturation("manip001_pi", self.saturated, next.u, u_unsat, t, ctx);
             *self = next;
         }
         self.write_outputs(values);

@@ -50,9 +50,8 @@
 //! uncertainty the networks compensate. Barrier safety: a z at or beyond its bound is counted
 //! in `violations` and evaluated at 0.999 of the bound so the law stays finite.
 
-use crate::manip001::{manip001_inputs, manip001_outputs, Inputs};
+use crate::manip001::{manip001_inputs, manip001_outputs, report_joint_saturation, Inputs, U_MAX};
 use crate::sampling::SampleClock;
-use crate::servo::{report_saturation, saturation_side};
 use fmu_core::{Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values};
 use fmu_plant::manip001::{plant_manipulator, Manipulator, V as P};
 use hydraulics::saturate;
@@ -65,8 +64,6 @@ pub const DEG: f64 = core::f64::consts::PI / 180.0;
 const S1: f64 = 180.0 / core::f64::consts::PI;
 /// Newtons per kN: the barriers' force unit.
 const KN: f64 = 1000.0;
-/// Largest valve command (V).
-const U_MAX: f64 = 10.0;
 /// Force rate, N/s.
 pub const N_PER_S: fmu_core::units::Unit = fmu_core::units::Unit {
     name: "N/s",
@@ -695,17 +692,8 @@ impl Model for Manip001Ppc {
                     "manip001_ppc: the command or the estimates became non-finite at t = {t} s"
                 )));
             }
-            for (i, &uu) in u_unsat.iter().enumerate() {
-                next.saturated[i] = report_saturation(
-                    ["manip001_ppc boom", "manip001_ppc arm"][i],
-                    self.saturated[i],
-                    saturation_side(uu, -U_MAX, U_MAX),
-                    next.u[i],
-                    uu,
-                    t,
-                    ctx,
-                );
-            }
+            next.saturated =
+                report_joint_saturation("manip001_ppc", self.saturated, next.u, u_unsat, t, ctx);
             *self = next;
         }
         self.write_outputs(values);
