@@ -579,23 +579,7 @@ fl_variables! {
 
 /// Reads and checks the weights file `file` (relative to `resources`, or absolute).
 pub fn load_weights(file: &str, resources: Option<&Path>) -> Result<WeightsFile, String> {
-    if file.trim().is_empty() {
-        return Err("weights_file is empty".to_owned());
-    }
-    let path = Path::new(file);
-    let path = if path.is_absolute() {
-        path.to_owned()
-    } else {
-        match resources {
-            Some(dir) => dir.join(path),
-            None => {
-                return Err(format!(
-                    "weights_file '{file}' is relative to the FMU's resources folder, but the \
-                     host gave no resource location"
-                ))
-            }
-        }
-    };
+    let path = fmu_core::resource::resource_file("weights_file", file, resources)?;
     let source = format!("weights_file '{file}' ({})", path.display());
     let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {source}: {e}"))?;
     WeightsFile::parse(&text, &source)

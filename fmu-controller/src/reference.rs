@@ -484,20 +484,7 @@ pub fn parse_table(text: &str, column: &str, source: &str) -> Result<(Vec<f64>, 
 
 /// Where `table_file` is: relative to the resources folder, or absolute.
 pub(crate) fn table_path(file: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
-    if file.trim().is_empty() {
-        return Err("table_file is empty".to_owned());
-    }
-    let path = Path::new(file);
-    if path.is_absolute() {
-        return Ok(path.to_owned());
-    }
-    match resources {
-        Some(dir) => Ok(dir.join(path)),
-        None => Err(format!(
-            "table_file '{file}' is relative to the FMU's resources folder, but the host gave no \
-             resource location"
-        )),
-    }
+    fmu_core::resource::resource_file("table_file", file, resources)
 }
 
 /// Reads and interpolates the table the parameters name.

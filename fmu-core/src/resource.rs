@@ -7,7 +7,27 @@
 
 use std::ffi::OsString;
 use std::os::unix::ffi::OsStringExt;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// Where the file named by the string parameter `param` (value `file`) is: `file` itself when
+/// absolute, else inside the resources folder `resources`; an empty name, or a relative one
+/// when the host gave no resource location, is an error naming the parameter.
+pub fn resource_file(param: &str, file: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
+    if file.trim().is_empty() {
+        return Err(format!("{param} is empty"));
+    }
+    let path = Path::new(file);
+    if path.is_absolute() {
+        return Ok(path.to_owned());
+    }
+    match resources {
+        Some(dir) => Ok(dir.join(path)),
+        None => Err(format!(
+            "{param} '{file}' is relative to the FMU's resources folder, but the host gave no \
+             resource location"
+        )),
+    }
+}
 
 /// Parses a resource location URI into a local directory path (without trailing slash).
 pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
@@ -83,6 +103,26 @@ fn percent_decode(s: &str) -> Result<Vec<u8>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn resource_file_resolves_or_names_the_parameter() {
+        let dir = Path::new("/res");
+        assert_eq!(
+            resource_file("f", "a.csv", Some(dir)).unwrap(),
+            Path::new("/res/a.csv")
+        );
+        assert_eq!(
+            resource_file("f", "/x/a.csv", None).unwrap(),
+            Path::new("/x/a.csv")
+        );
+        assert_eq!(
+            resource_file("f", " ", Some(dir)).unwrap_err(),
+            "f is empty"
+        );
+        assert!(resource_file("f", "a.csv", None)
+            .unwrap_err()
+            .contains("f 'a.csv' is relative"));
+    }
 
     #[test]
     fn spellings_of_a_local_path() {
