@@ -69,8 +69,9 @@ struct Report {
     errors: Option<u64>,
 }
 
-fn memcheck(args: &[String]) -> Report {
-    let out = Command::new("valgrind")
+/// Starts `fmi-cycles args` under memcheck.
+fn spawn_memcheck(args: &[String]) -> std::process::Child {
+    Command::new("valgrind")
         .args([
             "--tool=memcheck",
             "--leak-check=full",
@@ -79,8 +80,15 @@ fn memcheck(args: &[String]) -> Report {
             env!("CARGO_BIN_EXE_fmi-cycles"),
         ])
         .args(args)
-        .output()
-        .expect("running valgrind");
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("running valgrind")
+}
+
+/// Waits for a run of [`spawn_memcheck`] and reads its report.
+fn report(child: std::process::Child) -> Report {
+    let out = child.wait_with_output().expect("waiting for valgrind");
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     let errors = stderr
         .lines()
@@ -97,6 +105,14 @@ fn memcheck(args: &[String]) -> Report {
     }
 }
 
+fn memcheck(args: &[String]) -> Report {
+    report(spawn_memcheck(args))
+}
+
+/// Valgrind processes run side by side over the FMUs (one per core of the 2-core CI machine;
+/// valgrind runs a process on one core).
+const PROCESSES: usize = 2;
+
 #[test]
 fn every_fmu_cycled_under_memcheck_loses_no_byte() {
     let Some(fmus) = require_fmus() else { return };
@@ -104,11 +120,35 @@ fn every_fmu_cycled_under_memcheck_loses_no_byte() {
         return;
     }
     let n = cycles(fmus.len());
-    let mut args: Vec<String> = vec!["--cycles".into(), n.to_string()];
-    args.extend(fmus.iter().map(|p| p.display().to_string()));
     let start = Instant::now();
-    let r = memcheck(&args);
+    let groups: Vec<_> = fmus.chunks(fmus.len().div_ceil(PROCESSES)).collect();
+    let children: Vec<_> = groups
+        .iter()
+        .map(|group| {
+            let mut args: Vec<String> = vec!["--cycles".into(), n.to_string()];
+            args.extend(group.iter().map(|p| p.display().to_string()));
+            spawn_memcheck(&args)
+        })
+        .collect();
+    let reports: Vec<_> = children.into_iter().map(report).collect();
     let secs = start.elapsed().as_secs_f64();
+    for (group, r) in groups.iter().zip(&reports) {
+        check_clean(r, group.len(), n);
+    }
+    println!(
+        "memcheck: {} FMUs x {n} cycles = {} life cycles in {secs:.1} s ({} valgrind \
+         processes): 0 bytes definitely or indirectly lost, 0 errors",
+        fmus.len(),
+        fmus.len() * n,
+        reports.len()
+    );
+    for r in &reports {
+        println!("{}", r.stdout.trim_end());
+    }
+}
+
+/// A run of `fmus` FMUs x `n` cycles that exited cleanly with no loss and no error.
+fn check_clean(r: &Report, fmus: usize, n: usize) {
     let tail: String = r
         .stderr
         .lines()
@@ -125,15 +165,8 @@ fn every_fmu_cycled_under_memcheck_loses_no_byte() {
     assert_eq!(r.definitely, Some(0), "definitely lost:\n{tail}");
     assert_eq!(r.indirectly, Some(0), "indirectly lost:\n{tail}");
     assert_eq!(r.errors, Some(0), "memcheck errors:\n{tail}");
-    let done = format!("done, {} FMUs x {n} cycles", fmus.len());
+    let done = format!("done, {fmus} FMUs x {n} cycles");
     assert!(r.stdout.contains(&done), "{}", r.stdout);
-    println!(
-        "memcheck: {} FMUs x {n} cycles = {} life cycles in {secs:.1} s: 0 bytes definitely or \
-         indirectly lost, 0 errors\n{}",
-        fmus.len(),
-        fmus.len() * n,
-        r.stdout.trim_end()
-    );
 }
 
 /// The check above can fail: one 4 KiB block lost on purpose is seen as definitely lost.
