@@ -306,6 +306,13 @@ struct Params {
 }
 
 impl Params {
+    fn stops(&self) -> crate::stops::Stops {
+        crate::stops::Stops {
+            k_stop: self.k_stop,
+            y_stop: self.y_stop,
+        }
+    }
+
     fn read(v: &Values<V>) -> Params {
         Params {
             m: v.real(V::m),
@@ -616,7 +623,7 @@ impl Model for Cyl004 {
             command(values),
             0.0,
         ];
-        self.at_stop = p.k_stop > 0.0 && dead_zone(self.x[0], p.y_stop) != 0.0;
+        self.at_stop = p.stops().on(self.x[0]);
         self.write_outputs(values, &p);
         Ok(())
     }
@@ -645,32 +652,16 @@ impl Model for Cyl004 {
         let x1 = integrate(&rhs, t, &x0, h, plant.substep(values.real(V::max_substep)))
             .map_err(|e| StepError::Discard(format!("cyl004: {e}")))?;
         self.x = x1;
-        let at_stop = p.k_stop > 0.0 && dead_zone(x1[0], p.y_stop) != 0.0;
-        if at_stop != self.at_stop {
-            ctx.event(if at_stop {
-                format!(
-                    "cyl004: piston on the end stop at t = {} s, y = {} m",
-                    t + h,
-                    x1[0]
-                )
-            } else {
-                format!("cyl004: piston left the end stop at t = {} s", t + h)
-            });
-            self.at_stop = at_stop;
-        }
+        self.at_stop = p
+            .stops()
+            .report(ctx, "cyl004", "piston", self.at_stop, x1[0], t + h);
         self.write_outputs(values, &p);
         Ok(())
     }
 
     fn validate(values: &Values<V>) -> Result<(), String> {
         let p = Params::read(values);
-        let y0 = values.real(V::y_start);
-        if p.k_stop > 0.0 && y0.abs() > p.y_stop {
-            return Err(format!(
-                "y_start = {y0} m lies beyond the end stops at +/-y_stop = {} m",
-                p.y_stop
-            ));
-        }
+        p.stops().check_start(values.real(V::y_start))?;
         if p.v10 - p.a1 * p.y_stop <= 0.0 || p.v20 - p.a2 * p.y_stop <= 0.0 {
             return Err(format!(
                 "a chamber would vanish before the end stop: V10 - A1 y_stop = {} m3, V20 - A2 \

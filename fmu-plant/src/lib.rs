@@ -7,4 +7,5 @@ pub mod cyl004;
 pub mod excavator000;
 pub mod manip001;
 pub mod servo002;
+pub mod stops;
 pub mod units;

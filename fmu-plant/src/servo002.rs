@@ -197,6 +197,13 @@ struct Params {
 }
 
 impl Params {
+    fn stops(&self) -> crate::stops::Stops {
+        crate::stops::Stops {
+            k_stop: self.k_stop,
+            y_stop: self.y_stop,
+        }
+    }
+
     fn read(v: &Values<V>) -> Params {
         Params {
             m: v.real(V::m),
@@ -372,7 +379,7 @@ impl Model for Servo002 {
             values.real(V::p_load_start),
             command(values),
         ];
-        self.at_stop = p.k_stop > 0.0 && dead_zone(self.x[0], p.y_stop) != 0.0;
+        self.at_stop = p.stops().on(self.x[0]);
         self.write_outputs(values, &p);
         Ok(())
     }
@@ -397,32 +404,16 @@ impl Model for Servo002 {
             // On an error nothing is committed: the instance keeps its state at t.
             .map_err(|e| StepError::Discard(format!("servo002: {e}")))?;
         self.x = x1;
-        let at_stop = p.k_stop > 0.0 && dead_zone(x1[0], p.y_stop) != 0.0;
-        if at_stop != self.at_stop {
-            ctx.event(if at_stop {
-                format!(
-                    "servo002: load on the end stop at t = {} s, y = {} m",
-                    t + h,
-                    x1[0]
-                )
-            } else {
-                format!("servo002: load left the end stop at t = {} s", t + h)
-            });
-            self.at_stop = at_stop;
-        }
+        self.at_stop = p
+            .stops()
+            .report(ctx, "servo002", "load", self.at_stop, x1[0], t + h);
         self.write_outputs(values, &p);
         Ok(())
     }
 
     fn validate(values: &Values<V>) -> Result<(), String> {
         let p = Params::read(values);
-        let y0 = values.real(V::y_start);
-        if p.k_stop > 0.0 && y0.abs() > p.y_stop {
-            return Err(format!(
-                "y_start = {y0} m lies beyond the end stops at +/-y_stop = {} m",
-                p.y_stop
-            ));
-        }
+        p.stops().check_start(values.real(V::y_start))?;
         let p0 = values.real(V::p_load_start);
         if p0.abs() > p.p_s {
             return Err(format!(
