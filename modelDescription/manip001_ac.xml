@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" guid="{03ce05af-9c69-fc80-a0ba-5187e83404e2}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" guid="{96fa6984-c5ca-859a-d011-a8254d393176}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="manip001_ac" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -173,154 +173,163 @@
     <ScalarVariable name="violations" valueReference="37" description="Samples so far with an error at or beyond its bound (any joint, z1)." causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="ka1_decay" valueReference="38" description="k_a1 at t = 0 minus its final value (rad): 0.8 deg." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u1_comp" valueReference="38" description="Boom compensation (V) added to the command before saturation, as eq. (30) adds C3&apos;s F_D; 0 = C2." causality="input" variability="continuous">
+      <Real unit="V" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u2_comp" valueReference="39" description="Arm compensation (V) added to the command before saturation; 0 = C2." causality="input" variability="continuous">
+      <Real unit="V" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ka1_decay" valueReference="40" description="k_a1 at t = 0 minus its final value (rad): 0.8 deg." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0.0" max="10.0" start="0.013962634015954637"/>
     </ScalarVariable>
-    <ScalarVariable name="ka1_final" valueReference="39" description="Final k_a1 (rad): 0.8 deg." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka1_final" valueReference="41" description="Final k_a1 (rad): 0.8 deg." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="1e-6" max="10.0" start="0.013962634015954637"/>
     </ScalarVariable>
-    <ScalarVariable name="ka1_rate" valueReference="40" description="Decay rate of k_a1 (1/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka1_rate" valueReference="42" description="Decay rate of k_a1 (1/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="ka2_decay" valueReference="41" description="k_a2 at t = 0 minus its final value (rad/s): 1.3 deg/s." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka2_decay" valueReference="43" description="k_a2 at t = 0 minus its final value (rad/s): 1.3 deg/s." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" max="10.0" start="0.022689280275926284"/>
     </ScalarVariable>
-    <ScalarVariable name="ka2_final" valueReference="42" description="Final k_a2 (rad/s): 1.6 deg/s." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka2_final" valueReference="44" description="Final k_a2 (rad/s): 1.6 deg/s." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-6" max="10.0" start="0.027925268031909273"/>
     </ScalarVariable>
-    <ScalarVariable name="ka2_rate" valueReference="43" description="Decay rate of k_a2 (1/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka2_rate" valueReference="45" description="Decay rate of k_a2 (1/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="ka3_decay" valueReference="44" description="k_a3 at t = 0 minus its final value (N): 1.8 kN." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka3_decay" valueReference="46" description="k_a3 at t = 0 minus its final value (N): 1.8 kN." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000000.0" start="1800.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ka3_final" valueReference="45" description="Final k_a3 (N): 2.1 kN." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka3_final" valueReference="47" description="Final k_a3 (N): 2.1 kN." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.001" max="10000000.0" start="2100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ka3_rate" valueReference="46" description="Decay rate of k_a3 (1/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka3_rate" valueReference="48" description="Decay rate of k_a3 (1/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="k11" valueReference="47" description="k11 (1/s): step 1&apos;s gain of the L^gamma1 term (Sec. 5: 16)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k11" valueReference="49" description="k11 (1/s): step 1&apos;s gain of the L^gamma1 term (Sec. 5: 16)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100000.0" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k21" valueReference="48" description="k21 (1/s): step 2&apos;s gain of the L^gamma1 term, Sec. 5 diag(16, 16)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k21" valueReference="50" description="k21 (1/s): step 2&apos;s gain of the L^gamma1 term, Sec. 5 diag(16, 16)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100000.0" start="16.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k31" valueReference="49" description="k31 (1/s): step 3&apos;s gain of the L^gamma1 term, Sec. 5 diag(16, 16)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k31" valueReference="51" description="k31 (1/s): step 3&apos;s gain of the L^gamma1 term, Sec. 5 diag(16, 16)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100000.0" start="16.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_2" valueReference="50" description="k12 = k22 = k32 (1/s): the gain of the L^gamma2 terms, Sec. 5 (24, 24)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k_2" valueReference="52" description="k12 = k22 = k32 (1/s): the gain of the L^gamma2 terms, Sec. 5 (24, 24)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100000.0" start="24.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma1" valueReference="51" description="Exponent gamma1, 0 &lt; gamma1 &lt; 1 (printed 1.2)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gamma1" valueReference="53" description="Exponent gamma1, 0 &lt; gamma1 &lt; 1 (printed 1.2)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.01" max="5.0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma2" valueReference="52" description="Exponent gamma2 &gt; 1, Sec. 5: 3." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gamma2" valueReference="54" description="Exponent gamma2 &gt; 1, Sec. 5: 3." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="1.0" max="10.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="w0" valueReference="53" description="Initial value of every network weight W1, W2 (Sec. 5: 0.2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w0" valueReference="55" description="Initial value of every network weight W1, W2 (Sec. 5: 0.2)." causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000.0" max="1000.0" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_w" valueReference="54" description="Weight adaptation rate eta_w (Sec. 5: 1)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="eta_w" valueReference="56" description="Weight adaptation rate eta_w (Sec. 5: 1)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_v" valueReference="55" description="Approximation-error adaptation rate eta_theta1 of f1 (Sec. 5: 210)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="eta_v" valueReference="57" description="Approximation-error adaptation rate eta_theta1 of f1 (Sec. 5: 210)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000.0" start="210.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_v2" valueReference="56" description="Approximation-error adaptation rate eta_theta2 of f2 (Sec. 5: 210)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="eta_v2" valueReference="58" description="Approximation-error adaptation rate eta_theta2 of f2 (Sec. 5: 210)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000.0" start="210.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_w2" valueReference="57" description="Weight adaptation rate eta_w2 of f2 (Sec. 5: 1)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="eta_w2" valueReference="59" description="Weight adaptation rate eta_w2 of f2 (Sec. 5: 1)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v" valueReference="58" description="Leakage sigma_theta (1/s) (Sec. 5: 0.16)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="sigma_v" valueReference="60" description="Leakage sigma_theta (1/s) (Sec. 5: 0.16)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="1000.0" start="0.16"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w" valueReference="59" description="Weight leakage sigma_w (1/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="sigma_w" valueReference="61" description="Weight leakage sigma_w (1/s)." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="1000.0" start="0.16"/>
     </ScalarVariable>
-    <ScalarVariable name="centre_min" valueReference="60" description="Lowest RBF centre (Sec. 5: -1.5)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="centre_min" valueReference="62" description="Lowest RBF centre (Sec. 5: -1.5)." causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000.0" max="1000.0" start="-1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="centre_max" valueReference="61" description="Highest RBF centre (Sec. 5: 1.5)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="centre_max" valueReference="63" description="Highest RBF centre (Sec. 5: 1.5)." causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000.0" max="1000.0" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="rbf_width" valueReference="62" description="RBF width b: phi = exp(-|X - mu|^2 / b^2)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rbf_width" valueReference="64" description="RBF width b: phi = exp(-|X - mu|^2 / b^2)." causality="parameter" variability="fixed" initial="exact">
       <Real min="0.001" max="1000.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="analytic_terms" valueReference="63" description="Compute the known parts of f1, f2 (alpha dots, cross terms) instead of learning them." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="analytic_terms" valueReference="65" description="Compute the known parts of f1, f2 (alpha dots, cross terms) instead of learning them." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_terms" valueReference="64" description="Include the backstepping cross terms in the computed parts of f1, f2." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cross_terms" valueReference="66" description="Include the backstepping cross terms in the computed parts of f1, f2." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_alpha2" valueReference="65" description="Filter time constant of the alpha1 and alpha2 rates (s); 0 = raw backward difference." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_alpha2" valueReference="67" description="Filter time constant of the alpha1 and alpha2 rates (s); 0 = raw backward difference." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="m_payload_nominal" valueReference="66" description="Payload of the nominal model (kg)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_q" valueReference="68" description="Time constant of the angle observer (s), which predicts q with the measured rate and corrects it by the measured angle; 0 = the raw measured angle." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_payload_nominal" valueReference="69" description="Payload of the nominal model (kg)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_supply" valueReference="67" description="Nominal supply pressure (Pa), as the plant&apos;s default." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_supply" valueReference="70" description="Nominal supply pressure (Pa), as the plant&apos;s default." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="100000.0" max="100000000.0" start="11000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="beta_e" valueReference="68" description="Nominal bulk modulus (Pa), Table 1." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_e" valueReference="71" description="Nominal bulk modulus (Pa), Table 1." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="10000000.0" max="10000000000.0" start="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kv" valueReference="69" description="Nominal valve gain k_v (m3/(s.V.Pa0.5)), Table 1 (both valves)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kv" valueReference="72" description="Nominal valve gain k_v (m3/(s.V.Pa0.5)), Table 1 (both valves)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.V.Pa0.5)" min="1e-12" max="1e-5" start="3.3e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="b1" valueReference="70" description="Nominal viscous friction of the boom joint (N.m.s/rad), the plant&apos;s default." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b1" valueReference="73" description="Nominal viscous friction of the boom joint (N.m.s/rad), the plant&apos;s default." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b2" valueReference="71" description="Nominal viscous friction of the arm joint (N.m.s/rad), the plant&apos;s default." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b2" valueReference="74" description="Nominal viscous friction of the arm joint (N.m.s/rad), the plant&apos;s default." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ts" valueReference="72" description="Sample time ts (s), Sec. 5: 10 ms; 0 = every communication point." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ts" valueReference="75" description="Sample time ts (s), Sec. 5: 10 ms; 0 = every communication point." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fd1" valueReference="73" description="Boom compensation F_D1 (V), eq. (30) (Fig. 11)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="fd1" valueReference="76" description="Boom compensation F_D1 (V), eq. (30) (Fig. 11)." causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="fd2" valueReference="74" description="Arm compensation F_D2 (V)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="fd2" valueReference="77" description="Arm compensation F_D2 (V)." causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="q_hat" valueReference="75" description="Critic&apos;s Q-value of the last sample, eq. (41)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="q_hat" valueReference="78" description="Critic&apos;s Q-value of the last sample, eq. (41)." causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="stage_cost" valueReference="76" description="Stage cost delta of the last sample, eq. (31)." causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="stage_cost" valueReference="79" description="Stage cost delta of the last sample, eq. (31)." causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="weights_file" valueReference="77" description="Offline weights (format manip001_ac/1), relative to the FMU&apos;s resources (or absolute)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="weights_file" valueReference="80" description="Offline weights (format manip001_ac/1), relative to the FMU&apos;s resources (or absolute)." causality="parameter" variability="fixed" initial="exact">
       <String start="weights.json"/>
     </ScalarVariable>
-    <ScalarVariable name="adapt_online" valueReference="78" description="Online adaptation of the actor and critic, eqs. (42)-(49); false = frozen offline weights." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="adapt_online" valueReference="81" description="Online adaptation of the actor and critic, eqs. (42)-(49); false = frozen offline weights." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="h_c" valueReference="79" description="Critic learning step h_c (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="h_c" valueReference="82" description="Critic learning step h_c (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="10.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="h_a" valueReference="80" description="Actor learning step h_a (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="h_a" valueReference="83" description="Actor learning step h_a (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="10.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda" valueReference="81" description="Discount factor lambda, 0 &lt; lambda &lt; 1 (Sec. 5: 0.9)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="lambda" valueReference="84" description="Discount factor lambda, 0 &lt; lambda &lt; 1 (Sec. 5: 0.9)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="0.999" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="m_z1" valueReference="82" description="Stage-cost weight of z1^2 (z1 in deg), eq. (31)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="m_z1" valueReference="85" description="Stage-cost weight of z1^2 (z1 in deg), eq. (31)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_z2" valueReference="83" description="Stage-cost weight of z2^2 (z2 in deg/s)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="m_z2" valueReference="86" description="Stage-cost weight of z2^2 (z2 in deg/s)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="m_z3" valueReference="84" description="Stage-cost weight of z3^2 (z3 in kN)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="m_z3" valueReference="87" description="Stage-cost weight of z3^2 (z3 in kN)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="p_u" valueReference="85" description="Stage-cost weight P of u^2 (u in V)." causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="p_u" valueReference="88" description="Stage-cost weight P of u^2 (u in V)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="fd_ramp" valueReference="86" description="Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor&apos;s output o. Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fd_ramp" valueReference="89" description="Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fd_max" valueReference="87" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fd_max" valueReference="90" description="Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor&apos;s output o." causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="1e-6" max="10.0" start="0.05"/>
     </ScalarVariable>
   </ModelVariables>
@@ -342,10 +351,10 @@
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="38" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="15"/>
@@ -364,10 +373,10 @@
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="38"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
       <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -183,19 +183,19 @@ EXPECTED_FAILURES.update({
     ("manip001_sine", f"ratio:manip001_sine_ppc:{a}.{m}"): PPC_EXACT
     for a in ("q1", "q2") for m in ("mean_abs_error", "std_abs_error")
 })
-# C3 (measured with the harness master, the shipped weights.json of scripts/train-001). Its
+# C3 (measured with the harness master, the shipped weights.json of scripts/train-001, JAX). Its
 # compensator is bounded at 0.05 V (larger bounds diverge under the per-sample updates) and on
 # this noise- and disturbance-free plant C2 leaves it almost nothing to compensate: C3 is
 # within 1 % .. 25 % of C2, better on boom Me and sigma and arm Me, worse on both means and
 # the arm's sigma.
 C3_VS_C1 = ("C3 is far better relative to C1 than on the rig, as C2 is: mean |e| 1.4 % (boom) "
             "and 5.1 % (arm) of the PI's against the paper's 35.0 % and 35.3 %; spread 6.3 % and "
-            "15.4 % against 37.0 % and 37.2 %; below the band, never above")
-C3_MEAN = ("C3 does not beat C2 on the mean error: boom 0.0026 against 0.0025 deg (C3/C2 1.045; "
-           "libcosim 1.024), arm 0.0085 against 0.0073 deg (1.162; libcosim 1.213); paper 0.904 "
+            "15.5 % against 37.0 % and 37.2 %; below the band, never above")
+C3_MEAN = ("C3 does not beat C2 on the mean error: boom 0.0026 against 0.0025 deg (C3/C2 1.053; "
+           "libcosim 1.022), arm 0.0085 against 0.0073 deg (1.171; libcosim 1.409); paper 0.904 "
            "and 0.925")
-C3_ARM_SIGMA = ("C3's arm spread is above C2's: 0.0178 against 0.0143 deg (C3/C2 1.243; libcosim "
-                "1.130); paper 0.948")
+C3_ARM_SIGMA = ("C3's arm spread is above C2's: 0.0179 against 0.0143 deg (C3/C2 1.252; libcosim "
+                "1.202); paper 0.948")
 _AC, _PPC, _PI = "manip001_sine_ac", "manip001_sine_ppc", "manip001_sine_pi"
 EXPECTED_FAILURES.update({
     **{("manip001_sine", f"ratio:{_AC}:{a}.{m}/{_PI}"): C3_VS_C1

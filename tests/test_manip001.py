@@ -3,6 +3,7 @@
 and C2's prescribed band q_d +/- k_a1(t) at every sample. ``pytest -k 001`` runs only these."""
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -65,25 +66,76 @@ def test_001_ac_stays_inside_its_band_online_and_frozen(dist: Path) -> None:
             assert np.all(lo < meas) and np.all(meas < hi), (sc, q)
 
 
-def test_001_training_is_deterministic(tmp_path: Path) -> None:
+@pytest.fixture(scope="module")
+def training_loop(dist: Path):  # type: ignore[no-untyped-def]
+    from tests.training.train_001 import Loop
+
+    loop = Loop(dist)
+    yield loop
+    loop.close()
+
+
+@pytest.mark.fmu
+def test_001_trainer_runs_the_laws_of_c3(training_loop) -> None:  # type: ignore[no-untyped-def]
+    """The JAX trainer (C2 FMU + compensator learning by jax.grad) and C3's online adaptation
+    (the FMU's hand-written backpropagation), from the shipped weights over 3 s of the
+    excitation: the same F_D, Q, commands and errors to rounding. The episode must learn (the
+    weights move and F_D is not zero), and a trainer with another actor step h_a must not
+    match, so the comparison can fail."""
+    import dataclasses
+
+    import jax
+
+    from tests.training.train_001 import DEFAULT_OUT, Compensator, from_json
+
+    w = json.loads(DEFAULT_OUT.read_text())
+    actor, critic = from_json(w["actor"]), from_json(w["critic"])
+    fmu = training_loop.episode(3.0, 1, c3_weights=DEFAULT_OUT)
+    comp = Compensator(actor, critic, training_loop.law)
+    lib = training_loop.episode(3.0, 1, comp=comp)
+    assert np.max(np.abs(lib.fd)) > 1e-3
+    moved = jax.tree_util.tree_map(lambda a, b: float(np.max(np.abs(a - b))), comp.actor, actor)
+    assert max(jax.tree_util.tree_leaves(moved)) > 1e-6
+    for name, tol in (("fd", 1e-12), ("q", 1e-10), ("delta", 1e-10), ("u", 1e-9),
+                      ("e_deg", 1e-9)):
+        diff = float(np.max(np.abs(getattr(fmu, name) - getattr(lib, name))))
+        assert diff < tol, (name, diff)
+    other = dataclasses.replace(training_loop.law, h_a=2.0 * training_loop.law.h_a)
+    off = training_loop.episode(3.0, 1, comp=Compensator(actor, critic, other))
+    assert float(np.max(np.abs(off.fd - fmu.fd))) > 1e-9
+
+
+@pytest.mark.fmu
+def test_001_training_is_deterministic(dist: Path, tmp_path: Path,
+                                       training_loop) -> None:  # type: ignore[no-untyped-def]
     """scripts/train-001 --quick twice with one seed writes identical weights files, of the
-    shapes C3 loads (2 x 64 tanh hidden layers; actor 10 -> 2, critic 12 -> 1)."""
-    import json
+    shapes C3 loads (2 x 64 tanh hidden layers; actor 10 -> 2, critic 12 -> 1), with the
+    command, JAX's version and one mean error per iteration; C3 runs on the file; another
+    seed gives other weights."""
     import subprocess
 
     root = Path(__file__).resolve().parents[1]
-    out = []
-    for k in range(2):
-        path = tmp_path / f"w{k}.json"
-        subprocess.run([str(root / "scripts" / "train-001"), "--quick", "--seed", "3",
-                        "--out", str(path)], check=True, cwd=root, timeout=600)
-        out.append(path.read_bytes())
-    assert out[0] == out[1]
-    w = json.loads(out[0])
+
+    def train(seed: int, path: Path) -> dict:  # type: ignore[type-arg]
+        subprocess.run([str(root / "scripts" / "train-001"), "--quick", "--seed", str(seed),
+                        "--out", str(path), "--dist", str(dist)],
+                       check=True, cwd=root, timeout=600)
+        return json.loads(path.read_text())
+
+    def learned(w: dict) -> tuple:  # type: ignore[type-arg]
+        return w["actor"], w["critic"], w["training"]["mean_abs_error_deg"]
+
+    out = [train(3, tmp_path / f"w{k}.json") for k in range(2)]
+    assert learned(out[0]) == learned(out[1])
+    w = out[0]
     assert w["format"] == "manip001_ac/1"
     assert [len(l["b"]) for l in w["actor"]["layers"]] == [64, 64, 2]
     assert [len(l["w"][0]) for l in w["critic"]["layers"]] == [12, 64, 64]
-    other = tmp_path / "seed4.json"
-    subprocess.run([str(root / "scripts" / "train-001"), "--quick", "--seed", "4",
-                    "--out", str(other)], check=True, cwd=root, timeout=600)
-    assert other.read_bytes() != out[0]
+    meta = w["training"]
+    assert meta["command"].startswith("scripts/train-001 --quick --seed 3")
+    assert meta["libraries"]["jax"] and meta["quick"] is True
+    assert len(meta["mean_abs_error_deg"]) == 2
+    assert all(0.0 < e < 1.0 for it in meta["mean_abs_error_deg"] for e in it)
+    ep = training_loop.episode(0.5, 3, c3_weights=tmp_path / "w0.json")
+    assert np.all(np.isfinite(ep.u)) and np.max(np.abs(ep.fd)) > 0.0
+    assert learned(train(4, tmp_path / "seed4.json")) != learned(out[0])

@@ -35,7 +35,6 @@ pub mod manip001_pi;
 pub mod manip001_ppc;
 #[cfg(test)]
 mod manip001_test;
-pub mod manip001_train;
 pub mod mlp;
 pub mod oil_temperature;
 pub mod pressure_adapter;

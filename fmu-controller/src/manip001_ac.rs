@@ -22,9 +22,9 @@
 //!   by `fd_max · tanh(o / fd_max)` of the actor's linear output `o`. Default 0.05 V: with the
 //!   per-sample updates at h_c = h_a = 0.01 the critic's ∂Q̂/∂u and the actor chase each other
 //!   once F_D can move the valve much; measured with `scripts/train-001` (30 iterations of
-//!   31.4 s, the stage cost below): 0.05 V holds every iteration, 0.2 V diverges in
-//!   iteration 13, 1 V in iteration 12 (F_D then switches between ±fd_max from sample to
-//!   sample).
+//!   31.4 s, the stage cost below): 0.05 V holds every iteration (mean |e| 0.023 / 0.059 deg
+//!   throughout), with 0.2 V and with 1 V the loop loses the trajectory in iteration 4
+//!   (mean |e| 8 / 16-22 deg, F_D at ±fd_max).
 //! - *Stage cost (31).* Z = [z1, z2, z3] per joint in the barriers' units (deg, deg/s, kN),
 //!   M = diag(`m_z1`, `m_z2`, `m_z3`) = diag(1, 0.001, 0.001) per joint (the paper's M is
 //!   3 × 3), P = `p_u` = 1e-5 per joint on u in V; δ sums both joints. This keeps δ at
@@ -37,12 +37,14 @@
 //! - *Actor update (47)-(49).* Δw_a = −h_a Q̂ (∂Q̂/∂u)(∂F_D/∂w_a) (∂u/∂F_D = 1 unsaturated,
 //!   0 where the valve saturates), h_a = 0.01.
 //! - *Offline weights.* Read at initialisation from `weights_file` in the FMU's resources
-//!   (format `manip001_ac/1`, written by `scripts/train-001`); every shape and value is
+//!   (format `manip001_ac/1`, written by `scripts/train-001`, the JAX trainer of
+//!   `tests/training/train_001.py`, which runs these same laws by automatic differentiation
+//!   and is tested against this module's backpropagation); every shape and value is
 //!   checked. With `adapt_online` (default) both networks keep learning by (42)-(49); off,
 //!   F_D uses the offline weights unchanged (the ablation). The weights are FMU state.
 
 use crate::manip001::{manip001_inputs, report_joint_saturation};
-use crate::manip001_ppc::{self, ppc_variables, Manip001Ppc, Params};
+use crate::manip001_ppc::{self, compensation, ppc_variables, Manip001Ppc, Params};
 use fmu_core::{Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, VariableSet};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -92,10 +94,10 @@ ppc_variables! {
         m_z3 = ::fmu_core::Var::real(0.001).tunable().range(0.0, 1e9),
         /// Stage-cost weight P of u^2 (u in V).
         p_u = ::fmu_core::Var::real(1e-5).tunable().range(0.0, 1e9),
-        /// Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor's output o.
-        // Not printed: see AcParams and the sample.
+        // Not printed: see the module documentation and the sample.
         /// Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none.
         fd_ramp = ::fmu_core::Var::real(2.0).parameter().unit(&::fmu_core::units::S).range(0.0, 100.0),
+        /// Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor's output o.
         fd_max = ::fmu_core::Var::real(0.05).parameter().unit(&::fmu_core::units::V).range(1e-6, 10.0),
     }
 }
@@ -352,6 +354,7 @@ impl Manip001Ac {
         p: &Params,
         a: &AcParams,
         inp: &crate::manip001::Inputs,
+        comp: [f64; 2],
         t: f64,
     ) -> Result<[f64; 2], String> {
         let man = &p.man;
@@ -378,7 +381,9 @@ impl Manip001Ac {
             1.0
         };
         let fd = [0, 1].map(|i| ramp * a.fd_max * (o[i] / a.fd_max).tanh());
-        let u_unsat = self.core.sample_with(p, inp, t, fd)?;
+        let u_unsat = self
+            .core
+            .sample(p, inp, t, [fd[0] + comp[0], fd[1] + comp[1]])?;
         let u = self.core.u;
         // Eq. (31) in deg, deg/s, kN (diag: z2 in rad/s, z3 in N).
         let d = self.core.diag;
@@ -393,6 +398,8 @@ impl Manip001Ac {
         let acts_c = self.critic.forward(&xc);
         let q = acts_c[acts_c.len() - 1][0];
         if a.adapt {
+            // The critic of this sample (before its update below) for the actor's gradient.
+            let mut critic_k = self.critic.clone();
             // Eqs. (42)-(45): e_c = δ(k−1) + λ Q̂(k) − Q̂(k−1); E_c = e_c²/2 descends in the
             // weights of Q̂(k−1) (the target λ Q̂(k) held).
             if let Some((xc_prev, delta_prev)) = self.prev.take() {
@@ -404,8 +411,7 @@ impl Manip001Ac {
             }
             // Eqs. (47)-(49): E_a = Q̂²/2; ∂E_a/∂F_D = Q̂ ∂Q̂/∂u ∂u/∂F_D, through the critic at
             // the sample (its weights before this sample's update: acts_c).
-            let mut critic = self.critic.clone();
-            let g_in = critic.backward(&acts_c, &[q], 0.0);
+            let g_in = critic_k.backward(&acts_c, &[q], 0.0);
             let mut g_o = [0.0; 2];
             for i in 0..2 {
                 // x_c holds u/10; u = C2's command + F_D below saturation.
@@ -448,7 +454,7 @@ impl Model for Manip001Ac {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 1,
+        state_version: 2,
         documentation: "u = C2's command (27) + F_D (30), |F_D| < fd_max = 0.05 V. Stage cost \
             delta = sum over joints of Z^T M Z + P u^2, Z = [z1 deg, z2 deg/s, z3 kN], M = \
             diag(1, 0.001, 0.001), P = 1e-5 (31). Critic Q(x_c), x_c = [x_a, u/10], actor F_D(x_a), \
@@ -486,7 +492,13 @@ impl Model for Manip001Ac {
         let inp = manip001_inputs!(values, V);
         let mut preview = fresh.clone();
         preview
-            .sample(&p, &AcParams::read(values), &inp, ctx.start_time)
+            .sample(
+                &p,
+                &AcParams::read(values),
+                &inp,
+                compensation(&pv),
+                ctx.start_time,
+            )
             .map_err(|e| format!("manip001_ac: {e}"))?;
         preview.write_outputs(values);
         *self = fresh;
@@ -508,7 +520,7 @@ impl Model for Manip001Ac {
             let inp = manip001_inputs!(values, V);
             let mut next = self.clone();
             let u_unsat = next
-                .sample(&p, &a, &inp, t)
+                .sample(&p, &a, &inp, compensation(&pv), t)
                 .map_err(|e| StepError::Discard(format!("manip001_ac: {e}")))?;
             next.core.clock.take(due);
             let finite = u_unsat
@@ -545,9 +557,10 @@ impl Model for Manip001Ac {
     }
 }
 
-/// Seeded initial networks (splitmix64; uniform ±1/√fan-in, the actor's output layer scaled
-/// by 0.01 so that F_D starts near zero): the starting point of `scripts/train-001`.
-pub fn initial_weights(seed: u64) -> WeightsFile {
+/// Seeded networks of the right shapes for the tests (splitmix64; uniform ±1/√fan-in, the
+/// actor's output layer scaled by 0.01). The shipped weights come from `scripts/train-001`.
+#[cfg(test)]
+fn initial_weights(seed: u64) -> WeightsFile {
     let mut state = seed;
     let mut next = move || {
         state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);

@@ -121,6 +121,12 @@ macro_rules! ppc_variables {
                 /// Samples so far with an error at or beyond its bound (any joint, z1).
                 violations = ::fmu_core::Var::integer(0).output().discrete(),
 
+                // ----- inputs: an external compensation (C3's F_D from outside) ---------------------
+                /// Boom compensation (V) added to the command before saturation, as eq. (30) adds C3's F_D; 0 = C2.
+                u1_comp = ::fmu_core::Var::real(0.0).input().unit(&::fmu_core::units::V),
+                /// Arm compensation (V) added to the command before saturation; 0 = C2.
+                u2_comp = ::fmu_core::Var::real(0.0).input().unit(&::fmu_core::units::V),
+
                 // ----- parameters: bounds (Sec. 5; declared in SI, the paper's deg, deg/s, kN) -------
                 /// k_a1 at t = 0 minus its final value (rad): 0.8 deg.
                 ka1_decay = ::fmu_core::Var::real(0.8 * $crate::manip001_ppc::DEG).parameter().unit(&::fmu_core::units::RAD).range(0.0, 10.0),
@@ -193,6 +199,10 @@ macro_rules! ppc_variables {
                 // 10 ms sampling: the backward differences of alpha1, alpha2 smoothed over two samples.
                 /// Filter time constant of the alpha1 and alpha2 rates (s); 0 = raw backward difference.
                 tau_alpha2 = ::fmu_core::Var::real(0.02).parameter().unit(&::fmu_core::units::S).range(0.0, 10.0),
+                // Not in the paper: the rig's angle sensors carry the cylinder sensors' noise
+                // (Sec. 5: +/-0.5 mm), which Phi's unbounded slope at zero error amplifies.
+                /// Time constant of the angle observer (s), which predicts q with the measured rate and corrects it by the measured angle; 0 = the raw measured angle.
+                tau_q = ::fmu_core::Var::real(0.0).parameter().unit(&::fmu_core::units::S).range(0.0, 10.0),
 
                 // ----- parameters: nominal model -------------------------------------------------------
                 // The sandbag is the uncertainty: the nominal model carries none.
@@ -222,6 +232,11 @@ ppc_variables! {
     pub enum V {}
 }
 
+/// The external compensation inputs `[u1_comp, u2_comp]` (V).
+pub(crate) fn compensation(v: &Values<V>) -> [f64; 2] {
+    [v.real(V::u1_comp), v.real(V::u2_comp)]
+}
+
 /// Controller parameters of one sample.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Params {
@@ -240,6 +255,7 @@ pub(crate) struct Params {
     analytic: bool,
     cross: bool,
     tau_alpha2: f64,
+    tau_q: f64,
     pub(crate) ts: f64,
     pub(crate) man: Manipulator,
 }
@@ -284,6 +300,7 @@ impl Params {
             analytic: v.boolean(V::analytic_terms),
             cross: v.boolean(V::cross_terms),
             tau_alpha2: v.real(V::tau_alpha2),
+            tau_q: v.real(V::tau_q),
             ts: v.real(V::ts),
             man: plant_manipulator(&pv),
         }
@@ -358,6 +375,8 @@ pub struct Manip001Ppc {
     pub(crate) diag: [f64; 11],
     violations: i32,
     pub(crate) saturated: [i8; 2],
+    /// The angle observer's estimate (rad) and the measured rate (rad/s) of the last sample.
+    q_obs: Option<([f64; 2], [f64; 2])>,
 }
 
 impl Manip001Ppc {
@@ -379,26 +398,46 @@ impl Manip001Ppc {
             diag: [0.0; 11],
             violations: 0,
             saturated: [0; 2],
+            q_obs: None,
         }
     }
 
-    /// One sample at `t`; returns the unsaturated commands (V).
-    fn sample(&mut self, p: &Params, inp: &Inputs, t: f64) -> Result<[f64; 2], String> {
-        self.sample_with(p, inp, t, [0.0; 2])
+    /// The angle observer (`tau_q` > 0): a complementary filter that predicts q with the
+    /// trapezoid of the measured rates over the sample and corrects the prediction by
+    /// `1 − e^(−dt/τ_q)` of its distance to the measured angle. Without lag for a smooth q (the
+    /// prediction carries the motion), it low-passes the angle sensor's noise at 1/(2π τ_q).
+    fn observe(&mut self, p: &Params, inp: &Inputs, dt: f64) -> [f64; 2] {
+        let q = match self.q_obs {
+            Some((q_prev, qd_prev)) if p.tau_q > 0.0 && dt > 0.0 => {
+                let gain = -(-dt / p.tau_q).exp_m1();
+                core::array::from_fn(|i| {
+                    let pred = q_prev[i] + 0.5 * dt * (qd_prev[i] + inp.qd[i]);
+                    pred + gain * (inp.q[i] - pred)
+                })
+            }
+            _ => inp.q,
+        };
+        self.q_obs = Some((q, inp.qd));
+        q
     }
 
-    /// One sample at `t` with an additive command `fd` (V) per joint, eq. (30)'s
-    /// `u = g1⁻¹[..] + F_D` (C3's disturbance compensator; zero for C2); returns the
-    /// unsaturated commands (V).
-    pub(crate) fn sample_with(
+    /// One sample at `t` with an additive command `comp` (V) per joint, eq. (30)'s
+    /// `u = g1⁻¹[..] + F_D` (C3's disturbance compensator plus the `u*_comp` inputs; for C2
+    /// the inputs alone); returns the unsaturated commands (V).
+    pub(crate) fn sample(
         &mut self,
         p: &Params,
         inp: &Inputs,
         t: f64,
-        fd: [f64; 2],
+        comp: [f64; 2],
     ) -> Result<[f64; 2], String> {
         let tau = t - self.t0;
         let dt = self.t_last.map_or(0.0, |tl| t - tl);
+        let measured = *inp;
+        let inp = &Inputs {
+            q: self.observe(p, inp, dt),
+            ..measured
+        };
         let man = &p.man;
         let k = man.kinematics(inp.q, inp.qd)?;
         let minv = k
@@ -540,8 +579,9 @@ impl Manip001Ppc {
             };
             let kv = man.valves[i].k / man.u_max;
             let g1 = man.beta * kv * (c.a1 * r1 / v1 + c.a2 * r2 / v2) / KN;
-            // Eq. (27) for C2; eq. (30) adds C3's compensator F_D (V) outside g1⁻¹.
-            u_unsat[i] = num / g1 + fd[i];
+            // Eq. (27) for C2; eq. (30) adds C3's compensator F_D (V) outside g1⁻¹, and so
+            // does the external `comp` (u1_comp, u2_comp).
+            u_unsat[i] = num / g1 + comp[i];
             self.u[i] = saturate(u_unsat[i], -U_MAX, U_MAX);
         }
         // ----- adaptation, eqs. (21) and (29), forward Euler over the elapsed time -----------
@@ -562,7 +602,7 @@ impl Manip001Ppc {
         self.alpha2 = Some([alpha2[0], alpha2[1]]);
         self.alpha2_dot = alpha2_dot;
         self.t_last = Some(t);
-        self.seen = [inp.r[0][0], inp.q[0], inp.r[1][0], inp.q[1]];
+        self.seen = [inp.r[0][0], measured.q[0], inp.r[1][0], measured.q[1]];
         self.diag = [
             kb1 / S1,
             kb2 / S1,
@@ -626,7 +666,7 @@ impl Model for Manip001Ppc {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 1,
+        state_version: 2,
         documentation: "z1 = q - q_d, alpha1 = q_d' + (ka1'/ka1) z1 - Phi1(z1) (15); z2 = q' - \
             alpha1, alpha2 = M J^-1 [-f1_hat + M^-1 N1 + (ka2'/ka2) z2 - Phi2(z2)] (19); z3 = \
             A1 P1 - A2 P2 - alpha2, u = [g2 - f2_hat + (ka3'/ka3) z3 - Phi3(z3)] / g1 (27), with \
@@ -655,7 +695,7 @@ impl Model for Manip001Ppc {
         let fresh = Manip001Ppc::fresh(ctx.start_time, values.real(V::w0));
         let mut preview = fresh.clone();
         preview
-            .sample(&p, &inp, ctx.start_time)
+            .sample(&p, &inp, ctx.start_time, compensation(values))
             .map_err(|e| format!("manip001_ppc: {e}"))?;
         preview.write_outputs(values);
         *self = fresh;
@@ -675,7 +715,7 @@ impl Model for Manip001Ppc {
             let inp = manip001_inputs!(values, V);
             let mut next = self.clone();
             let u_unsat = next
-                .sample(&p, &inp, t)
+                .sample(&p, &inp, t, compensation(values))
                 .map_err(|e| StepError::Discard(format!("manip001_ppc: {e}")))?;
             next.clock.take(due);
             let finite = u_unsat
