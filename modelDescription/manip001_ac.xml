@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" guid="{96fa6984-c5ca-859a-d011-a8254d393176}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" guid="{b35a2ddf-8d5d-811c-dcbb-de1c9ac99d6c}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="manip001_ac" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -219,7 +219,7 @@
       <Real unit="1/s" min="0.0" max="100000.0" start="24.0"/>
     </ScalarVariable>
     <ScalarVariable name="gamma1" valueReference="53" description="Exponent gamma1, 0 &lt; gamma1 &lt; 1 (printed 1.2)." causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="0.01" max="5.0" start="0.8"/>
+      <Real unit="1" min="0.01" max="5.0" start="0.9"/>
     </ScalarVariable>
     <ScalarVariable name="gamma2" valueReference="54" description="Exponent gamma2 &gt; 1, Sec. 5: 3." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="1.0" max="10.0" start="3.0"/>
@@ -264,7 +264,7 @@
       <Real unit="s" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="tau_q" valueReference="68" description="Time constant of the angle observer (s), which predicts q with the measured rate and corrects it by the measured angle; 0 = the raw measured angle." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
+      <Real unit="s" min="0.0" max="10.0" start="0.04"/>
     </ScalarVariable>
     <ScalarVariable name="m_payload_nominal" valueReference="69" description="Payload of the nominal model (kg)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" max="1000.0" start="0.0"/>
@@ -330,7 +330,7 @@
       <Real unit="s" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="fd_max" valueReference="90" description="Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor&apos;s output o." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="1e-6" max="10.0" start="0.05"/>
+      <Real unit="V" min="1e-6" max="10.0" start="0.02"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed-performance + RBF manipulator controller (C2)" guid="{087704d7-5188-1df3-5620-a833f1119c48}" description="Controller C2 of seed 001, eqs. (10)-(29): backstepping with time-varying log barriers on the angle, rate and force errors (fixed-time gains), RBF networks with adaptive weights for the unmodelled terms, 10 ms sampling" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed-performance + RBF manipulator controller (C2)" guid="{c1bd81ae-f991-e08f-3537-f215bc7c58b7}" description="Controller C2 of seed 001, eqs. (10)-(29): backstepping with time-varying log barriers on the angle, rate and force errors (fixed-time gains), RBF networks with adaptive weights for the unmodelled terms, 10 ms sampling" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="manip001_ppc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -219,7 +219,7 @@
       <Real unit="1/s" min="0.0" max="100000.0" start="24.0"/>
     </ScalarVariable>
     <ScalarVariable name="gamma1" valueReference="53" description="Exponent gamma1, 0 &lt; gamma1 &lt; 1 (printed 1.2)." causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="0.01" max="5.0" start="0.8"/>
+      <Real unit="1" min="0.01" max="5.0" start="0.9"/>
     </ScalarVariable>
     <ScalarVariable name="gamma2" valueReference="54" description="Exponent gamma2 &gt; 1, Sec. 5: 3." causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="1.0" max="10.0" start="3.0"/>
@@ -264,7 +264,7 @@
       <Real unit="s" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="tau_q" valueReference="68" description="Time constant of the angle observer (s), which predicts q with the measured rate and corrects it by the measured angle; 0 = the raw measured angle." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
+      <Real unit="s" min="0.0" max="10.0" start="0.04"/>
     </ScalarVariable>
     <ScalarVariable name="m_payload_nominal" valueReference="69" description="Payload of the nominal model (kg)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" max="1000.0" start="0.0"/>

@@ -171,31 +171,31 @@ EXPECTED_FAILURES.update({
 })
 
 
-# Seed 001 (measured with the harness master; README's seed-001 table). The plant has none of
-# the rig's unmodelled effects (valve dynamics and dead band, seal friction, sensor noise: all
-# off or absent), and C2's nominal model is the plant's geometry less the payload, which its
-# RBF and theta estimates learn within the first seconds.
-PPC_EXACT = ("C2 on this plant is far better relative to C1 than on the rig: mean |e| 1.4 % (boom) "
-             "and 4.4 % (arm) of the PI's against the paper's 38.7 % and 38.2 %, spread 6.3 % and "
-             "12.4 % against 40.3 % and 39.2 %; below the band, never above. The PI itself is "
-             "3.4 times better than on the rig (mean 0.18 against 0.61 deg)")
+# Seed 001 (measured with the harness master; README's seed-001 table). Noise-free
+# (manip001_sine) the plant has none of the rig's unmodelled effects (valve dynamics and dead
+# band, seal friction, sensor noise: all off or absent), and C2's nominal model is the plant's
+# geometry less the payload, which its RBF and theta estimates learn within the first seconds.
+# With the rig's sensor noise (manip001_rig) every check holds in the harness master.
+PPC_EXACT = ("noise-free, C2 is far better relative to C1 than on the rig: mean |e| 3.6 % (boom) "
+             "and 12.2 % (arm) of the PI's against the paper's 38.7 % and 38.2 %, spread 12.5 % "
+             "and 20.8 % against 40.3 % and 39.2 %; below the band, never above. With the rig's "
+             "sensor noise (manip001_rig) all four ratios are inside their bands")
 EXPECTED_FAILURES.update({
     ("manip001_sine", f"ratio:manip001_sine_ppc:{a}.{m}"): PPC_EXACT
     for a in ("q1", "q2") for m in ("mean_abs_error", "std_abs_error")
 })
-# C3 (measured with the harness master, the shipped weights.json of scripts/train-001, JAX). Its
-# compensator is bounded at 0.05 V (larger bounds diverge under the per-sample updates) and on
-# this noise- and disturbance-free plant C2 leaves it almost nothing to compensate: C3 is
-# within 1 % .. 25 % of C2, better on boom Me and sigma and arm Me, worse on both means and
-# the arm's sigma.
-C3_VS_C1 = ("C3 is far better relative to C1 than on the rig, as C2 is: mean |e| 1.4 % (boom) "
-            "and 5.1 % (arm) of the PI's against the paper's 35.0 % and 35.3 %; spread 6.3 % and "
-            "15.5 % against 37.0 % and 37.2 %; below the band, never above")
-C3_MEAN = ("C3 does not beat C2 on the mean error: boom 0.0026 against 0.0025 deg (C3/C2 1.053; "
-           "libcosim 1.022), arm 0.0085 against 0.0073 deg (1.171; libcosim 1.409); paper 0.904 "
-           "and 0.925")
-C3_ARM_SIGMA = ("C3's arm spread is above C2's: 0.0179 against 0.0143 deg (C3/C2 1.252; libcosim "
-                "1.202); paper 0.948")
+# C3 (the shipped weights.json of scripts/train-001, JAX). Its compensator is bounded at
+# 0.02 V (0.05 V diverges with the rig's noise) and noise-free C2 leaves it almost nothing to
+# compensate: C3 is within 0.5 % .. 8 % of C2, better on Me and the boom's sigma, worse on both
+# means and the arm's sigma.
+C3_VS_C1 = ("noise-free, C3 is far better relative to C1 than on the rig, as C2 is: mean |e| "
+            "3.9 % (boom) and 12.3 % (arm) of the PI's against the paper's 35.0 % and 35.3 %; "
+            "spread 12.3 % and 22.0 % against 37.0 % and 37.2 %; below the band, never above")
+C3_MEAN = ("noise-free, C3 does not beat C2 on the mean error: boom 0.0069 against 0.0064 deg "
+           "(C3/C2 1.079; libcosim 2.682), arm 0.0206 against 0.0205 deg (1.005; libcosim "
+           "2.423); paper 0.904 and 0.925")
+C3_ARM_SIGMA = ("noise-free, C3's arm spread is above C2's: 0.0254 against 0.0240 deg (C3/C2 "
+                "1.059; libcosim 1.688); paper 0.948")
 _AC, _PPC, _PI = "manip001_sine_ac", "manip001_sine_ppc", "manip001_sine_pi"
 EXPECTED_FAILURES.update({
     **{("manip001_sine", f"ratio:{_AC}:{a}.{m}/{_PI}"): C3_VS_C1
@@ -207,6 +207,17 @@ EXPECTED_FAILURES.update({
     ("manip001_sine", f"ordering:q2.mean_abs_error:{_AC}<{_PPC}<{_PI}"): C3_MEAN,
     ("manip001_sine", f"ordering:q2.std_abs_error:{_AC}<{_PPC}<{_PI}"): C3_ARM_SIGMA,
 })
+# Where libcosim (a Jacobi master: one more step of loop delay) differs from the harness master
+# on manip001_sine: a reason for a check that fails only there, None for a listed one that
+# holds there (tests/test_manip001.py).
+C3_BOOM_SIGMA_LIBCOSIM = ("in libcosim C3's boom spread is above C2's: 0.0246 against 0.0167 "
+                          "deg (C3/C2 1.478; the harness master 0.988); paper 0.918")
+LIBCOSIM_DIFFERENCES: dict[tuple[str, str], str | None] = {
+    ("manip001_sine", f"ordering:q1.std_abs_error:{_AC}<{_PPC}<{_PI}"): C3_BOOM_SIGMA_LIBCOSIM,
+    ("manip001_sine", f"ratio:{_AC}:q1.std_abs_error/{_PPC}"): C3_BOOM_SIGMA_LIBCOSIM,
+    ("manip001_sine", f"ratio:{_AC}:q2.mean_abs_error/{_PI}"): None,
+    ("manip001_sine", f"ratio:{_AC}:q2.std_abs_error/{_PI}"): None,
+}
 
 
 def check_results(run: FamilyRun) -> dict[str, list[str]]:

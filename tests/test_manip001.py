@@ -1,8 +1,11 @@
-"""Seed 001 (the two-joint manipulator, C1 PI and C2 prescribed performance + RBF): the
-`manip001_sine` family in both masters, with the strict expected failures of test_family.py,
-and C2's prescribed band q_d +/- k_a1(t) at every sample. ``pytest -k 001`` runs only these."""
+"""Seed 001 (the two-joint manipulator: C1 PI, C2 prescribed performance + RBF, C3 C2 +
+actor-critic): the `manip001_sine` (noise-free) and `manip001_rig` (the rig's sensor noise)
+families in both masters, with the strict expected failures of test_family.py; C2's and C3's
+prescribed band q_d +/- k_a1(t) at every sample; the JAX trainer against C3's own update laws.
+``pytest -k 001`` runs only these."""
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -10,26 +13,41 @@ import numpy as np
 import pytest
 
 from tests.harness.family import FamilyRun, load_family, run_family
-from tests.test_family import EXPECTED_FAILURES, check_results
+from tests.test_family import EXPECTED_FAILURES, LIBCOSIM_DIFFERENCES, check_results
 
-FAMILY = "manip001_sine"
+FAMILIES = ("manip001_sine", "manip001_rig")
 
 
-def _run(dist: Path, which: str) -> FamilyRun:
-    path = dist / f"{FAMILY}.family.json"
+@functools.cache
+def _run(dist: Path, which: str, family: str) -> FamilyRun:
+    """One run of ``family`` in master ``which``, shared by the tests below."""
+    path = dist / f"{family}.family.json"
     if not path.exists():
         pytest.fail(f"{path} is missing (dist/ exists but the packager did not write it)")
     return run_family(load_family(path), which)
 
 
+RIG_IN_LIBCOSIM = ("with the rig's sensor noise and libcosim's extra step of loop delay (a Jacobi "
+                   "master) C2 and C3 leave their bounds at the start and diverge (mean |e| 13 / "
+                   "36 deg); each alone they hold (manip001_sine in libcosim, manip001_rig in the "
+                   "harness master). The PI holds")
+
+
 @pytest.mark.fmu
-@pytest.mark.parametrize("which", ["fmpy", "libcosim"])
-def test_001_family_checks(dist: Path, which: str) -> None:
-    """Bands, orderings and ratios of the family; a listed expected failure must fail."""
-    run = _run(dist, which)
+@pytest.mark.parametrize("family,which", [
+    ("manip001_sine", "fmpy"), ("manip001_sine", "libcosim"), ("manip001_rig", "fmpy"),
+    pytest.param("manip001_rig", "libcosim",
+                 marks=pytest.mark.xfail(strict=True, reason=RIG_IN_LIBCOSIM)),
+])
+def test_001_family_checks(dist: Path, which: str, family: str) -> None:
+    """Bands, orderings and ratios of the family; a listed expected failure must fail (for
+    libcosim, with the differences listed in LIBCOSIM_DIFFERENCES)."""
+    run = _run(dist, which, family)
     problems = []
     for key, failures in check_results(run).items():
-        reason = EXPECTED_FAILURES.get((FAMILY, key))
+        reason = EXPECTED_FAILURES.get((family, key))
+        if which == "libcosim" and (family, key) in LIBCOSIM_DIFFERENCES:
+            reason = LIBCOSIM_DIFFERENCES[(family, key)]
         if failures and reason is None:
             problems += [f"{key}: {f}" for f in failures]
         elif not failures and reason is not None:
@@ -38,11 +56,14 @@ def test_001_family_checks(dist: Path, which: str) -> None:
 
 
 @pytest.mark.fmu
-def test_001_ppc_stays_inside_its_band_and_pi_has_none(dist: Path) -> None:
+@pytest.mark.parametrize("family", FAMILIES)
+def test_001_ppc_stays_inside_its_band_and_pi_has_none(dist: Path, family: str) -> None:
     """C2's sampled errors lie strictly inside +/- k_a1(t), which starts at 1.6 deg and decays to
-    0.8 deg; the band's edges are recorded signals, and C1 declares none."""
-    run = _run(dist, "fmpy")
-    res = run.results["manip001_sine_ppc"]
+    0.8 deg, noise-free and with the rig's sensor noise; the band's edges are recorded signals,
+    and C1 declares none."""
+    run = _run(dist, "fmpy", family)
+    kind = family.removeprefix("manip001_")
+    res = run.results[f"manip001_{kind}_ppc"]
     for q in ("q1", "q2"):
         ref, meas = res[f"controller.{q}_ref"], res[f"controller.{q}_meas"]
         lo, hi = res[f"controller.{q}_lower"], res[f"controller.{q}_upper"]
@@ -50,15 +71,17 @@ def test_001_ppc_stays_inside_its_band_and_pi_has_none(dist: Path) -> None:
         half = hi - ref
         assert abs(half[1] - np.radians(1.6)) < np.radians(0.01)
         assert abs(half[-1] - np.radians(0.8)) < np.radians(0.001)
-    assert "controller.q1_lower" not in run.results["manip001_sine_pi"]
+    assert "controller.q1_lower" not in run.results[f"manip001_{kind}_pi"]
 
 
 @pytest.mark.fmu
-def test_001_ac_stays_inside_its_band_online_and_frozen(dist: Path) -> None:
-    """C3 (online adaptation and the frozen ablation): its errors lie inside +/- k_a1(t) at every
-    sample and its compensation F_D stays within fd_max (0.05 V)."""
-    run = _run(dist, "fmpy")
-    for sc in ("manip001_sine_ac", "manip001_sine_ac_frozen"):
+@pytest.mark.parametrize("family", FAMILIES)
+def test_001_ac_stays_inside_its_band_online_and_frozen(dist: Path, family: str) -> None:
+    """C3 (online adaptation and the frozen ablation), noise-free and with the rig's sensor
+    noise: its errors lie inside +/- k_a1(t) at every sample."""
+    run = _run(dist, "fmpy", family)
+    kind = family.removeprefix("manip001_")
+    for sc in (f"manip001_{kind}_ac", f"manip001_{kind}_ac_frozen"):
         res = run.results[sc]
         for q in ("q1", "q2"):
             meas = res[f"controller.{q}_meas"]

@@ -19,19 +19,22 @@
 //!   gradients are those of backpropagation through both layers here.
 //! - *Where F_D goes and its unit.* Eq. (30) adds F_D outside g1⁻¹, so it is a valve command in
 //!   V, added to C2's command before the ±10 V saturation. It is kept inside ±`fd_max`
-//!   by `fd_max · tanh(o / fd_max)` of the actor's linear output `o`. Default 0.05 V: with the
-//!   per-sample updates at h_c = h_a = 0.01 the critic's ∂Q̂/∂u and the actor chase each other
-//!   once F_D can move the valve much; measured with `scripts/train-001` (30 iterations of
-//!   31.4 s, the stage cost below): 0.05 V holds every iteration (mean |e| 0.023 / 0.059 deg
-//!   throughout), with 0.2 V and with 1 V the loop loses the trajectory in iteration 4
-//!   (mean |e| 8 / 16-22 deg, F_D at ±fd_max).
+//!   by `fd_max · tanh(o / fd_max)` of the actor's linear output `o`. Default 0.02 V: with the
+//!   rig's sensor noise (scenario `manip001_rig_ac`) 0.05 V drives the loop off its bounds at
+//!   the start, frozen or online, and 0.03 V holds. With the per-sample updates at h_c = h_a =
+//!   0.01 the critic's ∂Q̂/∂u and the actor also chase each other once F_D can move the valve
+//!   much: measured with `scripts/train-001` (30 iterations of 31.4 s, the stage cost below),
+//!   0.05 V holds every iteration (mean |e| 0.056 / 0.110 deg throughout), 0.2 V loses the
+//!   trajectory in iteration 2 (mean |e| 8 / 22 deg, F_D at ±fd_max).
 //! - *Stage cost (31).* Z = [z1, z2, z3] per joint in the barriers' units (deg, deg/s, kN),
 //!   M = diag(`m_z1`, `m_z2`, `m_z3`) = diag(1, 0.001, 0.001) per joint (the paper's M is
 //!   3 × 3), P = `p_u` = 1e-5 per joint on u in V; δ sums both joints. This keeps δ at
 //!   1e-3..1e-1 (z3 starts near 1.8 kN); with diag(100, 1, 1) and P = 1e-4, δ starts at 3.5,
 //!   the critic's targets grow faster than it learns, and the loop diverges within 0.3 s.
 //! - *Inputs, scaled to O(1):* x_a = per joint [q (rad), 10 q̇ (rad/s), x3 / 10 kN
-//!   (A1 P1 − A2 P2), e1 (deg), q_d (rad)], boom then arm; x_c = [x_a, u / 10 V].
+//!   (A1 P1 − A2 P2), e1 (deg), q_d (rad)], boom then arm, with q and e1 from C2's angle
+//!   observer (with the rig's sensor noise the raw angles through the actor drive the loop off
+//!   its bounds, frozen or online); x_c = [x_a, u / 10 V].
 //! - *Critic update (42)-(45).* Temporal difference at the next sample with the new sample's
 //!   Q̂ as the target (semi-gradient): Δw_c = h_c e_c ∂Q̂(k)/∂w_c, h_c = 0.01, λ = 0.9.
 //! - *Actor update (47)-(49).* Δw_a = −h_a Q̂ (∂Q̂/∂u)(∂F_D/∂w_a) (∂u/∂F_D = 1 unsaturated,
@@ -98,7 +101,7 @@ ppc_variables! {
         /// Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none.
         fd_ramp = ::fmu_core::Var::real(2.0).parameter().unit(&::fmu_core::units::S).range(0.0, 100.0),
         /// Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor's output o.
-        fd_max = ::fmu_core::Var::real(0.05).parameter().unit(&::fmu_core::units::V).range(1e-6, 10.0),
+        fd_max = ::fmu_core::Var::real(0.02).parameter().unit(&::fmu_core::units::V).range(1e-6, 10.0),
     }
 }
 
@@ -358,14 +361,16 @@ impl Manip001Ac {
         t: f64,
     ) -> Result<[f64; 2], String> {
         let man = &p.man;
+        // The angles as C2 sees them: through its observer (the raw ones carry the sensor noise).
+        let q = self.core.observed_angles(p, inp, t);
         let mut xa = Vec::with_capacity(CRITIC_IN);
-        for i in 0..2 {
+        for (i, qi) in q.into_iter().enumerate() {
             let x3 = man.cyls[i].force(inp.p[2 * i], inp.p[2 * i + 1]);
             xa.extend([
-                inp.q[i],
+                qi,
                 10.0 * inp.qd[i],
                 x3 / 1e4,
-                (inp.q[i] - inp.r[i][0]) * S1,
+                (qi - inp.r[i][0]) * S1,
                 inp.r[i][0],
             ]);
         }
@@ -373,8 +378,9 @@ impl Manip001Ac {
         let acts_a = self.actor.forward(&xa);
         let o = &acts_a[acts_a.len() - 1];
         // Faded in over `fd_ramp` from the start: C2 at rest on the reference does not take a
-        // step of F_D at t = 0 (measured: the frozen offline actor's ±0.05 V at once drives
-        // the sine scenario off its bounds within 0.1 s; faded in it holds).
+        // step of F_D at t = 0 (measured with fd_max = 0.05 V: the frozen offline actor's
+        // ±0.05 V at once drives the sine scenario off its bounds within 0.1 s; faded in it
+        // holds).
         let ramp = if a.fd_ramp > 0.0 {
             -(-(t - self.core.t0).max(0.0) / a.fd_ramp).exp_m1()
         } else {
@@ -455,10 +461,11 @@ impl Model for Manip001Ac {
             tolerance: 1e-6,
         },
         state_version: 2,
-        documentation: "u = C2's command (27) + F_D (30), |F_D| < fd_max = 0.05 V. Stage cost \
+        documentation: "u = C2's command (27) + F_D (30), |F_D| < fd_max = 0.02 V. Stage cost \
             delta = sum over joints of Z^T M Z + P u^2, Z = [z1 deg, z2 deg/s, z3 kN], M = \
             diag(1, 0.001, 0.001), P = 1e-5 (31). Critic Q(x_c), x_c = [x_a, u/10], actor F_D(x_a), \
-            x_a = [q, 10 q', x3/10 kN, e1 deg, q_d] per joint; both 2 x 64 tanh hidden layers, \
+            x_a = [q, 10 q', x3/10 kN, e1 deg, q_d] per joint (q, e1 through C2's angle \
+            observer); both 2 x 64 tanh hidden layers, \
             linear output (41), (46). Online (adapt_online): e_c = delta(k-1) + lambda Q(k) - \
             Q(k-1), critic descends e_c^2/2 with h_c = 0.01 (42)-(45), actor descends Q^2/2 \
             through the critic's du gradient with h_a = 0.01 (47)-(49), lambda = 0.9. Offline \
@@ -705,7 +712,7 @@ mod tests {
             }
             assert_eq!(c.actor != w0.actor, adapt);
             assert_eq!(c.critic != w0.critic, adapt);
-            assert!(v.real(V::u1).is_finite() && v.real(V::fd1).abs() <= 0.05);
+            assert!(v.real(V::u1).is_finite() && v.real(V::fd1).abs() <= 0.02);
             let bytes = postcard::to_allocvec(&c).unwrap();
             let back: Manip001Ac = postcard::from_bytes(&bytes).unwrap();
             assert_eq!(back, c);

@@ -27,11 +27,28 @@
 //! the centres' [−1.5, 1.5]), α2 in units of 10 kN.
 //!
 //! **γ1.** The paper prints γ1 = 1.2 against its own condition 0 < γ1 < 1 (eq. (15)); the
-//! default is 0.8 (seed 000's value), `gamma1` takes 1.2 for the printed variant.
+//! default is 0.9, `gamma1` takes 1.2 for the printed variant. γ1 trades accuracy for
+//! tolerance of the rig's sensor noise (Sec. 5: ±0.5 mm on the cylinders, ±0.07 MPa) and of a
+//! Jacobi master's extra step of delay (libcosim), measured on `manip001` with the scenario's
+//! sine (manip001_test.rs; tests/test_manip001.py):
+//!
+//! - 0.8 (seed 000's value): the most accurate noise-free (mean |e| 0.0025 / 0.0073 deg over
+//!   two periods), holds in libcosim, diverges with the rig's noise whatever the observer below;
+//! - 0.9 with `tau_q` = 0.04 s: holds in libcosim noise-free and holds the rig's noise in the
+//!   harness master for 9 of the noise seeds 1-12 (7, 8 and 10 diverge within the first
+//!   0.1 s, in the start-up transient); 1.5 times the noise diverges;
+//! - 0.95 (`tau_q` = 0.05 s): holds 11 of those 12 seeds and 1.5 times the noise, but diverges in libcosim even
+//!   noise-free.
+//!
+//! **Angle observer** (not in the paper): the angles are computed from the cylinder sensors,
+//! whose noise the barriers' steep Φ near zero error amplifies. `tau_q` = 0.04 s: the angle is
+//! predicted with the measured rate and corrected by the measured angle (a complementary
+//! filter, no lag for a smooth motion). Without it (`tau_q` = 0) the rig's noise makes every
+//! γ1 < 1 diverge; with γ1 = 0.9, `tau_q` from 0.03 to 0.08 s holds seed 1.
 //!
 //! **Deviations needed at the 10 ms sample** (each a parameter; measured on `manip001` with
 //! the scenario in `manip001_test.rs`): k11 = 4 instead of 16 (with γ1 < 1 the step-1 gain is
-//! unbounded near z1 = 0 and 8 or more diverges), and the backstepping cross terms off
+//! unbounded near z1 = 0: 16 diverges), and the backstepping cross terms off
 //! (`cross_terms`). With the printed γ1 = 1.2 and k11 = 16 the loop holds its bounds only
 //! with the force-level ϑ2 adaptation off (`eta_v2` = 0); with η_ϑ2 = 210 it diverges.
 //!
@@ -149,9 +166,11 @@ macro_rules! ppc_variables {
 
                 // ----- parameters: gains (Sec. 5) -----------------------------------------------------
                 // Sec. 5 prints 16. With gamma1 < 1 the step-1 gain grows without bound as z1 -> 0
-                // (Phi ~ z^(2 gamma1 - 1)), and at the 10 ms sample the loop diverges for k11 >= 8
-                // (grid on manip001 with the scenario, gamma1 0.8: k11 = 1 mean |e| 0.014/0.064 deg,
-                // 4: 0.0025/0.0073 deg, 8 and 16 diverge; manip001_test.rs). 4 is the largest that holds.
+                // (Phi ~ z^(2 gamma1 - 1)). Grid on manip001 with the scenario's sine, one period:
+                // gamma1 0.8: k11 = 1 mean |e| 0.014/0.064 deg, 4: 0.0025/0.0073, 8 and 16 diverge;
+                // gamma1 0.95: 8 holds noise-free (0.006/0.015) but not with the rig's noise, 12
+                // and 16 diverge (manip001_test.rs). Lower force-loop gains (k21 = k31 = 12, or
+                // k31 = 8) diverge with the noise for every seed.
                 /// k11 (1/s): step 1's gain of the L^gamma1 term (Sec. 5: 16).
                 k11 = ::fmu_core::Var::real(4.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
                 /// k21 (1/s): step 2's gain of the L^gamma1 term, Sec. 5 diag(16, 16).
@@ -160,9 +179,10 @@ macro_rules! ppc_variables {
                 k31 = ::fmu_core::Var::real(16.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
                 /// k12 = k22 = k32 (1/s): the gain of the L^gamma2 terms, Sec. 5 (24, 24).
                 k_2 = ::fmu_core::Var::real(24.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
-                // The printed 1.2 violates 0 < gamma1 < 1 (eq. (15)); seed 000's 0.8 satisfies it.
+                // The printed 1.2 violates 0 < gamma1 < 1 (eq. (15)); 0.9 satisfies it, holds the
+                // rig's noise and libcosim's delay (module documentation).
                 /// Exponent gamma1, 0 < gamma1 < 1 (printed 1.2).
-                gamma1 = ::fmu_core::Var::real(0.8).tunable().unit(&::fmu_core::units::ONE).range(0.01, 5.0),
+                gamma1 = ::fmu_core::Var::real(0.9).tunable().unit(&::fmu_core::units::ONE).range(0.01, 5.0),
                 /// Exponent gamma2 > 1, Sec. 5: 3.
                 gamma2 = ::fmu_core::Var::real(3.0).tunable().unit(&::fmu_core::units::ONE).range(1.0, 10.0),
 
@@ -200,9 +220,10 @@ macro_rules! ppc_variables {
                 /// Filter time constant of the alpha1 and alpha2 rates (s); 0 = raw backward difference.
                 tau_alpha2 = ::fmu_core::Var::real(0.02).parameter().unit(&::fmu_core::units::S).range(0.0, 10.0),
                 // Not in the paper: the rig's angle sensors carry the cylinder sensors' noise
-                // (Sec. 5: +/-0.5 mm), which Phi's unbounded slope at zero error amplifies.
+                // (Sec. 5: +/-0.5 mm), which Phi amplifies near zero error; 0.04 s is inside the
+                // range 0.03-0.08 s that holds it (module documentation).
                 /// Time constant of the angle observer (s), which predicts q with the measured rate and corrects it by the measured angle; 0 = the raw measured angle.
-                tau_q = ::fmu_core::Var::real(0.0).parameter().unit(&::fmu_core::units::S).range(0.0, 10.0),
+                tau_q = ::fmu_core::Var::real(0.04).parameter().unit(&::fmu_core::units::S).range(0.0, 10.0),
 
                 // ----- parameters: nominal model -------------------------------------------------------
                 // The sandbag is the uncertainty: the nominal model carries none.
@@ -402,12 +423,14 @@ impl Manip001Ppc {
         }
     }
 
-    /// The angle observer (`tau_q` > 0): a complementary filter that predicts q with the
-    /// trapezoid of the measured rates over the sample and corrects the prediction by
-    /// `1 − e^(−dt/τ_q)` of its distance to the measured angle. Without lag for a smooth q (the
-    /// prediction carries the motion), it low-passes the angle sensor's noise at 1/(2π τ_q).
-    fn observe(&mut self, p: &Params, inp: &Inputs, dt: f64) -> [f64; 2] {
-        let q = match self.q_obs {
+    /// The angle observer (`tau_q` > 0) at the sample `t`: a complementary filter that
+    /// predicts q with the trapezoid of the measured rates over the sample and corrects the
+    /// prediction by `1 − e^(−dt/τ_q)` of its distance to the measured angle. Without lag for a
+    /// smooth q (the prediction carries the motion), it low-passes the angle sensor's noise at
+    /// 1/(2π τ_q). The measured angle at the first sample. [`Manip001Ppc::sample`] commits it.
+    pub(crate) fn observed_angles(&self, p: &Params, inp: &Inputs, t: f64) -> [f64; 2] {
+        let dt = self.t_last.map_or(0.0, |tl| t - tl);
+        match self.q_obs {
             Some((q_prev, qd_prev)) if p.tau_q > 0.0 && dt > 0.0 => {
                 let gain = -(-dt / p.tau_q).exp_m1();
                 core::array::from_fn(|i| {
@@ -416,9 +439,7 @@ impl Manip001Ppc {
                 })
             }
             _ => inp.q,
-        };
-        self.q_obs = Some((q, inp.qd));
-        q
+        }
     }
 
     /// One sample at `t` with an additive command `comp` (V) per joint, eq. (30)'s
@@ -434,8 +455,10 @@ impl Manip001Ppc {
         let tau = t - self.t0;
         let dt = self.t_last.map_or(0.0, |tl| t - tl);
         let measured = *inp;
+        let q_obs = self.observed_angles(p, inp, t);
+        self.q_obs = Some((q_obs, inp.qd));
         let inp = &Inputs {
-            q: self.observe(p, inp, dt),
+            q: q_obs,
             ..measured
         };
         let man = &p.man;
@@ -672,12 +695,14 @@ impl Model for Manip001Ppc {
             A1 P1 - A2 P2 - alpha2, u = [g2 - f2_hat + (ka3'/ka3) z3 - Phi3(z3)] / g1 (27), with \
             Phi(z) = (ka^2 - z^2)/z (k1 L^gamma1 + k2 L^gamma2), L = ln(ka^2/(ka^2 - z^2)), \
             ka1 = 0.8 e^-0.7t + 0.8 deg, ka2 = 1.3 e^-0.8t + 1.6 deg/s, ka3 = 1.8 e^-0.4t + 2.1 \
-            kN, k21 = k31 = 16, k_j2 = 24, gamma1 = 0.8 (printed 1.2 violates 0 < gamma1 < 1), gamma2 = \
+            kN, k21 = k31 = 16, k_j2 = 24, gamma1 = 0.9 (printed 1.2 violates 0 < gamma1 < 1), gamma2 = \
             3. f_hat = W^T phi(X) + theta with 32 Gaussian nodes (centres on [-1.5, 1.5], width \
             2), W0 = 0.2, eta_w = 1, eta_theta = 210, sigma = 0.16 (21), (29); with \
             analytic_terms the known parts of f1, f2 (alpha1', alpha2', cross terms) are \
             computed (cross terms optional, off) and the networks learn the rest. k11 = 4 \
-            (printed 16 diverges at 10 ms with gamma1 < 1). Barrier algebra in deg, deg/s, kN; \
+            (printed 16 diverges at 10 ms with gamma1 < 1). The angles pass an observer \
+            (tau_q = 0.04 s: predicted with the measured rate, corrected by the measured angle) \
+            that keeps the rig's sensor noise out of Phi1. Barrier algebra in deg, deg/s, kN; \
             variables in SI. Nominal model: the manip001 geometry without the payload. Weights \
             are part of the FMU state.",
     };
@@ -787,12 +812,13 @@ mod tests {
         for z in [0.1, 0.6, 0.79, 0.7999] {
             let l = (kb * kb / (kb * kb - z * z)).ln();
             let lhs = z / (kb * kb - z * z) * p.phi(0, z, kb);
-            let rhs = p.k1[0] * l.powf(0.8) + 24.0 * l.powi(3);
+            let rhs = p.k1[0] * l.powf(p.gamma[0]) + 24.0 * l.powi(3);
             assert!((lhs / rhs - 1.0).abs() < 1e-9, "{z}: {lhs} {rhs}");
         }
         // Small z: Φ ≈ k1 kb^(2 − 2γ1) z^(2γ1 − 1).
         let z: f64 = 1e-4;
-        let expect = p.k1[0] * kb.powf(2.0 - 1.6) * z.powf(0.6);
+        let g1 = p.gamma[0];
+        let expect = p.k1[0] * kb.powf(2.0 - 2.0 * g1) * z.powf(2.0 * g1 - 1.0);
         assert!(
             (p.phi(0, z, kb) / expect - 1.0).abs() < 1e-3,
             "{} {expect}",

@@ -68,9 +68,11 @@ pub fn overrides<W: VariableSet>(values: &mut Values<W>, var: &str) {
         for kv in set.split(',').filter(|s| !s.is_empty()) {
             let (k, x) = kv.split_once('=').unwrap();
             let i = W::DECLS.iter().position(|d| d.name == k).unwrap();
-            *values.get_mut(i).unwrap() = match x {
-                "true" => Value::Boolean(true),
-                "false" => Value::Boolean(false),
+            let slot = values.get_mut(i).unwrap();
+            *slot = match (x, &*slot) {
+                ("true", _) => Value::Boolean(true),
+                ("false", _) => Value::Boolean(false),
+                (_, Value::Integer(_)) => Value::Integer(x.parse().unwrap()),
                 _ => Value::Real(x.parse().unwrap()),
             };
         }
@@ -98,6 +100,8 @@ pub fn run(c: &mut dyn Loop, stop: f64, set_plant: impl FnOnce(&mut Values<P>)) 
     plant.initialize(&mut pv, &mut ctx).unwrap();
     let n = (stop / h()).round() as usize;
     let mut errors = Vec::with_capacity(n);
+    let delayed = std::env::var("MANIP001_DELAY").is_ok();
+    let mut u_last = [0.0; 2];
     for k in 0..n {
         let t = k as f64 * h();
         let r = reference(t);
@@ -126,6 +130,13 @@ pub fn run(c: &mut dyn Loop, stop: f64, set_plant: impl FnOnce(&mut Values<P>)) 
                 meas[7] * 1e-6
             );
         }
+        // MANIP001_DELAY (a tuning aid): the command reaches the plant one step late, as in a
+        // Jacobi master (libcosim).
+        let u = if delayed {
+            std::mem::replace(&mut u_last, u)
+        } else {
+            u
+        };
         pv.set_real(P::u1, u[0]);
         pv.set_real(P::u2, u[1]);
         plant.step(&mut pv, t, h(), &mut ctx).unwrap();
@@ -364,12 +375,15 @@ fn ppc_weights_survive_a_state_round_trip() {
 }
 
 /// The rig's sensor noise (Sec. 5: ±0.5 mm on the cylinder displacements, ±0.07 MPa on the
-/// pressures): C1 still tracks (within 20 % of its noise-free mean |e|), C2 diverges — its
-/// α̇1, α̇2 are backward differences of signals that carry the noise through Φ's unbounded slope
-/// at zero error. At ±0.01 mm C2 still holds its bounds. Asserted both ways so that a change
-/// that fixes (or breaks) C2's noise tolerance shows here.
+/// pressures): C1 still tracks (within 20 % of its noise-free mean |e|), and so does C2 with
+/// its defaults (γ1 = 0.9, angle observer τ_q = 0.04 s) on the scenarios' noise seed 1, inside
+/// k_a1(t) at every sample and better than C1 on the mean. Without the observer, with γ1 = 0.8
+/// (seed 000's value), or on noise seed 7 (one of the three of seeds 1-12 whose start-up
+/// transient it does not survive) C2 diverges. Asserted both ways, so that a change that
+/// breaks, or makes unneeded, the observer or the choice of γ1, or that fixes the start-up,
+/// shows here.
 #[test]
-fn sensor_noise_breaks_c2_not_c1() {
+fn sensor_noise_needs_c2s_observer_and_gamma1() {
     let noisy = |v: &mut Values<P>| v.set_boolean(P::noise_on, true);
     let clean = run(&mut Pi::new(), SHORT, |_| {});
     let pi = run(&mut Pi::new(), SHORT, noisy);
@@ -381,16 +395,38 @@ fn sensor_noise_breaks_c2_not_c1() {
         );
     }
     let mut c = Ppc::new(|_| {});
-    let m = run(&mut c, 3.0, noisy);
+    let m = run(&mut c, PERIOD, noisy);
     show("C2 PPC, rig noise", &m);
-    assert!(c.outside > 200, "{} of 300 samples outside", c.outside);
-    let mut c = Ppc::new(|_| {});
-    let m = run(&mut c, SHORT, |v| {
-        noisy(v);
-        v.set_real(P::noise_x, 1e-5);
-    });
-    show("C2 PPC, 0.01 mm / 0.07 MPa noise", &m);
     assert_eq!(c.outside, 0);
+    for j in 0..2 {
+        assert!(m.mean[j] < 0.6 * pi.mean[j], "{m:?} {pi:?}");
+    }
+    type Set = fn(&mut Values<manip001_ppc::V>);
+    for (what, set, seed) in [
+        (
+            "no observer",
+            (|v| v.set_real(manip001_ppc::V::tau_q, 0.0)) as Set,
+            1,
+        ),
+        (
+            "gamma1 = 0.8",
+            |v| v.set_real(manip001_ppc::V::gamma1, 0.8),
+            1,
+        ),
+        ("noise seed 7", |_| {}, 7),
+    ] {
+        let mut c = Ppc::new(set);
+        let m = run(&mut c, 3.0, |v| {
+            noisy(v);
+            v.set_integer(P::noise_seed, seed);
+        });
+        show(&format!("C2 PPC, rig noise, {what}"), &m);
+        assert!(
+            c.outside > 200,
+            "{what}: {} of 300 samples outside",
+            c.outside
+        );
+    }
 }
 
 /// C3 (`manip001_ac`) in the loop, with the shipped offline weights.

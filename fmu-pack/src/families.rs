@@ -313,10 +313,17 @@ fn cyl004() -> Vec<Family> {
 /// joints, and the ratios C3/C1 (μ: −65 % boom, −64.7 % arm; σ: −63 %, −62.8 %) and C3/C2
 /// (μ: −9.6 %, −7.5 %; σ: −8.2 %, −5.2 %) from Table 2's figures, same band. The ablation
 /// `manip001_sine_ac_frozen` (offline weights, no online adaptation) is reported next to them.
+/// The same checks in `manip001_rig`: the same runs with the rig's sensor noise (Sec. 5), which
+/// the paper's figures carry.
 fn manip001() -> Vec<Family> {
-    use crate::scenarios001::{sine_id, JOINTS, TABLE2};
-    let (pi, ppc) = (sine_id("pi"), sine_id("ppc"));
-    let (ac, frozen) = (sine_id("ac"), sine_id("ac_frozen"));
+    vec![manip001_family(false), manip001_family(true)]
+}
+
+fn manip001_family(noise: bool) -> Family {
+    use crate::scenarios001::{scenario_id, JOINTS, TABLE2};
+    let id = |suffix: &str| scenario_id(suffix, noise);
+    let (pi, ppc) = (id("pi"), id("ppc"));
+    let (ac, frozen) = (id("ac"), id("ac_frozen"));
     let deg = std::f64::consts::PI / 180.0;
     let paper = |row: usize, j: usize| {
         let [me, mu, sigma] = TABLE2[row][j];
@@ -330,10 +337,21 @@ fn manip001() -> Vec<Family> {
     // so the scenario carries the boom's (the arm's differ in the third decimal) and the ratio
     // checks below carry each joint's own.
     let mut f = Family::new(
-        "manip001_sine",
+        if noise {
+            "manip001_rig"
+        } else {
+            "manip001_sine"
+        },
         "001",
-        "Seed 001, Sec. 5 sines with a 20 kg payload: C1 (PI), C2 (prescribed performance + RBF), \
-         C3 (C2 + actor-critic compensator; online and frozen)",
+        &format!(
+            "Seed 001, Sec. 5 sines with a 20 kg payload{}: C1 (PI), C2 (prescribed performance \
+             + RBF), C3 (C2 + actor-critic compensator; online and frozen)",
+            if noise {
+                " and the rig's sensor noise"
+            } else {
+                ""
+            }
+        ),
     )
     .paper_source("seed 001, Table 2 (Me, mu, sigma of |e| in deg; boom row, arm in the checks)")
     .scenario(&pi, "C1 (PI)", &paper(0, 0))
@@ -385,7 +403,7 @@ fn manip001() -> Vec<Family> {
             }
         }
     }
-    vec![f]
+    f
 }
 
 #[cfg(test)]

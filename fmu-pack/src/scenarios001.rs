@@ -4,7 +4,8 @@
 //! sandbag at the bucket teeth.
 //!
 //! Ids: `manip001_sine_pi`, `manip001_sine_ppc`, `manip001_sine_ac` (C3, online adaptation)
-//! and `manip001_sine_ac_frozen` (C3 with `adapt_online` = false: the ablation).
+//! and `manip001_sine_ac_frozen` (C3 with `adapt_online` = false: the ablation), noise-free;
+//! the same four as `manip001_rig_*` with the rig's sensor noise.
 //!
 //! - Reference (Sec. 5, as the text copy reads): `q_d = [10 sin(0.2 t + 8) + 25,
 //!   25 sin(0.2 t + 10.5) − 59.8]` deg. With these signs the boom swings over 15..35 deg and
@@ -17,13 +18,15 @@
 //!   not stated). The plant starts at rest on the reference's t = 0 pose, held.
 //! - Step: 10 ms, the controllers' sample time (Sec. 5); the plant integrates inside the step.
 //! - Payload: the plant's default 20 kg at the teeth; the controllers' models carry none.
-//! - Sensor noise: off (the plant's default). With the rig's ±0.5 mm / ±0.07 MPa on, C2
-//!   diverges (its backward-differenced α̇1, α̇2 amplify the noise; it holds at ±0.01 mm; see
-//!   fmu-controller/src/manip001_test.rs); the PI holds 0.69 / 0.18 deg (boom Me / μ).
+//! - Sensor noise: off in `manip001_sine_*` (the plant's default); on in `manip001_rig_*`,
+//!   the rig's ±0.5 mm on the cylinder displacements and ±0.07 MPa on the pressures (Sec. 5),
+//!   seed 1. The errors are the controller's, from the measured angles, as on the rig: they
+//!   carry the sensor noise.
 //!
 //! Bands: Table 2 of the paper (Me, μ, σ of |e| in deg) as upper limits per controller, stated
 //! before tuning, and for C2 and C3 no sample outside the prescribed band `q_d ± k_a1(t)`. The
-//! ratios C2/C1, C3/C1 and C3/C2 are the family `manip001_sine` (families.rs).
+//! ratios C2/C1, C3/C1 and C3/C2 are the families `manip001_sine` and `manip001_rig`
+//! (families.rs).
 
 use crate::scenario::{boolean, integer, real, Bound, Limit, Metric, Scenario};
 use std::f64::consts::PI;
@@ -46,24 +49,31 @@ pub const TABLE2: [[[f64; 3]; 2]; 3] = [
 /// The joints' axis names.
 pub const JOINTS: [&str; 2] = ["q1", "q2"];
 
-/// Every seed-001 scenario.
+/// Every seed-001 scenario: noise-free and with the rig's sensor noise.
 pub fn all() -> Vec<Scenario> {
-    vec![
-        scenario("pi", "manip001_pi", 0, true),
-        scenario("ppc", "manip001_ppc", 1, true),
-        scenario("ac", "manip001_ac", 2, true),
-        scenario("ac_frozen", "manip001_ac", 2, false),
-    ]
+    [false, true]
+        .into_iter()
+        .flat_map(|noise| {
+            [
+                scenario("pi", "manip001_pi", 0, true, noise),
+                scenario("ppc", "manip001_ppc", 1, true, noise),
+                scenario("ac", "manip001_ac", 2, true, noise),
+                scenario("ac_frozen", "manip001_ac", 2, false, noise),
+            ]
+        })
+        .collect()
 }
 
-/// The scenario id of controller `suffix` ("pi", "ppc").
-pub fn sine_id(suffix: &str) -> String {
-    format!("manip001_sine_{suffix}")
+/// The scenario id of controller `suffix` ("pi", "ppc", "ac", "ac_frozen"), noise-free
+/// (`manip001_sine_*`) or with the rig's sensor noise (`manip001_rig_*`).
+pub fn scenario_id(suffix: &str, noise: bool) -> String {
+    format!("manip001_{}_{suffix}", if noise { "rig" } else { "sine" })
 }
 
-/// `adapt`: C3's `adapt_online` (the ablation runs it off: the offline weights frozen).
-fn scenario(suffix: &str, model: &str, row: usize, adapt: bool) -> Scenario {
-    let id = sine_id(suffix);
+/// `adapt`: C3's `adapt_online` (the ablation runs it off: the offline weights frozen);
+/// `noise`: the plant's sensor noise on.
+fn scenario(suffix: &str, model: &str, row: usize, adapt: bool, noise: bool) -> Scenario {
+    let id = scenario_id(suffix, noise);
     let label = [
         "C1 (PI)",
         "C2 (prescribed performance + RBF)",
@@ -107,6 +117,7 @@ fn scenario(suffix: &str, model: &str, row: usize, adapt: bool) -> Scenario {
             [
                 ("q1_start", real(q_start(0))),
                 ("q2_start", real(q_start(1))),
+                ("noise_on", boolean(noise)),
             ],
         )
         .plant("plant")
@@ -178,16 +189,23 @@ fn scenario(suffix: &str, model: &str, row: usize, adapt: bool) -> Scenario {
         "Seed 001, {label} ({model}) on the manip001 boom and arm with the 20 kg sandbag at \
          the teeth (unknown to the controller). Reference q_d = [10 sin(0.2 t + 8) + 25, \
          25 sin(0.2 t + 10.5) - 59.8] deg as printed (Sec. 5), two periods (62.8 s), the arm \
-         at rest on the reference at t = 0; h = 10 ms = the controllers' sample time. Sensor \
-         noise off. Two reference generators in sine mode carry rad (declared m) into the \
+         at rest on the reference at t = 0; h = 10 ms = the controllers' sample time. {} \
+         Two reference generators in sine mode carry rad (declared m) into the \
          controller's unit-less reference inputs; the axes are the controller's sampled \
          reference and measurement (rad). Bands: Table 2 (Me, mu, sigma in deg) as upper \
-         limits{}; the ratios between the controllers are the family manip001_sine.{}",
+         limits{}; the ratios between the controllers are the family manip001_{}.{}",
+        if noise {
+            "Sensor noise on (Sec. 5: +/-0.5 mm on the cylinder displacements, +/-0.07 MPa on \
+             the pressures, seed 1); the errors are from the measured angles, as on the rig."
+        } else {
+            "Sensor noise off."
+        },
         if row >= 1 {
             ", and no sample outside q_d +/- k_a1(t)"
         } else {
             ""
         },
+        if noise { "rig" } else { "sine" },
         if row == 2 {
             format!(
                 " C3's offline weights: resources/manip001_ac/weights.json (scripts/train-001); \
@@ -208,9 +226,21 @@ mod tests {
     fn every_seed_001_scenario_validates() {
         let models = registry::models();
         let s = all();
-        assert_eq!(s.len(), 4);
+        assert_eq!(s.len(), 8);
         for sc in &s {
             sc.validate(&models).unwrap();
+        }
+        // The rig's runs differ from the noise-free ones only in the plant's noise switch.
+        for (clean, rig) in s[..4].iter().zip(&s[4..]) {
+            assert_eq!(rig.id, clean.id.replace("_sine_", "_rig_"));
+            let noise = |sc: &Scenario| {
+                sc.find_component("plant")
+                    .and_then(|c| c.parameters.iter().find(|(n, _)| n == "noise_on"))
+                    .map(|(_, v)| v.clone())
+            };
+            assert_eq!(noise(clean), Some(boolean(false)));
+            assert_eq!(noise(rig), Some(boolean(true)));
+            assert_eq!(rig.bands, clean.bands);
         }
         // The bands are Table 2's printed decimals.
         assert_eq!(s[0].bands[0].limit, Limit::Max(1.6104 * DEG));

@@ -134,12 +134,33 @@ class Law:
         return d
 
 
-def features(meas: np.ndarray, ref: list[tuple[float, float, float]],
+class Observer:
+    """C2's angle observer (``manip001_ppc.rs``, ``observed_angles``), which C3's features see:
+    q predicted with the trapezoid of the measured rates and corrected by 1 - exp(-dt / tau_q)
+    of its distance to the measured angle; the measured angle at the first sample or with
+    tau_q = 0. The same arithmetic in the same order, so the features agree to rounding."""
+
+    def __init__(self, tau_q: float) -> None:
+        self.tau_q = tau_q
+        self.last: tuple[np.ndarray, np.ndarray, float] | None = None
+
+    def __call__(self, q: np.ndarray, qd: np.ndarray, t: float) -> np.ndarray:
+        if self.last is not None and self.tau_q > 0.0 and t - self.last[2] > 0.0:
+            q_prev, qd_prev, t_prev = self.last
+            dt = t - t_prev
+            gain = -math.expm1(-dt / self.tau_q)
+            pred = q_prev + 0.5 * dt * (qd_prev + qd)
+            q = pred + gain * (q - pred)
+        self.last = (q, qd, t)
+        return q
+
+
+def features(meas: np.ndarray, q: np.ndarray, ref: list[tuple[float, float, float]],
              areas: tuple[float, float, float, float]) -> np.ndarray:
     """x_a: per joint [q (rad), 10 q_dot (rad/s), x3 / 10 kN, e1 (deg), q_d (rad)], as C3's,
-    with x3 = A1 P1 - A2 P2 from the plant's nominal areas (C3's nominal model is the plant's
-    geometry)."""
-    q, qd, p = meas[0:2], meas[2:4], meas[4:8]
+    with ``q`` the observed angles, x3 = A1 P1 - A2 P2 from the plant's nominal areas (C3's
+    nominal model is the plant's geometry)."""
+    qd, p = meas[2:4], meas[4:8]
     xa = []
     for i in range(2):
         x3 = areas[2 * i] * p[2 * i] - areas[2 * i + 1] * p[2 * i + 1]
@@ -287,6 +308,7 @@ class Loop:
             self.fmus[ident] = UnpackedFmu(path)
         ac = self.fmus["manip001_ac"]
         self.law = Law.of(lambda n: float(ac.var(n).start))
+        self.tau_q = float(self.fmus["manip001_ppc"].var("tau_q").start)
         plant = self.fmus["manip001"]
         a11, a12, a21, a22 = (float(plant.var(n).start) for n in ("a11", "a12", "a21", "a22"))
         self.areas = (a11, a12, a21, a22)
@@ -330,12 +352,13 @@ class Loop:
             vr_comp = vr(ctrl, ("u1_comp", "u2_comp"))
             vr_out = vr(ctrl, ("u1", "u2", "z2_1", "z2_2", "z3_1", "z3_2"))
             vr_c3 = vr(ctrl, ("fd1", "fd2", "q_hat", "stage_cost")) if comp is None else []
+            observer = Observer(self.tau_q)
             for k in range(n):
                 t = k * H
                 ref = excitation(t)
                 meas = np.array(plant.slave.getReal(vr_meas))
                 ctrl.slave.setReal(vr_in, [x for r in ref for x in r] + meas.tolist())
-                xa = features(meas, ref, self.areas)
+                xa = features(meas, observer(meas[0:2], meas[2:4], t), ref, self.areas)
                 if comp is not None:
                     fd = comp.command(xa, t)
                     ctrl.slave.setReal(vr_comp, fd.tolist())
@@ -345,13 +368,14 @@ class Loop:
                 out = np.array(ctrl.slave.getReal(vr_out))
                 u = out[0:2]
                 if comp is not None:
+                    # z1 as C2 computes it: from the observed angles.
                     delta = self.law.stage_cost(xa[[3, 8]], out[2:4], out[4:6], u)
                     q = comp.learn(xa, u, t, delta)
                 else:
                     fd1, fd2, q, delta = ctrl.slave.getReal(vr_c3)
                     fd = np.array([fd1, fd2])
                 rec["u"][k], rec["fd"][k], rec["q"][k], rec["delta"][k] = u, fd, q, delta
-                rec["e"][k] = xa[[3, 8]]
+                rec["e"][k] = [(meas[i] - ref[i][0]) / DEG for i in range(2)]
                 plant.slave.setReal(vr_u, u.tolist())
                 plant.do_step(t, H)
         finally:
