@@ -162,3 +162,28 @@ def test_001_training_is_deterministic(dist: Path, tmp_path: Path,
     ep = training_loop.episode(0.5, 3, c3_weights=tmp_path / "w0.json")
     assert np.all(np.isfinite(ep.u)) and np.max(np.abs(ep.fd)) > 0.0
     assert learned(train(4, tmp_path / "seed4.json")) != learned(out[0])
+
+
+@pytest.mark.fmu
+def test_001_plots_show_the_papers_figures(dist: Path, tmp_path: Path) -> None:
+    """Beside each joint's tracking (Figs. 9, 10) the plots show the valve command, C3's
+    compensation F_D (Fig. 11) and C2's network estimate (Fig. 12), each recorded and each
+    only where the controller has it; the family figure is written."""
+    from tests.harness.plots import plot_family, plotted_signals
+
+    run = _run(dist, "fmpy", "manip001_rig")
+    scs = {sc.id: sc for sc in run.family.scenarios}
+    want = {
+        "manip001_rig_pi": ["controller.u1"],
+        "manip001_rig_ppc": ["controller.u1", "controller.f1_hat_1"],
+        "manip001_rig_ac": ["controller.u1", "controller.fd1", "controller.f1_hat_1"],
+    }
+    for sid, signals in want.items():
+        sc = scs[sid]
+        assert plotted_signals(sc, run.results[sid], sc.axis("q1")) == signals
+    fd = run.results["manip001_rig_ac"]["controller.fd1"]
+    assert np.max(np.abs(fd)) <= 0.02 + 1e-12 and np.max(np.abs(fd)) > 0.0
+    paths = plot_family("manip001_rig", run.family.scenarios, run.results,
+                        [sc.id for sc in run.family.scenarios], tmp_path)
+    assert [p.name for p in paths] == ["manip001_rig_q1.png", "manip001_rig_q2.png"]
+    assert all(p.stat().st_size > 10_000 for p in paths)

@@ -101,6 +101,10 @@ pub struct Axis {
     /// Time window `[from, to]` (s) the axis's metrics are computed over; `None`: the whole
     /// run. A windowed axis is a second view of signals another axis shows whole.
     pub window: Option<(f64, f64)>,
+    /// Signals plotted under the axis's tracking (`component.variable`, Real, computed by the
+    /// model): its control input and what the paper's figures show beside it (a compensation,
+    /// an estimate). Empty: the controller's `u`, when it has one.
+    pub plot: Vec<String>,
 }
 
 /// The metrics a band can limit.
@@ -279,7 +283,15 @@ impl Scenario {
             lower: None,
             upper: None,
             window: None,
+            plot: Vec::new(),
         });
+        self
+    }
+    /// Plots `signal` under the axis added last (see [`Axis::plot`]).
+    pub fn plot(mut self, signal: &str) -> Scenario {
+        if let Some(axis) = self.axes.last_mut() {
+            axis.plot.push(signal.to_owned());
+        }
         self
     }
     /// Restricts the metrics of the axis added last to `[from, to]` (s).
@@ -561,6 +573,21 @@ impl Scenario {
                     _ => {}
                 }
             }
+            for signal in &a.plot {
+                match self.resolve(models, signal) {
+                    Err(e) => p.push(format!("axis {} plot: {e}", a.name)),
+                    Ok((_, _, decl)) => {
+                        let computed =
+                            matches!(decl.causality, Causality::Output | Causality::Local);
+                        if decl.kind != Kind::Real || !computed {
+                            p.push(format!(
+                                "axis {} plot: {signal} is not a Real signal the model computes",
+                                a.name
+                            ));
+                        }
+                    }
+                }
+            }
             for (what, signal) in signals {
                 match self.resolve(models, signal) {
                     Err(e) => p.push(format!("axis {} {what}: {e}", a.name)),
@@ -796,6 +823,8 @@ struct AxisJson<'a> {
     upper: Option<Json>,
     #[serde(skip_serializing_if = "Option::is_none")]
     window: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "<[String]>::is_empty")]
+    plot: &'a [String],
 }
 
 fn bound_json(b: &Option<Bound>) -> Option<Json> {
@@ -815,6 +844,7 @@ impl<'a> From<&'a Axis> for AxisJson<'a> {
             lower: bound_json(&a.lower),
             upper: bound_json(&a.upper),
             window: a.window.map(|(from, to)| [from, to]),
+            plot: &a.plot,
         }
     }
 }

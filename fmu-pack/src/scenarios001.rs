@@ -159,6 +159,16 @@ fn scenario(suffix: &str, model: &str, row: usize, adapt: bool, noise: bool) -> 
                 Some(Bound::Signal(format!("controller.{axis}_upper"))),
             );
         }
+        // Beside the tracking (Figs. 9, 10): the valve command, C3's compensation F_D (Fig. 11)
+        // and C2's network estimate of the unmodelled error (Fig. 12).
+        let k = j + 1;
+        s = s.plot(&format!("controller.u{k}"));
+        if row == 2 {
+            s = s.plot(&format!("controller.fd{k}"));
+        }
+        if row >= 1 {
+            s = s.plot(&format!("controller.f1_hat_{k}"));
+        }
         let joint = ["boom", "arm"][j];
         let [me, mu, sigma] = TABLE2[row][j];
         for (metric, value, name) in [

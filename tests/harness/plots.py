@@ -1,6 +1,7 @@
 """PNG plots of one run (matplotlib, Agg backend): per axis, reference and response, the
 tracking error (with the barrier bounds moved into error coordinates when the axis has them)
-and the control input."""
+and one panel per plotted signal: the axis's ``plot`` list (its control input, a compensation,
+an estimate), or else the controller's ``u``."""
 
 from __future__ import annotations
 
@@ -24,6 +25,14 @@ def control_signal(sc: Scenario, result: SimResult) -> str | None:
     return name if name in result else None
 
 
+def plotted_signals(sc: Scenario, result: SimResult, axis: Axis) -> list[str]:
+    """The recorded signals of ``axis.plot``, or else the controller's ``u``."""
+    if axis.plot:
+        return [s for s in axis.plot if s in result]
+    control = control_signal(sc, result)
+    return [control] if control else []
+
+
 def _bound(result: SimResult, b: str | float | None) -> np.ndarray | None:
     if b is None:
         return None
@@ -33,8 +42,8 @@ def _bound(result: SimResult, b: str | float | None) -> np.ndarray | None:
 
 
 def plot_axis(sc: Scenario, result: SimResult, axis: Axis, path: Path) -> Path:
-    control = control_signal(sc, result)
-    rows = 3 if control else 2
+    extra = plotted_signals(sc, result, axis)
+    rows = 2 + len(extra)
     fig, axs = plt.subplots(rows, 1, sharex=True, figsize=(8, 2.6 * rows))
     t = result.time
     r, y = result[axis.reference], result[axis.measured]
@@ -55,10 +64,10 @@ def plot_axis(sc: Scenario, result: SimResult, axis: Axis, path: Path) -> Path:
     axs[1].axhline(0.0, color="0.6", lw=0.6)
     axs[1].set_ylabel(f"error{unit}")
     axs[1].legend(loc="best", fontsize=7)
-    if control:
-        axs[2].plot(t, result[control], "C2", lw=1, label=control)
-        axs[2].set_ylabel("control input")
-        axs[2].legend(loc="best", fontsize=7)
+    for k, signal in enumerate(extra):
+        axs[2 + k].plot(t, result[signal], "C2", lw=1, label=signal)
+        axs[2 + k].set_ylabel(signal.split(".", 1)[-1] if axis.plot else "control input")
+        axs[2 + k].legend(loc="best", fontsize=7)
     axs[-1].set_xlabel("time [s]")
     for a in axs:
         a.grid(True, lw=0.3)
@@ -77,25 +86,35 @@ def plot_all(sc: Scenario, result: SimResult, out_dir: Path, suffix: str = "") -
 
 def plot_family(name: str, scenarios: Sequence[Scenario], results: Mapping[str, SimResult],
                 labels: Sequence[str], out_dir: Path) -> list[Path]:
-    """Per axis of the first scenario: every scenario's error on one panel and its control
-    input on another, labelled with ``labels`` (the controllers)."""
+    """Per axis of the first scenario: every scenario's error on one panel and, on one panel
+    per plotted signal (a scenario's axis ``plot`` list by variable name, or its controller's
+    ``u``), every scenario that records it, labelled with ``labels`` (the controllers)."""
     paths = []
     for axis in (a for a in scenarios[0].axes if a.window is None):
-        fig, axs = plt.subplots(2, 1, sharex=True, figsize=(8, 5.2))
-        unit = f" [{axis.unit}]" if axis.unit else ""
+        panels: dict[str, list[tuple[int, str, np.ndarray, np.ndarray]]] = {}
+        errors = []
         for i, (sc, label) in enumerate(zip(scenarios, labels)):
             res = results[sc.id]
             ax = next(a for a in sc.axes if a.name == axis.name)
-            axs[0].plot(res.time, res[ax.measured] - res[ax.reference], f"C{i}", lw=1,
-                        label=label)
-            control = control_signal(sc, res)
-            if control:
-                axs[1].plot(res.time, res[control], f"C{i}", lw=1, label=label)
+            errors.append((i, label, res.time, res[ax.measured] - res[ax.reference]))
+            for signal in plotted_signals(sc, res, ax):
+                title = signal.split(".", 1)[-1] if ax.plot else "control input"
+                panels.setdefault(title, []).append((i, label, res.time, res[signal]))
+        fig, axs = plt.subplots(1 + max(1, len(panels)), 1, sharex=True,
+                                figsize=(8, 2.6 * (1 + max(1, len(panels)))))
+        unit = f" [{axis.unit}]" if axis.unit else ""
+        for i, label, t, e in errors:
+            axs[0].plot(t, e, f"C{i}", lw=1, label=label)
+        for a, (title, traces) in zip(axs[1:], panels.items()):
+            for i, label, t, x in traces:
+                a.plot(t, x, f"C{i}", lw=1, label=label)
+            a.set_ylabel(title)
         axs[0].axhline(0.0, color="0.6", lw=0.6)
         axs[0].set_ylabel(f"error {axis.name}{unit}")
         axs[0].set_title(f"{name}: axis {axis.name}")
-        axs[1].set_ylabel("control input")
-        axs[1].set_xlabel("time [s]")
+        if not panels:
+            axs[1].set_ylabel("control input")
+        axs[-1].set_xlabel("time [s]")
         for a in axs:
             a.grid(True, lw=0.3)
             a.legend(loc="best", fontsize=7)

@@ -40,6 +40,9 @@ class Axis:
     upper: str | float | None = None
     # Time window [from, to] (s) of the axis's metrics; None: the whole run.
     window: tuple[float, float] | None = None
+    # Signals plotted under the tracking (the control input, a compensation, an estimate);
+    # empty: the controller's `u`.
+    plot: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -128,6 +131,7 @@ def _axis(d: dict[str, Any]) -> Axis:
         lower=d.get("lower"),
         upper=d.get("upper"),
         window=(float(d["window"][0]), float(d["window"][1])) if "window" in d else None,
+        plot=tuple(str(x) for x in d.get("plot", ())),
     )
 
 
@@ -220,7 +224,7 @@ def validate_scenario(sc: Scenario) -> None:
             raise ValueError(f"{sc.id}: parameters for unknown component {c!r}")
     names = {a.name for a in sc.axes}
     for ax in sc.axes:
-        for q in (ax.reference, ax.measured):
+        for q in (ax.reference, ax.measured, *ax.plot):
             if split_var(q)[0] not in comps:
                 raise ValueError(f"{sc.id}: axis {ax.name} names unknown component in {q}")
     for b in sc.bands:

@@ -18,7 +18,9 @@ error is small enough. Here:
   Q^2/2 through the critic) with ``jax.grad``: the same laws as C3's online adaptation, derived
   by automatic differentiation instead of C3's hand-written backpropagation.
   ``tests/test_manip001.py`` runs both on one episode and requires the same F_D, Q and commands,
-  which checks each implementation against the other.
+  which checks each implementation against the other. The actor's angles are C2's observed
+  ones (``Observer``, the same filter as C2's ``tau_q`` observer, its constant read from C2's
+  model description).
 - *Excitation trajectory* (Fig. 7; its shape is not printed): two sines per joint about the
   scenarios' working range, at rest at t = 0: boom 20 + 8 (1 - cos 0.3 t) + 2 (1 - cos 0.7 t)
   deg, arm -75 + 12 (1 - cos 0.25 t) + 4 (1 - cos 0.6 t) deg; the plant starts on its t = 0 pose.
