@@ -120,7 +120,10 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
             .barriers(
                 Some(Bound::Signal(format!("controller.q_lo_{j}"))),
                 Some(Bound::Signal(format!("controller.q_hi_{j}"))),
-            );
+            )
+            // The joint's two valve commands under its tracking in the plots.
+            .plot(&format!("controller.u1_{j}"))
+            .plot(&format!("controller.u2_{j}"));
         // The same signals in the transient and in the steady phase (metrics only).
         for (phase, from, to) in [
             ("transient", 0.0, TRANSIENT_END),
