@@ -33,8 +33,8 @@
 //!   the critic's targets grow faster than it learns, and the loop diverges within 0.3 s.
 //! - *Inputs, scaled to O(1):* x_a = per joint [q (rad), 10 q̇ (rad/s), x3 / 10 kN
 //!   (A1 P1 − A2 P2), e1 (deg), q_d (rad)], boom then arm, with q and e1 from C2's angle
-//!   observer (with the rig's sensor noise the raw angles through the actor drive the loop off
-//!   its bounds, frozen or online); x_c = [x_a, u / 10 V].
+//!   observer (the angles C2 itself uses; the raw ones carry the sensor noise); x_c = [x_a,
+//!   u / 10 V].
 //! - *Critic update (42)-(45).* Temporal difference at the next sample with the new sample's
 //!   Q̂ as the target (semi-gradient): Δw_c = h_c e_c ∂Q̂(k)/∂w_c, h_c = 0.01, λ = 0.9.
 //! - *Actor update (47)-(49).* Δw_a = −h_a Q̂ (∂Q̂/∂u)(∂F_D/∂w_a) (∂u/∂F_D = 1 unsaturated,

@@ -37,8 +37,8 @@
 //! - 0.9 with `tau_q` = 0.04 s: holds in libcosim noise-free and holds the rig's noise in the
 //!   harness master for 9 of the noise seeds 1-12 (7, 8 and 10 diverge within the first
 //!   0.1 s, in the start-up transient); 1.5 times the noise diverges;
-//! - 0.95 (`tau_q` = 0.05 s): holds 11 of those 12 seeds and 1.5 times the noise, but diverges in libcosim even
-//!   noise-free.
+//! - 0.95 (`tau_q` = 0.05 s): holds 11 of those 12 seeds and 1.5 times the noise, but
+//!   diverges in libcosim even noise-free.
 //!
 //! **Angle observer** (not in the paper): the angles are computed from the cylinder sensors,
 //! whose noise the barriers' steep Φ near zero error amplifies. `tau_q` = 0.04 s: the angle is
