@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import SCENARIO
-from tests.harness import cosim, master, metrics
+from tests.harness import checks, cosim, master, metrics
 from tests.harness.result import SimResult
 from tests.harness.scenario import Scenario, load_scenario
 from tests.harness.ssp import SystemStructure, consistency_problems, extracted_ssp
@@ -94,6 +94,7 @@ def test_libcosim_holds_the_bands(scenario: Scenario, cosim_run: SimResult) -> N
     m = metrics.compute_metrics(cosim_run, scenario)
     print(m)
     assert metrics.check_bands(m, scenario.bands) == []
+    assert not any(b.expect for b in scenario.bands), "the PID's bands hold in both masters"
 
 
 def test_masters_agree(scenario: Scenario, fmpy_run: SimResult, cosim_run: SimResult) -> None:
@@ -126,42 +127,26 @@ def _servo_scenarios() -> list[str]:
                   if not p.name.endswith(".family.json"))
 
 
-LIBCOSIM_EXPECTED_FAILURES = {
-    "servo_sine_ac": "with libcosim's extra step of delay the AC's spread of |e| is 1.177 mm "
-                     "against Table 2's 1.162 (max and mean hold; all three hold in the "
-                     "harness master)",
-    "servo_multisine_ac": "the AC with the paper's gains misses Table 3's mean and spread in any "
-                          "master",
-}
+def _bands_as_recorded(sc: Scenario, res: SimResult, which: str) -> list[checks.Verdict]:
+    """Every band of ``sc`` judged against its record for master ``which``."""
+    return checks.verdicts(checks.scenario_checks(sc, metrics.compute_metrics(res, sc)), which)
 
 
 @pytest.mark.parametrize("scenario_id", _servo_scenarios() or ["none"])
 def test_every_servo_scenario_holds_its_bands_in_libcosim(dist: Path, scenario_id: str) -> None:
     """libcosim is a Jacobi master: the scenario's ``jacobi_parameters`` (the model-based
-    controllers' ``t_delay = h``) are applied, the bands are the same as in the harness."""
+    controllers' ``t_delay = h``) are applied, the bands are the same as in the harness; each
+    band holds or misses exactly as recorded for libcosim (side and figure)."""
     assert scenario_id != "none", "no seed-002 scenario in dist/"
     sc = load_scenario(dist / f"{scenario_id}.json")
     with extracted_ssp(sc.ssp) as system:
         res = cosim.run(sc, system)
-    failures = metrics.check_bands(metrics.compute_metrics(res, sc), sc.bands)
-    reason = LIBCOSIM_EXPECTED_FAILURES.get(scenario_id)
-    if reason is not None:
-        assert failures, f"XPASS: remove the expected failure ({reason})"
-        pytest.xfail(reason)
-    assert failures == []
+    assert checks.problems(_bands_as_recorded(sc, res, "libcosim")) == []
 
 
 # --- the seed-000 trench in libcosim -------------------------------------------------------------
 
 TRENCH = "excavator000_trench_tsblf"
-TRENCH_JACOBI = ("libcosim's extra step of loop delay (a Jacobi master) leaves the TSBLF's narrow "
-                 "margin: the transient agrees with the harness master, then the boom and stick "
-                 "oscillate and leave F1 from about 2.5 s (2570 / 2287 / 138 samples outside). "
-                 "The controller's valve-lag compensation has the same margin in the Rust tests "
-                 "(tau_close 5 ms and 15 ms both leave F1), and a delay compensation would have "
-                 "to predict the plant one step ahead")
-
-
 @pytest.fixture(scope="module")
 def trench_runs(dist: Path) -> tuple[Scenario, SimResult, SimResult]:
     sc = load_scenario(dist / f"{TRENCH}.json")
@@ -181,10 +166,16 @@ def test_trench_transient_agrees_in_both_masters(
             assert b[axis][k] == pytest.approx(a[axis][k], rel=AGREEMENT), (axis, k)
 
 
-def test_trench_holds_its_barrier_bands_in_libcosim(
+def test_trench_bands_are_as_recorded_in_libcosim(
         trench_runs: tuple[Scenario, SimResult, SimResult]) -> None:
-    sc, _, theirs = trench_runs
-    m = metrics.compute_metrics(theirs, sc)
-    failures = metrics.check_bands(m, [b for b in sc.bands if b.metric == "barrier_violations"])
-    assert failures, f"XPASS: remove the expected failure ({TRENCH_JACOBI})"
-    pytest.xfail(TRENCH_JACOBI)
+    """Exactly the bands recorded for libcosim miss there, each on its side at its figure (the
+    TSBLF leaves F1 from about 2.5 s under the Jacobi master's extra step of delay), and the
+    others hold; in the harness master every barrier band holds."""
+    sc, ours, theirs = trench_runs
+    assert checks.problems(_bands_as_recorded(sc, theirs, "libcosim")) == []
+    assert checks.problems(_bands_as_recorded(sc, ours, "fmpy")) == []
+    missed = {v.check.key for v in _bands_as_recorded(sc, theirs, "libcosim")
+              if not v.check.holds}
+    assert f"{TRENCH}:q_boom.barrier_violations" in missed
+    assert all(v.check.holds for v in _bands_as_recorded(sc, ours, "fmpy")
+               if v.check.key.endswith("barrier_violations"))

@@ -1,23 +1,32 @@
-"""Scenario families: the comparison checks on synthetic metrics, and the written family files."""
+"""Scenario families: the checks and their recorded expectations on fabricated metrics (each
+kind of expectation can fail), the written family files, and every family run in the harness
+master with every check as recorded where it is declared (fmu-pack, ``expect`` fields)."""
 
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
 
+from tests.harness import checks
+from tests.harness.checks import Check, Expect, judge
 from tests.harness.family import (
     Family,
     FamilyRun,
     Ordering,
     Ratio,
-    check_orderings,
-    check_ratios,
+    family_checks,
     load_family,
     markdown,
+    ordering_checks,
+    ratio_checks,
     run_family,
 )
+from tests.harness.scenario import Band
+
+REPO = Path(__file__).resolve().parent.parent
 
 
 def fam(orderings: list[Ordering], ratios: list[Ratio]) -> Family:
@@ -29,12 +38,22 @@ def metrics(**mean: float) -> dict[str, dict[str, dict[str, float]]]:
     return {s: {"y": {"mean_abs_error": v}} for s, v in mean.items()}
 
 
+def fail(side: str, value: float, tol: float = 0.05) -> dict[str | None, Expect]:
+    return {None: Expect("fail", "a recorded reason", side, value, tol)}
+
+
 def test_ordering_strictly_ascending() -> None:
     f = fam([Ordering("mean_abs_error", "y", ["a", "b", "c"], "paper")], [])
-    assert check_orderings(f, metrics(a=1.0, b=2.0, c=3.0)) == []
-    [msg] = check_orderings(f, metrics(a=1.0, b=3.0, c=2.0))
-    assert "does not hold" in msg and "paper" in msg
-    assert check_orderings(f, metrics(a=1.0, b=1.0, c=2.0)) != []  # a tie is not "better"
+    [c] = ordering_checks(f, metrics(a=1.0, b=2.0, c=3.0))
+    assert c.holds and c.value == pytest.approx(2.0 / 3.0)
+    [c] = ordering_checks(f, metrics(a=1.0, b=3.0, c=2.0))
+    assert not c.holds and c.side == "above" and c.value == pytest.approx(1.5)
+    assert "does not hold" in c.detail and "paper" in c.detail
+    [c] = ordering_checks(f, metrics(a=1.0, b=1.0, c=2.0))
+    assert not c.holds and c.value == 1.0  # a tie is not "better"
+    [c] = ordering_checks(f, metrics(a=0.0, b=0.0, c=2.0))
+    assert not c.holds and c.value == 1.0  # 0 against 0 is a tie too
+    assert c.key == "ordering:y.mean_abs_error:a<b<c"
 
 
 def test_ordering_on_the_mean_over_several_axes() -> None:
@@ -46,18 +65,144 @@ def test_ordering_on_the_mean_over_several_axes() -> None:
                 for s, v in (("x", x), ("y", y))}
 
     # x is worse on j1 but better on the mean
-    assert check_orderings(f, m((3.0, 1.0), (2.5, 2.0))) == []
-    assert check_orderings(f, m((3.0, 2.0), (2.5, 2.0))) != []
+    assert ordering_checks(f, m((3.0, 1.0), (2.5, 2.0)))[0].holds
+    assert not ordering_checks(f, m((3.0, 2.0), (2.5, 2.0)))[0].holds
 
 
 def test_ratio_band() -> None:
     r = Ratio("mean_abs_error", "y", "a", "base", 0.38, (0.25, 0.57), "Table 2")
     f = fam([], [r])
-    assert check_ratios(f, metrics(a=0.4, base=1.0)) == []
-    [msg] = check_ratios(f, metrics(a=0.6, base=1.0))
-    assert "0.600" in msg and "paper 0.380" in msg and "Table 2" in msg
-    assert check_ratios(f, metrics(a=0.2, base=1.0)) != []
-    assert check_ratios(f, metrics(a=0.3, base=0.0)) != []  # a zero baseline is no pass
+    assert ratio_checks(f, metrics(a=0.4, base=1.0))[0].holds
+    [c] = ratio_checks(f, metrics(a=0.6, base=1.0))
+    assert not c.holds and c.side == "above"
+    assert "0.6" in c.detail and "paper 0.38" in c.detail and "Table 2" in c.detail
+    [c] = ratio_checks(f, metrics(a=0.2, base=1.0))
+    assert c.side == "below"
+    assert not ratio_checks(f, metrics(a=0.3, base=0.0))[0].holds  # a zero baseline is no pass
+    assert r.key == "ratio:a/base:y.mean_abs_error"
+
+
+# --- each kind of expectation can fail: passed, the other way, moved ----------------------------
+
+def _band_check(value: float, expect: dict[str | None, Expect], **limit: float) -> Check:
+    band = Band("mean_abs_error", "y", expect=expect, **limit)  # type: ignore[arg-type]
+    return checks.band_check("s", band, {"y": {"mean_abs_error": value}})
+
+
+def test_a_band_expected_to_miss_above_fails_when_it_passes_goes_below_or_moves() -> None:
+    exp = fail("above", 2.0)
+    assert judge(_band_check(2.05, exp, max=1.0), "fmpy").status == "expected failure"
+    assert judge(_band_check(0.5, exp, max=1.0), "fmpy").status == "XPASS"
+    assert judge(_band_check(2.5, exp, max=1.0), "fmpy").status == "MOVED"
+    assert judge(_band_check(1.5, exp, max=1.0), "fmpy").status == "MOVED"
+    # A range band, expected above, that misses below: went the other way.
+    v = judge(_band_check(0.1, exp, range=(0.5, 1.0)), "fmpy")
+    assert v.status == "OTHER SIDE" and not v.ok
+    # Without an expectation a miss is a failure, and the message names the band.
+    v = judge(_band_check(2.0, {}, max=1.0), "fmpy")
+    assert v.status == "FAILED" and "s:y.mean_abs_error = 2" in v.text
+
+
+def test_t1_better_than_the_paper_cannot_hide_worse_than_the_paper() -> None:
+    """T1: BLBAC_BETTER, PPC_EXACT, FL_EXACT said "below the band, never above", but any miss read
+    XFAIL. Recorded below, a ratio that regresses above the band now fails."""
+    r = Ratio("mean_abs_error", "y", "a", "base", 0.38, (0.25, 0.57), "Table 2",
+              expect=fail("below", 0.06, 0.1))
+    f = fam([], [r])
+    [c] = ratio_checks(f, metrics(a=0.06, base=1.0))
+    assert judge(c, "fmpy").ok
+    [c] = ratio_checks(f, metrics(a=0.9, base=1.0))  # worse than the paper
+    assert judge(c, "fmpy").status == "OTHER SIDE"
+    [c] = ratio_checks(f, metrics(a=0.2, base=1.0))  # still below, but 3x the recorded figure
+    assert judge(c, "fmpy").status == "MOVED"
+    [c] = ratio_checks(f, metrics(a=0.4, base=1.0))
+    assert judge(c, "fmpy").status == "XPASS"
+
+
+def test_t2_one_key_per_metric_and_axis() -> None:
+    """T2: ``servo_multisine_ac:bands`` hid Me behind mu. Each band is its own check: with mu
+    recorded as an expected failure, a failing Me is still reported."""
+    from tests.harness.scenario import Scenario
+
+    bands = [Band("max_abs_error", "y", max=1.0),
+             Band("mean_abs_error", "y", max=1.0, expect=fail("above", 2.0))]
+    sc = Scenario(id="s", seed="002", plant="p", controller="c", ssp=Path("x.ssp"),
+                  components={}, parameters={}, connections=[], coupling_order=[],
+                  start_time=0.0, stop_time=1.0, step=0.1, axes=[], bands=bands)
+    cs = checks.scenario_checks(sc, {"y": {"max_abs_error": 3.0, "mean_abs_error": 2.0}})
+    assert [c.key for c in cs] == ["s:y.max_abs_error", "s:y.mean_abs_error"]
+    problems = checks.problems(checks.verdicts(cs, "fmpy"))
+    assert len(problems) == 1 and "s:y.max_abs_error" in problems[0]
+
+
+def test_t3_no_whole_test_expected_failures_nor_hand_kept_lists() -> None:
+    """T3: a whole-test xfail passed for any exception (a broken FMU, a KeyError). No test may
+    mark itself as an expected failure; the expectations live with the checks."""
+    offenders = []
+    for path in sorted((REPO / "tests").rglob("*.py")):
+        text = path.read_text()
+        for pattern in (r"pytest\.xfail\(", r"mark\.xfail", r"EXPECTED_FAILURES\s*[:=]",
+                        r"LIBCOSIM_DIFFERENCES\s*[:=]"):
+            if path.name != "test_family.py" and re.search(pattern, text):
+                offenders.append(f"{path.relative_to(REPO)}: {pattern}")
+    assert offenders == []
+    # And a missing metric is an error, not a failed (hence "expected") check.
+    with pytest.raises(KeyError):
+        checks.band_check("s", Band("rmse", "y", max=1.0), {"y": {}})
+
+
+def test_t4_a_figure_far_better_than_the_paper_is_flagged() -> None:
+    """T4: every per-scenario band is an upper bound at the paper's figure, so an ideal plant
+    passes them all. Ours over the paper's is reported, and below 1/5 flagged."""
+    band = Band("mean_abs_error", "y", max=1.0, paper=1.0)
+    ideal = checks.band_check("s", band, {"y": {"mean_abs_error": 0.1}})
+    assert ideal.holds and ideal.paper_ratio == pytest.approx(0.1) and ideal.far_better
+    near = checks.band_check("s", band, {"y": {"mean_abs_error": 0.5}})
+    assert near.holds and not near.far_better
+    lines = checks.expected_failures_markdown(checks.verdicts([ideal, near], "fmpy"))
+    text = "\n".join(lines)
+    assert "s:y.mean_abs_error" in text and "not ideal" in text and text.count("`s:") == 1
+
+
+def test_t5_an_improvement_ratio_excludes_no_change(dist: Path) -> None:
+    """T5: "C3 improves on C2" passed for a C3 identical to C2 (the band reached 1). Every
+    improvement band of every family now caps strictly below 1, and a ratio of 1 fails it."""
+    n = 0
+    for p in sorted(dist.glob("*.family.json")):
+        f = load_family(p)
+        for r in f.ratios:
+            if r.paper < 1.0:
+                n += 1
+                assert r.range[1] < 1.0, (p.name, r.key, r.range)
+                [c] = ratio_checks(fam([], [r]), {r.scenario: {r.axis: {r.metric: 1.0}},
+                                                  r.baseline: {r.axis: {r.metric: 1.0}}})
+                assert not c.holds and c.side == "above", r.key
+    assert n > 0
+
+
+def test_an_expectation_for_another_master_applies_only_there() -> None:
+    exp = {"libcosim": Expect("fail", "Jacobi delay", "above", 2.0, 0.05)}
+    c = _band_check(2.0, exp, max=1.0)
+    assert judge(c, "libcosim").ok and judge(c, "fmpy").status == "FAILED"
+    # A pass recorded for one master overrides a failure expected in every other.
+    exp = {**fail("above", 2.0), "libcosim": Expect("pass", "holds with the delay")}
+    assert judge(_band_check(0.5, exp, max=1.0), "libcosim").ok
+    assert judge(_band_check(2.0, exp, max=1.0), "libcosim").status == "FAILED"
+
+
+def test_bad_expectation_records_are_refused() -> None:
+    with pytest.raises(ValueError, match="side"):
+        checks.parse_expect({"outcome": "fail", "side": "left", "value": 1, "tolerance": 0.1,
+                             "reason": "r"}, "b")
+    with pytest.raises(ValueError, match="reason"):
+        checks.parse_expect({"outcome": "fail", "side": "above", "value": 1, "tolerance": 0.1},
+                            "b")
+    with pytest.raises(ValueError, match="tolerance"):
+        checks.parse_expect({"outcome": "fail", "side": "above", "value": 1, "tolerance": 0,
+                             "reason": "r"}, "b")
+    with pytest.raises(ValueError, match="master"):
+        checks.parse_expectations({"expect_by_master": {"ecos": {"outcome": "pass",
+                                                                 "reason": "r"}}}, "b")
 
 
 def test_written_families_load(dist: Path) -> None:
@@ -77,189 +222,6 @@ def test_written_families_load(dist: Path) -> None:
 
 # --- the families in dist/, run in the harness master ---------------------------------------
 
-# Strict expected failures: (family, check) -> the reason. A check listed here must fail (else
-# the test fails: remove the mark); a failing check not listed fails the test. Checks are
-# "<scenario>:bands" (the scenario's own bands), "ordering:<metric>" and "ratio:<scenario>".
-AC_SLOW = ("the AC with the paper's gains (k01 2, k02 3, k03 3 1/s) is slower than the PID on "
-           "this plant: on the sine its mean |e| beats the PID's but its max and spread do not; "
-           "on the multi-sine x 0.1 its mean and spread miss Table 3 (0.45 / 0.28 mm against "
-           "0.22 / 0.26); see fmu-controller/src/servo002_ac.rs")
-BLBAC_BETTER = ("BLBAC's model-based discretisation makes it far better relative to the PID than "
-                "the paper's (mean |e| 6 % and 1.5 % of the PID's against 38 % and 27 %); it is "
-                "below the band, never above")
-EXPECTED_FAILURES: dict[tuple[str, str], str] = {
-    ("servo_sine", "ordering:max_abs_error"): AC_SLOW,
-    ("servo_sine", "ordering:std_abs_error"): AC_SLOW,
-    ("servo_sine", "ratio:servo_sine_blbac"): BLBAC_BETTER,
-    ("servo_multisine", "servo_multisine_ac:bands"): AC_SLOW,
-    ("servo_multisine", "ordering:mean_abs_error"): AC_SLOW,
-    ("servo_multisine", "ordering:std_abs_error"): AC_SLOW,
-    ("servo_multisine", "ratio:servo_multisine_ac"): AC_SLOW,
-    ("servo_multisine", "ratio:servo_multisine_blbac"): BLBAC_BETTER,
-}
-
-# Seed 004 (measured with the harness master; see the README's seed-004 table).
-NN_PAPER = ("the paper's appendix network is 0.48-1.40 x the analytic b^-1 of the simulated "
-            "cylinder, outside the paper's own +/-25 % margin, so FL-neural with the paper's "
-            "weights tracks about twice as badly as on the rig (fmu-controller/src/cyl004_fl.rs)")
-FL_EXACT = ("the simulated cylinder is FL-analytic's nominal model (exactly at 30 C, up to the oil "
-            "model at 20/40 C) and has none of the rig's unmodelled effects, so FL-analytic gains "
-            "far more over the PID than on the rig")
-PID_RIG = ("PID and PID+FF with the paper's gains land 1-20 % (sine) and up to 1.8x (polynomial, "
-           "PID+FF at 20/30 C) above the rig's figures on this plant model")
-RT_20C = ("the retrained network, fitted on Table 2's P-controlled sines, misses RMSE by 8-15 % "
-          "at 20 C (and the 40 C sine)")
-_T = ("poly", "sine")
-_C = (20, 30, 40)
-EXPECTED_FAILURES.update({
-    **{(f"cyl004_{t}_{c}c", f"cyl004_{t}_{c}c_fl_nn:bands"): NN_PAPER for t in _T for c in _C},
-    **{(f"cyl004_{t}_{c}c", f"ratio:cyl004_{t}_{c}c_fl_nn"): NN_PAPER for t in _T for c in _C},
-    **{(f"cyl004_{t}_{c}c", "ordering:rmse"): "FL-neural is not the best: " + NN_PAPER
-       for t in _T for c in _C},
-    **{(f"cyl004_{t}_{c}c", f"ratio:cyl004_{t}_{c}c_fl"): FL_EXACT
-       for t, c in [("poly", 20), ("poly", 30), ("sine", 20), ("sine", 30), ("sine", 40)]},
-    **{(f"cyl004_sine_{c}c", f"cyl004_sine_{c}c_{k}:bands"): PID_RIG
-       for c in _C for k in ("pid", "pidff")},
-    **{(f"cyl004_poly_{c}c", f"cyl004_poly_{c}c_pidff:bands"): PID_RIG for c in (20, 30)},
-    ("cyl004_poly_20c", "ratio:cyl004_poly_20c_pidff"): PID_RIG,
-    **{(f, f"{f}_fl_nn_rt:bands"): RT_20C
-       for f in ("cyl004_poly_20c", "cyl004_sine_20c", "cyl004_sine_40c")},
-})
-
-
-# Seed 000 (measured with the harness master on the disturbed ISSA trench; README's seed-000
-# table). All three controllers keep e1 inside F1 at every sample, but the ranking is not the
-# paper's.
-CROSS_TERM = ("the barrier laws cancel the step-2 cross term with b2 K e3 / b3, which for small "
-              "errors scales the velocity error into the force loop by (F3/F2)^2, about 120 at "
-              "steady state with e3 in 10 MPa: it drives the stick's and bucket's valves into "
-              "saturation (bang-bang at about 8 Hz); the unbounded SMC's cross term is about 120 "
-              "times smaller, so its error range is the lowest: transient 0.0103 / 0.0097 / "
-              "0.0088 rad, steady 0.0101 / 0.0073 / 0.0060 rad (TSBLF / TLBLF / SMC)")
-BUCKET_OVERSHOOT = ("the bucket's overshoot is a tie: 0.177 % (TSBLF) against 0.174 % (TLBLF) of "
-                    "its 1.44 rad stroke")
-SETTLED = ("the error starts inside the harness's settling band (2 % of the joint's range) and "
-           "stays there, so both settling times are 0; the paper's settling criterion is not "
-           "given")
-NN_TRACK = ("the networks (one input each, phi(q_i) for f1_hat and phi(q_dot_i) for f2_hat, "
-            "adaptation gains cut to 0.1 / 0.2 for stability) absorb every mismatch of the loop "
-            "(valve-lag residual, valve saturation), not only the unmodelled terms, and start at "
-            "W0 = 0.2 (f1_hat(0) = 0.36 rad/s2 against a true term near 0): RMS error 0.5 to 11 "
-            "times the true term's RMS")
-BUCKET_BACK = ("the bucket's held chamber swings between 0.1 and 8 MPa while its active valve "
-               "saturates bang-bang (about 8 Hz): mean |P - 2 MPa| 1.2 MPa (TSBLF, TLBLF) and "
-               "0.5 MPa (SMC)")
-_ALL_NN = ("f1_boom", "f2_boom", "f1_stick", "f2_stick", "f1_bucket", "f2_bucket")
-_NN_FAILS = {  # (family, scenario) -> the network axes that miss the band
-    ("excavator000_trench", "excavator000_trench_tsblf"): _ALL_NN,
-    ("excavator000_trench", "excavator000_trench_tlblf"): _ALL_NN[1:],
-    ("excavator000_trench", "excavator000_trench_smc"): _ALL_NN,
-    ("excavator000_planners", "excavator000_trench_tsblf"): _ALL_NN,
-    ("excavator000_planners", "excavator000_trench_ssa_tsblf"): _ALL_NN,
-}
-EXPECTED_FAILURES.update({
-    **{(f, f"{sc}:bands:{a}"): NN_TRACK for (f, sc), axes in _NN_FAILS.items() for a in axes},
-    **{(f, f"{sc}:bands:p_back_bucket"): BUCKET_BACK for f, sc in _NN_FAILS},
-    **{("excavator000_trench_nominal", f"excavator000_trench_{c}_nominal:bands:p_back_bucket"):
-       BUCKET_BACK for c in ("tsblf", "tlblf", "smc")},
-    **{("excavator000_trench",
-        f"ordering:q_boom_{p}+q_stick_{p}+q_bucket_{p}.error_range"): CROSS_TERM
-       for p in ("transient", "steady")},
-    ("excavator000_trench", "ordering:q_bucket.overshoot"): BUCKET_OVERSHOOT,
-    ("excavator000_trench", "ordering:q_stick.settling_time"): SETTLED,
-    ("excavator000_trench", "ordering:q_bucket.settling_time"): SETTLED,
-})
-
-
-# Seed 001 (measured with the harness master; README's seed-001 table). Noise-free
-# (manip001_sine) the plant has none of the rig's unmodelled effects (valve dynamics and dead
-# band, seal friction, sensor noise: all off or absent), and C2's nominal model is the plant's
-# geometry less the payload, which its RBF and theta estimates learn within the first seconds.
-# With the rig's sensor noise (manip001_rig) every check holds in the harness master.
-PPC_EXACT = ("noise-free, C2 is far better relative to C1 than on the rig: mean |e| 3.6 % (boom) "
-             "and 12.2 % (arm) of the PI's against the paper's 38.7 % and 38.2 %, spread 12.5 % "
-             "and 20.8 % against 40.3 % and 39.2 %; below the band, never above. With the rig's "
-             "sensor noise (manip001_rig) all four ratios are inside their bands")
-EXPECTED_FAILURES.update({
-    ("manip001_sine", f"ratio:manip001_sine_ppc:{a}.{m}"): PPC_EXACT
-    for a in ("q1", "q2") for m in ("mean_abs_error", "std_abs_error")
-})
-# C3 (the shipped weights.json of scripts/train-001, JAX). Its compensator is bounded at
-# 0.02 V (0.05 V diverges with the rig's noise) and noise-free C2 leaves it almost nothing to
-# compensate: C3 is within 0.5 % .. 8 % of C2, better on Me and the boom's sigma, worse on both
-# means and the arm's sigma.
-C3_VS_C1 = ("noise-free, C3 is far better relative to C1 than on the rig, as C2 is: mean |e| "
-            "3.9 % (boom) and 12.3 % (arm) of the PI's against the paper's 35.0 % and 35.3 %; "
-            "spread 12.3 % and 22.0 % against 37.0 % and 37.2 %; below the band, never above")
-C3_MEAN = ("noise-free, C3 does not beat C2 on the mean error: boom 0.0069 against 0.0064 deg "
-           "(C3/C2 1.079; libcosim 2.682), arm 0.0206 against 0.0205 deg (1.005; libcosim "
-           "2.423); paper 0.904 and 0.925")
-C3_ARM_SIGMA = ("noise-free, C3's arm spread is above C2's: 0.0254 against 0.0240 deg (C3/C2 "
-                "1.059; libcosim 1.688); paper 0.948")
-_AC, _PPC, _PI = "manip001_sine_ac", "manip001_sine_ppc", "manip001_sine_pi"
-EXPECTED_FAILURES.update({
-    **{("manip001_sine", f"ratio:{_AC}:{a}.{m}/{_PI}"): C3_VS_C1
-       for a in ("q1", "q2") for m in ("mean_abs_error", "std_abs_error")},
-    ("manip001_sine", f"ratio:{_AC}:q1.mean_abs_error/{_PPC}"): C3_MEAN,
-    ("manip001_sine", f"ratio:{_AC}:q2.mean_abs_error/{_PPC}"): C3_MEAN,
-    ("manip001_sine", f"ratio:{_AC}:q2.std_abs_error/{_PPC}"): C3_ARM_SIGMA,
-    ("manip001_sine", f"ordering:q1.mean_abs_error:{_AC}<{_PPC}<{_PI}"): C3_MEAN,
-    ("manip001_sine", f"ordering:q2.mean_abs_error:{_AC}<{_PPC}<{_PI}"): C3_MEAN,
-    ("manip001_sine", f"ordering:q2.std_abs_error:{_AC}<{_PPC}<{_PI}"): C3_ARM_SIGMA,
-})
-# Where libcosim (a Jacobi master: one more step of loop delay) differs from the harness master
-# on manip001_sine: a reason for a check that fails only there, None for a listed one that
-# holds there (tests/test_manip001.py).
-C3_BOOM_SIGMA_LIBCOSIM = ("in libcosim C3's boom spread is above C2's: 0.0246 against 0.0167 "
-                          "deg (C3/C2 1.478; the harness master 0.988); paper 0.918")
-LIBCOSIM_DIFFERENCES: dict[tuple[str, str], str | None] = {
-    ("manip001_sine", f"ordering:q1.std_abs_error:{_AC}<{_PPC}<{_PI}"): C3_BOOM_SIGMA_LIBCOSIM,
-    ("manip001_sine", f"ratio:{_AC}:q1.std_abs_error/{_PPC}"): C3_BOOM_SIGMA_LIBCOSIM,
-    ("manip001_sine", f"ratio:{_AC}:q2.mean_abs_error/{_PI}"): None,
-    ("manip001_sine", f"ratio:{_AC}:q2.std_abs_error/{_PI}"): None,
-}
-
-
-def check_results(run: FamilyRun) -> dict[str, list[str]]:
-    """Every check of a family run, with its failure messages (empty: it holds)."""
-    fam = run.family
-    out: dict[str, list[str]] = {}
-    for sc in fam.scenarios:
-        axes = list(run.metrics.get(sc.id, {}))
-        if len(axes) > 1:
-            # Several axes (seed 000: joints, back pressures, network estimates): one key per
-            # axis, so that an expected failure on one axis hides no other.
-            for axis in axes:
-                out[f"{sc.id}:bands:{axis}"] = [f for f in run.band_failures[sc.id]
-                                                if f.startswith(f"{axis}.")]
-        else:
-            out[f"{sc.id}:bands"] = run.band_failures[sc.id]
-    single = Family(**{**fam.__dict__, "orderings": [], "ratios": []})
-    # One key per metric when a family ranks a single axis; with several axes (seed 000's
-    # joints) the key names the axis too, so that no ordering hides another.
-    several_axes = len({o.axis for o in fam.orderings}) > 1
-    for o in fam.orderings:
-        key = f"ordering:{o.axis}.{o.metric}" if several_axes else f"ordering:{o.metric}"
-        # Several orderings of one metric and axis (seed 001: C2 < C1 and C3 < C2 < C1): the
-        # key names the scenarios too.
-        if sum(1 for p in fam.orderings if (p.axis, p.metric) == (o.axis, o.metric)) > 1:
-            key += ":" + "<".join(o.ascending)
-        out[key] = check_orderings(
-            Family(**{**single.__dict__, "orderings": [o]}), run.metrics)
-    for r in fam.ratios:
-        # A scenario with several ratios (seed 001: mu and sigma of two joints) gets one key per
-        # ratio, so that no ratio hides another.
-        several = sum(1 for o in fam.ratios if o.scenario == r.scenario) > 1
-        key = f"ratio:{r.scenario}:{r.axis}.{r.metric}" if several else f"ratio:{r.scenario}"
-        # Ratios of one scenario against several baselines (seed 001: C3 / C1 and C3 / C2).
-        if sum(1 for o in fam.ratios if (o.scenario, o.axis, o.metric) == (r.scenario, r.axis,
-                                                                         r.metric)) > 1:
-            key += f"/{r.baseline}"
-        out[key] = check_ratios(
-            Family(**{**single.__dict__, "ratios": [r]}), run.metrics)
-    return out
-
-
 def _family_ids(dist_dir: Path) -> list[str]:
     return sorted(p.name.removesuffix(".family.json") for p in dist_dir.glob("*.family.json"))
 
@@ -271,24 +233,32 @@ def family_runs(dist: Path) -> dict[str, FamilyRun]:
 
 
 @pytest.mark.fmu
-def test_family_bands_orderings_and_ratios(family_runs: dict[str, FamilyRun]) -> None:
-    """Every scenario's own bands, every ordering and every ratio band of every family, with
-    the strict expected failures above."""
+def test_family_checks_are_as_recorded(family_runs: dict[str, FamilyRun]) -> None:
+    """Every scenario's bands, every ordering and every ratio of every family: each holds, or
+    misses on its recorded side within the tolerance of its recorded figure."""
     assert family_runs
     problems = []
+    n_expected = 0
     for fid, run in family_runs.items():
         print(markdown(run))
-        for key, failures in check_results(run).items():
-            reason = EXPECTED_FAILURES.get((fid, key))
-            if failures and reason is None:
-                problems += [f"{fid} {key}: {f}" for f in failures]
-            elif not failures and reason is not None:
-                problems.append(f"{fid} {key}: XPASS, remove the expected failure ({reason})")
-            elif failures:
-                print(f"XFAIL {fid} {key}: {reason}")
-    unknown = {k for k in EXPECTED_FAILURES if k[0] not in family_runs}
-    assert not unknown, f"expected failures of families not built: {unknown}"
+        assert family_checks(run.family, run.metrics) == run.checks
+        problems += [f"{fid} {p}" for p in run.failures]
+        n_expected += sum(v.status == "expected failure" for v in run.verdicts)
     assert problems == []
+    assert n_expected > 0
+
+
+@pytest.mark.fmu
+def test_the_family_report_lists_each_expected_failure(family_runs: dict[str, FamilyRun]) -> None:
+    """The Markdown of a family names each expected failure with its side, figure and reason."""
+    for run in family_runs.values():
+        text = markdown(run)
+        for v in run.verdicts:
+            e = v.check.expected(run.master)
+            if e is not None and e.outcome == "fail":
+                row = next(line for line in text.splitlines()
+                           if line.startswith(f"| `{v.check.key}` |"))
+                assert f"| {e.side} |" in row and e.reason in row, row
 
 
 @pytest.mark.fmu

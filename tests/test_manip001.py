@@ -1,6 +1,6 @@
 """Seed 001 (the two-joint manipulator: C1 PI, C2 prescribed performance + RBF, C3 C2 +
 actor-critic): the `manip001_sine` (noise-free) and `manip001_rig` (the rig's sensor noise)
-families in both masters, with the strict expected failures of test_family.py; C2's and C3's
+families in both masters, every check as recorded with its declaration (fmu-pack's known.rs); C2's and C3's
 prescribed band q_d +/- k_a1(t) at every sample; the JAX trainer against C3's own update laws.
 ``pytest -k 001`` runs only these."""
 from __future__ import annotations
@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 from tests.harness.family import FamilyRun, load_family, run_family
-from tests.test_family import EXPECTED_FAILURES, LIBCOSIM_DIFFERENCES, check_results
 
 FAMILIES = ("manip001_sine", "manip001_rig")
 
@@ -27,32 +26,34 @@ def _run(dist: Path, which: str, family: str) -> FamilyRun:
     return run_family(load_family(path), which)
 
 
-RIG_IN_LIBCOSIM = ("with the rig's sensor noise and libcosim's extra step of loop delay (a Jacobi "
-                   "master) C2 and C3 leave their bounds at the start and diverge (mean |e| 13 / "
-                   "36 deg); each alone they hold (manip001_sine in libcosim, manip001_rig in the "
-                   "harness master). The PI holds")
-
-
 @pytest.mark.fmu
 @pytest.mark.parametrize("family,which", [
     ("manip001_sine", "fmpy"), ("manip001_sine", "libcosim"), ("manip001_rig", "fmpy"),
-    pytest.param("manip001_rig", "libcosim",
-                 marks=pytest.mark.xfail(strict=True, reason=RIG_IN_LIBCOSIM)),
 ])
 def test_001_family_checks(dist: Path, which: str, family: str) -> None:
-    """Bands, orderings and ratios of the family; a listed expected failure must fail (for
-    libcosim, with the differences listed in LIBCOSIM_DIFFERENCES)."""
+    """Bands, orderings and ratios of the family: each holds or misses exactly as recorded for
+    the master (side and figure)."""
     run = _run(dist, which, family)
-    problems = []
-    for key, failures in check_results(run).items():
-        reason = EXPECTED_FAILURES.get((family, key))
-        if which == "libcosim" and (family, key) in LIBCOSIM_DIFFERENCES:
-            reason = LIBCOSIM_DIFFERENCES[(family, key)]
-        if failures and reason is None:
-            problems += [f"{key}: {f}" for f in failures]
-        elif not failures and reason is not None:
-            problems.append(f"{key}: XPASS, remove the expected failure ({reason})")
-    assert problems == []
+    assert run.failures == []
+
+
+# With the rig's sensor noise and libcosim's extra step of loop delay (a Jacobi master) C2 and
+# C3 leave their bounds at the start and diverge; each alone they hold (manip001_sine in
+# libcosim, manip001_rig in the harness master). The PI holds. The comparison checks mean
+# nothing on a diverged loop, so the divergence itself is asserted.
+DIVERGED_DEG = 5.0  # mean |e| above this (deg) on either joint: measured 13 / 36 deg
+
+
+@pytest.mark.fmu
+def test_001_rig_in_libcosim_c2_and_c3_diverge_and_the_pi_holds(dist: Path) -> None:
+    run = _run(dist, "libcosim", "manip001_rig")
+    deg = np.degrees(1.0)
+    for c in ("ppc", "ac", "ac_frozen"):
+        m = run.metrics[f"manip001_rig_{c}"]
+        assert max(m[q]["mean_abs_error"] for q in ("q1", "q2")) * deg > DIVERGED_DEG, c
+        assert sum(m[q]["barrier_violations"] for q in ("q1", "q2")) > 0, c
+    pi = [v for v in run.verdicts if v.check.key.startswith("manip001_rig_pi:")]
+    assert pi and all(v.check.holds for v in pi), [v.text for v in pi if not v.check.holds]
 
 
 @pytest.mark.fmu

@@ -50,6 +50,10 @@ def test_quick_report_renders_with_every_image(chromium: str, dist: Path,
                     "Robustness (Monte Carlo on Dask)"):
         assert heading in md
     assert "ours | paper" in md  # the family table, ours beside the paper's
+    # The expected failures, with side, figure and reason (servo_sine: BLBAC far below the
+    # paper's ratio, the AC's spread above the PID's).
+    assert "Expected failures" in md and "| check | side | recorded | measured |" in md
+    assert "| `ratio:servo_sine_blbac/servo_sine_pid:y.mean_abs_error` | below |" in md
     figures = re.findall(r"^!\[([^\]]*)\]\(([^)]+)\)$", md, re.M)
     assert len(figures) >= 6
     status = browser.image_status(page)

@@ -10,7 +10,8 @@ pub fn all() -> Vec<Family> {
     v.extend(cyl004());
     v.extend(excavator000());
     v.extend(manip001());
-    v
+    // The orderings and ratios known to miss, with their recorded side, figure and reason.
+    crate::known::apply_to_families(v, crate::known::CHECKS)
 }
 
 /// Seed 000, Sec. V-B: TSBLF, TLBLF and SMC on the ISSA trench with the 5 % model error and the
@@ -107,9 +108,12 @@ fn me_mu_sigma(scale: f64, me_mm: f64, mu_mm: f64, sigma_mm: f64) -> [(Metric, f
 /// fmu-plant/src/servo002.rs), and the PID alone already does 2.5 times better on it than the
 /// paper reports (Me 2.3 vs 5.9 mm), so each controller's gain over the PID cannot be expected to
 /// carry over exactly. "Near the paper's" is taken as within a factor 1.5 either way:
-/// `[ratio / 1.5, ratio * 1.5]`, capped at 1 (the ordering demands the PID be worst).
+/// `[ratio / 1.5, ratio * 1.5]`. An improvement ("X improves on Y", ratio < 1) caps strictly
+/// below 1, at `min(1.5 ratio, (1 + ratio) / 2)`: halfway between the paper's gain and none,
+/// so that a controller identical to its baseline fails the band (before this cap, 1.0 was
+/// inside it).
 fn ratio_band(paper: f64) -> Limit {
-    Limit::Range(paper / 1.5, (paper * 1.5).min(1.0))
+    Limit::Range(paper / 1.5, (paper * 1.5).min(0.5 * (1.0 + paper)))
 }
 
 /// Seed 002: PID, AC and BLBAC on the sine (Table 2) and the multi-sine (Table 3).
@@ -446,6 +450,14 @@ mod tests {
             assert!((got - paper).abs() < 1e-3, "{id}: {got}");
         }
         assert_eq!(ratio_band(0.377), Limit::Range(0.377 / 1.5, 0.377 * 1.5));
-        assert_eq!(ratio_band(0.745), Limit::Range(0.745 / 1.5, 1.0));
+        assert_eq!(
+            ratio_band(0.745),
+            Limit::Range(0.745 / 1.5, 0.5 * (1.0 + 0.745))
+        );
+        // "C3 improves on C2" (paper 0.904): a C3 identical to C2 (ratio 1) fails it.
+        let Limit::Range(_, hi) = ratio_band(0.904) else {
+            unreachable!()
+        };
+        assert!(hi < 1.0 && hi > 0.904, "{hi}");
     }
 }

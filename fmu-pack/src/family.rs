@@ -6,6 +6,7 @@
 //! A family is written to `dist/<family>.family.json`; the harness (`tests/harness/family.py`)
 //! runs its scenarios, prints the table next to the paper's and checks the comparisons.
 
+use crate::expect::{Expect, Expectations, Side};
 use crate::scenario::{Limit, Metric, Scenario};
 use crate::{write_atomic, Error, Result};
 use serde_json::{json, Value as Json};
@@ -30,6 +31,22 @@ pub struct Ordering {
     pub axis: String,
     pub ascending: Vec<String>,
     pub source: String,
+    /// What the ordering is known to do when it misses. Its figure is the worst ratio of
+    /// neighbours, max_i metric(ascending[i]) / metric(ascending[i + 1]): below 1 it holds,
+    /// and it misses only "above".
+    pub expect: Expectations,
+}
+
+impl Ordering {
+    /// The check's key: `ordering:<axis>.<metric>:<a<b<c>`.
+    pub fn key(&self) -> String {
+        format!(
+            "ordering:{}.{}:{}",
+            self.axis,
+            self.metric.name(),
+            self.ascending.join("<")
+        )
+    }
 }
 
 /// `metric(scenario) / metric(baseline)` of `axis` must lie within `limit`; `paper` is the
@@ -43,6 +60,28 @@ pub struct Ratio {
     pub paper: f64,
     pub limit: Limit,
     pub source: String,
+    pub expect: Expectations,
+}
+
+impl Ratio {
+    /// The check's key: `ratio:<scenario>/<baseline>:<axis>.<metric>`.
+    pub fn key(&self) -> String {
+        format!(
+            "ratio:{}/{}:{}.{}",
+            self.scenario,
+            self.baseline,
+            self.axis,
+            self.metric.name()
+        )
+    }
+    /// Whether a ratio `value` misses the band on `side`.
+    pub fn misses(&self, side: Side, value: f64) -> bool {
+        match (self.limit, side) {
+            (Limit::Range(_, hi), Side::Above) => value > hi,
+            (Limit::Range(lo, _), Side::Below) => value < lo,
+            _ => false,
+        }
+    }
 }
 
 /// A family of scenarios. Build one with [`Family::new`] and the builder methods.
@@ -57,6 +96,8 @@ pub struct Family {
     pub orderings: Vec<Ordering>,
     pub ratios: Vec<Ratio>,
     pub notes: String,
+    /// Expectations given for a key that names no check of the family: problems.
+    orphan_expectations: Vec<String>,
 }
 
 impl Family {
@@ -71,6 +112,7 @@ impl Family {
             orderings: Vec::new(),
             ratios: Vec::new(),
             notes: String::new(),
+            orphan_expectations: Vec::new(),
         }
     }
     /// Adds a scenario with the paper's figures for it (`label` is the controller's name in
@@ -102,6 +144,7 @@ impl Family {
             axis: axis.to_owned(),
             ascending: ascending.iter().map(|s| (*s).to_owned()).collect(),
             source: source.to_owned(),
+            expect: Expectations::default(),
         });
         self
     }
@@ -126,7 +169,20 @@ impl Family {
             paper,
             limit,
             source: source.to_owned(),
+            expect: Expectations::default(),
         });
+        self
+    }
+    /// Records what the check `key` (see [`Ordering::key`], [`Ratio::key`]) is known to do,
+    /// in every master (`master` None) or in one.
+    pub fn expect(mut self, key: &str, master: Option<&str>, e: Expect) -> Family {
+        if let Some(o) = self.orderings.iter_mut().find(|o| o.key() == key) {
+            o.expect.set(master, e);
+        } else if let Some(r) = self.ratios.iter_mut().find(|r| r.key() == key) {
+            r.expect.set(master, e);
+        } else {
+            self.orphan_expectations.push(key.to_owned());
+        }
         self
     }
     pub fn notes(mut self, notes: &str) -> Family {
@@ -166,6 +222,22 @@ impl Family {
         for row in &self.paper {
             member(&row.scenario, "paper row", &mut p);
         }
+        for key in &self.orphan_expectations {
+            p.push(format!(
+                "an expectation for {key:?}, which is no check of the family"
+            ));
+        }
+        let keys: Vec<String> = self
+            .orderings
+            .iter()
+            .map(Ordering::key)
+            .chain(self.ratios.iter().map(Ratio::key))
+            .collect();
+        for (i, k) in keys.iter().enumerate() {
+            if keys[..i].contains(k) {
+                p.push(format!("check {k:?} is declared twice"));
+            }
+        }
         for o in &self.orderings {
             let what = format!("ordering of {}", o.metric.name());
             if o.ascending.len() < 2 {
@@ -178,6 +250,10 @@ impl Family {
             if o.source.trim().is_empty() {
                 p.push(format!("{what}: the source is missing"));
             }
+            p.extend(
+                o.expect
+                    .problems(&o.key(), |side, v| side == Side::Above && v >= 1.0),
+            );
         }
         for r in &self.ratios {
             let what = format!("ratio {} {} / {}", r.metric.name(), r.scenario, r.baseline);
@@ -194,9 +270,18 @@ impl Family {
                     "{what}: the limit must be a finite range 0 < lo <= hi"
                 ));
             }
+            if let Limit::Range(_, hi) = r.limit {
+                if r.paper < 1.0 && hi >= 1.0 {
+                    p.push(format!(
+                        "{what}: an improvement (paper {}) must cap strictly below 1, not at {hi}",
+                        r.paper
+                    ));
+                }
+            }
             if r.source.trim().is_empty() {
                 p.push(format!("{what}: the source is missing"));
             }
+            p.extend(r.expect.problems(&r.key(), |side, v| r.misses(side, v)));
         }
         p
     }
@@ -251,14 +336,19 @@ impl Family {
                         .collect::<serde_json::Map<_, _>>(),
                 })).collect::<Vec<_>>(),
             },
-            "orderings": self.orderings.iter().map(|o| json!({
-                "metric": o.metric.name(),
-                "axis": o.axis,
-                "ascending": o.ascending,
-                "source": o.source,
-            })).collect::<Vec<_>>(),
+            "orderings": self.orderings.iter().map(|o| {
+                let mut v = serde_json::Map::new();
+                v.insert("key".to_owned(), json!(o.key()));
+                v.insert("metric".to_owned(), json!(o.metric.name()));
+                v.insert("axis".to_owned(), json!(o.axis));
+                v.insert("ascending".to_owned(), json!(o.ascending));
+                v.insert("source".to_owned(), json!(o.source));
+                o.expect.write_into(&mut v);
+                Json::Object(v)
+            }).collect::<Vec<_>>(),
             "ratios": self.ratios.iter().map(|r| {
                 let mut v = json!({
+                    "key": r.key(),
                     "metric": r.metric.name(),
                     "axis": r.axis,
                     "scenario": r.scenario,
@@ -268,6 +358,7 @@ impl Family {
                 });
                 if let (Json::Object(o), Json::Object(l)) = (&mut v, limit(&r.limit)) {
                     o.extend(l);
+                    r.expect.write_into(o);
                 }
                 v
             }).collect::<Vec<_>>(),

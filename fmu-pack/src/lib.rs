@@ -9,11 +9,14 @@
 //! - [`ssp`] writes `dist/<scenario>.ssp`.
 //! - [`family`]: comparisons across scenarios (orderings, ratio bands, the paper's table);
 //!   [`families`]: their definitions, written to `dist/<family>.family.json`.
+//! - [`expect`]: what a check known to miss is expected to do (side, figure, reason).
 
 pub mod descriptions;
+pub mod expect;
 pub mod families;
 pub mod family;
 pub mod fmu;
+pub mod known;
 pub mod registry;
 pub mod scenario;
 pub mod scenarios;

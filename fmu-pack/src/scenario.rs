@@ -8,6 +8,7 @@
 //! registry before anything is written, so a renamed variable or a wrong causality is a build
 //! error, not a silent zero in a simulation.
 
+use crate::expect::{Expect, Expectations, Side};
 use crate::registry::{self, kind_name, Entry};
 use crate::{Error, Result};
 use fmu_core::{Causality, Kind, Var};
@@ -174,6 +175,22 @@ pub struct Band {
     pub axis: String,
     pub limit: Limit,
     pub source: String,
+    /// The paper's own figure for this metric, when the band is the paper's: the report shows
+    /// ours over it, and flags a figure far better than the paper's (an ideal plant).
+    pub paper: Option<f64>,
+    /// What the check is known to do when it misses (see [`crate::expect`]).
+    pub expect: Expectations,
+}
+
+impl Band {
+    /// Whether a figure `value` misses this band on `side`.
+    pub fn misses(&self, side: Side, value: f64) -> bool {
+        match (self.limit, side) {
+            (Limit::Max(x), Side::Above) | (Limit::Range(_, x), Side::Above) => value > x,
+            (Limit::Min(x), Side::Below) | (Limit::Range(x, _), Side::Below) => value < x,
+            _ => false,
+        }
+    }
 }
 
 /// A scenario. Build one with [`Scenario::new`] and the builder methods.
@@ -205,6 +222,8 @@ pub struct Scenario {
     /// Signals whose value at the stop time is reported (e.g. the pump energy), as
     /// (name, `component.variable`, unit).
     pub totals: Vec<(String, String, String)>,
+    /// Expectations given for a band the scenario does not have (`axis.metric`): problems.
+    orphan_expectations: Vec<String>,
 }
 
 impl Scenario {
@@ -225,6 +244,7 @@ impl Scenario {
             notes: String::new(),
             jacobi_parameters: Vec::new(),
             totals: Vec::new(),
+            orphan_expectations: Vec::new(),
         }
     }
     /// Adds a component `name`, an instance of model `model`, with parameter values.
@@ -316,7 +336,33 @@ impl Scenario {
             axis: axis.to_owned(),
             limit,
             source: source.to_owned(),
+            paper: None,
+            expect: Expectations::default(),
         });
+        self
+    }
+    /// Adds the paper's figure `paper` as an upper bound on `metric` of `axis`, recording the
+    /// figure itself (the report shows ours over the paper's).
+    pub fn paper_band(self, metric: Metric, axis: &str, paper: f64, source: &str) -> Scenario {
+        let mut s = self.band(metric, axis, Limit::Max(paper), source);
+        if let Some(b) = s.bands.last_mut() {
+            b.paper = Some(paper);
+        }
+        s
+    }
+    /// Records what the band on `metric` of `axis` is known to do: in every master
+    /// (`master` None) or in one.
+    pub fn expect(mut self, axis: &str, metric: Metric, master: Option<&str>, e: Expect) -> Self {
+        match self
+            .bands
+            .iter_mut()
+            .find(|b| b.axis == axis && b.metric == metric)
+        {
+            Some(b) => b.expect.set(master, e),
+            None => self
+                .orphan_expectations
+                .push(format!("{axis}.{}", metric.name())),
+        }
         self
     }
     /// A parameter value for Jacobi masters (see [`Scenario::jacobi_parameters`]).
@@ -640,8 +686,25 @@ impl Scenario {
             }
         }
         // Bands.
-        for b in &self.bands {
+        for o in &self.orphan_expectations {
+            p.push(format!("an expectation for {o}, which has no band"));
+        }
+        for (i, b) in self.bands.iter().enumerate() {
             let at = format!("band {} on {}", b.metric.name(), b.axis);
+            if self.bands[..i]
+                .iter()
+                .any(|o| o.axis == b.axis && o.metric == b.metric)
+            {
+                p.push(format!("{at}: a second band on the same metric and axis"));
+            }
+            if let Some(x) = b.paper {
+                if !(x.is_finite() && x > 0.0) {
+                    p.push(format!(
+                        "{at}: the paper's figure {x} must be finite and > 0"
+                    ));
+                }
+            }
+            p.extend(b.expect.problems(&at, |side, v| b.misses(side, v)));
             let Some(axis) = self.axes.iter().find(|a| a.name == b.axis) else {
                 p.push(format!("{at}: no axis named {:?}", b.axis));
                 continue;
@@ -860,6 +923,11 @@ struct BandJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     range: Option<[f64; 2]>,
     source: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    paper: Option<f64>,
+    /// `expect` and `expect_by_master`, when the band is known to miss.
+    #[serde(flatten)]
+    expect: serde_json::Map<String, Json>,
 }
 
 impl<'a> From<&'a Band> for BandJson<'a> {
@@ -876,6 +944,12 @@ impl<'a> From<&'a Band> for BandJson<'a> {
             min,
             range,
             source: &b.source,
+            paper: b.paper,
+            expect: {
+                let mut o = serde_json::Map::new();
+                b.expect.write_into(&mut o);
+                o
+            },
         }
     }
 }

@@ -21,7 +21,8 @@ pub fn all() -> Vec<Scenario> {
     v.extend(crate::scenarios003::all());
     v.extend(crate::scenarios004::all());
     v.extend(crate::scenarios_swap::all());
-    v
+    // The bands known to miss, with their recorded side, figure and reason.
+    crate::known::apply_to_scenarios(v, crate::known::BANDS)
 }
 
 /// Amplitude of the seed-002 sine reference `x_d = 60 sin(5 pi t) mm`, in metres (the plant
@@ -152,10 +153,10 @@ fn servo002_paper_bands(
                     prec = 4 + k as usize
                 ),
             };
-            s.band(
+            s.paper_band(
                 metric,
                 "y",
-                Limit::Max(limit),
+                limit,
                 &format!(
                     "seed 002, Table {table}, {controller}: {name} = {mm:.4} mm{scaled}{what}"
                 ),

@@ -176,10 +176,10 @@ fn scenario(suffix: &str, model: &str, row: usize, adapt: bool, noise: bool) -> 
             (Metric::MeanAbsError, mu, "mu"),
             (Metric::StdAbsError, sigma, "sigma"),
         ] {
-            s = s.band(
+            s = s.paper_band(
                 metric,
                 axis,
-                Limit::Max(value * DEG),
+                value * DEG,
                 &format!(
                     "seed 001, Table 2, {} {joint}: {name} = {value} deg",
                     ["C1", "C2", "C3"][row]

@@ -21,7 +21,7 @@
 //! Band: the paper's "peak error is less than 4 degrees" on the ARC. The ordering ARC < PID and
 //! ARC < ARC without dead-band inverse is the family `boom003_sine` (families.rs).
 
-use crate::scenario::{boolean, integer, real, Limit, Metric, Scenario};
+use crate::scenario::{boolean, integer, real, Metric, Scenario};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -97,10 +97,10 @@ fn scenario(suffix: &str, model: &str, dbi: Option<bool>) -> Scenario {
             "rad",
         );
     if dbi == Some(true) {
-        s = s.band(
+        s = s.paper_band(
             Metric::MaxAbsError,
             "theta",
-            Limit::Max(PEAK_ERROR),
+            PEAK_ERROR,
             "seed 003, Sec. V: the peak error is less than 4 degrees",
         );
     }
@@ -120,6 +120,7 @@ fn scenario(suffix: &str, model: &str, dbi: Option<bool>) -> Scenario {
 mod tests {
     use super::*;
     use crate::registry;
+    use crate::scenario::Limit;
 
     #[test]
     fn every_seed_003_scenario_validates() {

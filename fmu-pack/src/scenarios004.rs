@@ -24,7 +24,7 @@
 //! Both start with the piston at rest at y = −0.08 m with the plant's slow-extension rest
 //! pressures; h = 0.5 ms, the paper's control period, which is also every controller's ts.
 
-use crate::scenario::{real, string, Limit, Metric, Scenario};
+use crate::scenario::{real, string, Metric, Scenario};
 use std::f64::consts::PI;
 
 /// Every seed-004 scenario.
@@ -183,19 +183,19 @@ fn scenario(traj: Trajectory, t_c: i32, c: &Controller) -> Scenario {
         .time(0.0, stop, STEP)
         .coupling_order(&["oil", "controller", "plant", "reference"])
         .axis("y", "reference.r", "plant.y", "m")
-        .band(
+        .paper_band(
             Metric::Rmse,
             "y",
-            Limit::Max(rmse * 1e-4),
+            rmse * 1e-4,
             &format!(
                 "seed 004, {table_name}, {t_c} C, {}: RMSE = {rmse}e-4 m",
                 c.label
             ),
         )
-        .band(
+        .paper_band(
             Metric::MaxAbsError,
             "y",
-            Limit::Max(peak * 1e-4),
+            peak * 1e-4,
             &format!(
                 "seed 004, {table_name}, {t_c} C, {}: highest error = {peak}e-4 m",
                 c.label
@@ -221,6 +221,7 @@ fn scenario(traj: Trajectory, t_c: i32, c: &Controller) -> Scenario {
 mod tests {
     use super::*;
     use crate::registry;
+    use crate::scenario::Limit;
 
     #[test]
     fn every_seed_004_scenario_validates() {

@@ -7,8 +7,10 @@ paper's, check the orderings and ratio bands, and write plots.
 Writes ``<results>/<family>.md`` (the table, the checks, links to the plots), ``<family>.json``
 (all metrics), per scenario ``<scenario>_<axis>.png`` (reference and response, error with the
 barrier bounds, control input) and ``<family>_<axis>.png`` (every controller's error and
-command on one figure). Exit code 0, or 1 with ``--check`` when a band, ordering or ratio fails;
-2 when a run fails.
+command on one figure). Every check is held to its recorded expectation (checks.py): an
+expected failure is reported with its side, figure and reason. Exit code 0, or 1 with
+``--check`` when a check is not as recorded (an unexpected failure, or an expected failure that
+passed, went the other way or moved); 2 when a run fails.
 """
 
 from __future__ import annotations
@@ -17,12 +19,12 @@ import argparse
 import json
 import math
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from . import cosim, master, metrics, plots, report
-from .metrics import check_bands
+from . import checks, cosim, master, metrics, plots, report
+from .checks import Check, Expectations, Verdict
 from .result import SimResult
 from .scenario import Scenario, load_scenario
 from .ssp import extracted_ssp
@@ -34,6 +36,11 @@ class Ordering:
     axis: str
     ascending: list[str]
     source: str
+    expect: Expectations = field(default_factory=dict, compare=False)
+
+    @property
+    def key(self) -> str:
+        return f"ordering:{self.axis}.{self.metric}:{'<'.join(self.ascending)}"
 
 
 @dataclass(frozen=True)
@@ -45,6 +52,11 @@ class Ratio:
     paper: float
     range: tuple[float, float]
     source: str
+    expect: Expectations = field(default_factory=dict, compare=False)
+
+    @property
+    def key(self) -> str:
+        return f"ratio:{self.scenario}/{self.baseline}:{self.axis}.{self.metric}"
 
 
 @dataclass
@@ -66,14 +78,20 @@ def load_family(path: str | Path) -> Family:
     d: dict[str, Any] = json.loads(path.read_text())
     scenarios = [load_scenario(path.parent / name) for name in d["scenarios"]]
     paper = {r["scenario"]: (r["label"], dict(r["values"])) for r in d["paper"]["rows"]}
+    orderings = [Ordering(o["metric"], o["axis"], list(o["ascending"]), o["source"],
+                          checks.parse_expectations(o, f"{path}: ordering"))
+                 for o in d["orderings"]]
+    ratios = [Ratio(r["metric"], r["axis"], r["scenario"], r["baseline"], float(r["paper"]),
+                    (float(r["range"][0]), float(r["range"][1])), r["source"],
+                    checks.parse_expectations(r, f"{path}: ratio"))
+              for r in d["ratios"]]
+    # The packager writes each check's key; ours must be the same (one key per check).
+    for c, raw in zip([*orderings, *ratios], [*d["orderings"], *d["ratios"]]):
+        if raw.get("key", c.key) != c.key:
+            raise ValueError(f"{path}: check key {raw['key']!r}, expected {c.key!r}")
     return Family(
         id=d["id"], seed=d["seed"], title=d["title"], scenarios=scenarios,
-        paper_source=d["paper"]["source"], paper=paper,
-        orderings=[Ordering(o["metric"], o["axis"], list(o["ascending"]), o["source"])
-                   for o in d["orderings"]],
-        ratios=[Ratio(r["metric"], r["axis"], r["scenario"], r["baseline"], float(r["paper"]),
-                      (float(r["range"][0]), float(r["range"][1])), r["source"])
-                for r in d["ratios"]],
+        paper_source=d["paper"]["source"], paper=paper, orderings=orderings, ratios=ratios,
         notes=d.get("notes", ""), path=path,
     )
 
@@ -88,16 +106,12 @@ def metric_value(m: Metrics, scenario: str, axis: str, metric: str) -> float:
     return sum(m[scenario][a][metric] for a in parts) / len(parts)
 
 
-def check_orderings(fam: Family, m: Metrics) -> list[str]:
-    """A message for every ordering not strictly ascending."""
-    failures = []
-    for o in fam.orderings:
-        values = [metric_value(m, s, o.axis, o.metric) for s in o.ascending]
-        if not all(a < b for a, b in zip(values, values[1:])):
-            shown = " < ".join(f"{s} {v:.4g}" for s, v in zip(o.ascending, values))
-            failures.append(f"ordering {o.axis}.{o.metric} does not hold: {shown} "
-                            f"(source: {o.source})")
-    return failures
+def ordering_checks(fam: Family, m: Metrics) -> list[Check]:
+    """One check per ordering: the metric strictly ascending along the scenarios."""
+    return [checks.ordering_check(o.key, o.axis, o.metric, o.ascending,
+                                  [metric_value(m, s, o.axis, o.metric) for s in o.ascending],
+                                  o.source, o.expect)
+            for o in fam.orderings]
 
 
 def ratio_value(r: Ratio, m: Metrics) -> float:
@@ -105,16 +119,21 @@ def ratio_value(r: Ratio, m: Metrics) -> float:
     return m[r.scenario][r.axis][r.metric] / base if base > 0 else math.inf
 
 
-def check_ratios(fam: Family, m: Metrics) -> list[str]:
-    failures = []
-    for r in fam.ratios:
-        v = ratio_value(r, m)
-        lo, hi = r.range
-        if not lo <= v <= hi:
-            failures.append(f"ratio {r.axis}.{r.metric} {r.scenario} / {r.baseline} = {v:.3f}, "
-                            f"band [{lo:.3f}, {hi:.3f}], paper {r.paper:.3f} "
-                            f"(source: {r.source})")
-    return failures
+def ratio_checks(fam: Family, m: Metrics) -> list[Check]:
+    """One check per ratio band (a zero baseline gives inf: no pass)."""
+    return [checks.ratio_check(r.key, ratio_value(r, m), r.range, r.paper, r.source, r.expect)
+            for r in fam.ratios]
+
+
+def family_checks(fam: Family, m: Metrics) -> list[Check]:
+    """Every check of the family: each scenario's bands, the orderings, the ratios."""
+    out = [c for sc in fam.scenarios for c in checks.scenario_checks(sc, m[sc.id])]
+    out += ordering_checks(fam, m) + ratio_checks(fam, m)
+    keys = [c.key for c in out]
+    dup = {k for k in keys if keys.count(k) > 1}
+    if dup:
+        raise ValueError(f"family {fam.id}: checks with the same key: {sorted(dup)}")
+    return out
 
 
 @dataclass
@@ -123,14 +142,20 @@ class FamilyRun:
     master: str
     results: dict[str, SimResult]
     metrics: Metrics
-    band_failures: dict[str, list[str]]
-    ordering_failures: list[str]
-    ratio_failures: list[str]
+    checks: list[Check]
+
+    @property
+    def verdicts(self) -> list[Verdict]:
+        return checks.verdicts(self.checks, self.master)
 
     @property
     def failures(self) -> list[str]:
-        out = [f"{s}: {f}" for s, fs in self.band_failures.items() for f in fs]
-        return out + self.ordering_failures + self.ratio_failures
+        """The checks not as recorded (empty: every check holds or fails as expected)."""
+        return checks.problems(self.verdicts)
+
+    def band_checks(self, scenario: str, axis: str) -> list[Check]:
+        return [c for c in self.checks
+                if c.kind == "band" and c.key.startswith(f"{scenario}:{axis}.")]
 
 
 def run_scenario(sc: Scenario, which: str) -> SimResult:
@@ -143,9 +168,7 @@ def run_scenario(sc: Scenario, which: str) -> SimResult:
 def run_family(fam: Family, which: str = "fmpy") -> FamilyRun:
     results = {sc.id: run_scenario(sc, which) for sc in fam.scenarios}
     m = {sc.id: metrics.compute_metrics(results[sc.id], sc) for sc in fam.scenarios}
-    bands = {sc.id: check_bands(m[sc.id], sc.bands) for sc in fam.scenarios}
-    return FamilyRun(fam, which, results, m, bands, check_orderings(fam, m),
-                     check_ratios(fam, m))
+    return FamilyRun(fam, which, results, m, family_checks(fam, m))
 
 
 TABLE_METRICS = ("max_abs_error", "mean_abs_error", "std_abs_error", "rmse")
@@ -175,8 +198,12 @@ def markdown(run: FamilyRun) -> str:
                 ours = f"{vals[mt] * scale:.4g}"
                 p = f"{paper[mt] * scale:.4g}" if mt in paper else ""
                 cells.append(f"{ours} | {p}")
-            failed = [f for f in run.band_failures[sc.id] if f.startswith(f"{axis}.")]
-            verdict = "pass" if not failed else f"**{len(failed)} FAIL**"
+            vs = checks.verdicts(run.band_checks(sc.id, axis), run.master)
+            failed = [v for v in vs if not v.check.holds]
+            unexpected = [v for v in vs if not v.ok]
+            verdict = ("pass" if not failed else
+                       f"**{len(unexpected)} FAIL**" if unexpected else
+                       f"{len(failed)} expected failure{'s' if len(failed) > 1 else ''}")
             lines.append(f"| {_label(fam, sc)} | `{sc.id}` | {' | '.join(cells)} | {verdict} |")
         lines.append("")
     tot = {sc.id: report.totals(sc, run.results[sc.id]) for sc in fam.scenarios}
@@ -191,21 +218,14 @@ def markdown(run: FamilyRun) -> str:
             lines.append(f"| {_label(fam, sc)} | `{sc.id}` | {' | '.join(cells)} |")
         lines.append("")
     lines += ["## Comparisons", ""]
-    for o in fam.orderings:
-        values = [metric_value(run.metrics, s, o.axis, o.metric) for s in o.ascending]
-        ok = all(a < b for a, b in zip(values, values[1:]))
-        lines.append(f"- ordering {o.axis}.{o.metric}: "
-                     + " < ".join(f"{s}" for s in o.ascending)
-                     + f": {'holds' if ok else '**FAILS**'} ("
-                     + ", ".join(f"{v:.4g}" for v in values) + ")")
-    for r in fam.ratios:
-        v = ratio_value(r, run.metrics)
-        ok = r.range[0] <= v <= r.range[1]
-        lines.append(f"- ratio {r.axis}.{r.metric} {r.scenario} / {r.baseline} = {v:.3f} "
-                     f"(paper {r.paper:.3f}, band [{r.range[0]:.3f}, {r.range[1]:.3f}]): "
-                     f"{'holds' if ok else '**FAILS**'}")
+    vs = run.verdicts
+    for v in vs:
+        if v.check.kind != "band":
+            lines.append(f"- {v.status}: {v.check.detail}")
+    lines.append("")
+    lines += checks.expected_failures_markdown(vs)
     if run.failures:
-        lines += ["", "Failures:"] + [f"- {f}" for f in run.failures]
+        lines += ["Not as recorded:"] + [f"- {f}" for f in run.failures]
     if fam.notes:
         lines += ["", fam.notes]
     return "\n".join(lines) + "\n"
@@ -228,6 +248,11 @@ def write(run: FamilyRun, out_dir: Path, plot: bool = True) -> list[Path]:
     js_path = out_dir / f"{fam.id}{suffix}.json"
     js_path.write_text(json.dumps({
         "family": fam.id, "master": run.master, "metrics": run.metrics,
+        "checks": [{"key": v.check.key, "kind": v.check.kind, "holds": v.check.holds,
+                    "value": v.check.value, "side": v.check.side, "status": v.status,
+                    "paper_ratio": v.check.paper_ratio,
+                    "reason": (e.reason if (e := v.check.expected(run.master)) else None)}
+                   for v in run.verdicts],
         "failures": run.failures,
     }, indent=2, allow_nan=True) + "\n")
     written += [md_path, js_path] + pngs
@@ -242,7 +267,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--results", type=Path, default=Path("results"))
     ap.add_argument("--no-plot", action="store_true")
     ap.add_argument("--check", action="store_true",
-                    help="exit 1 when a band, ordering or ratio fails")
+                    help="exit 1 when a check is not as recorded (see checks.py)")
     args = ap.parse_args(argv)
     failed = False
     for path in args.families:

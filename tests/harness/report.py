@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from .metrics import check_band
+from . import checks
 from .result import SimResult
 from .scenario import Scenario
 
@@ -37,9 +37,23 @@ def totals_table(values: dict[str, tuple[float, str]]) -> str:
     return "\n".join(lines)
 
 
-def markdown_table(sc: Scenario, metrics: dict[str, dict[str, float]]) -> str:
-    """One row per (axis, metric); bands on that metric are shown with pass/FAIL."""
-    lines = ["| axis | metric | value | unit | band | result |", "|---|---|---|---|---|---|"]
+def _verdicts(sc: Scenario, metrics: dict[str, dict[str, float]],
+              master: str) -> dict[str, checks.Verdict]:
+    out = {}
+    for b in sc.bands:
+        if b.metric in metrics.get(b.axis, {}):
+            c = checks.band_check(sc.id, b, metrics)
+            out[c.key] = checks.judge(c, master)
+    return out
+
+
+def markdown_table(sc: Scenario, metrics: dict[str, dict[str, float]],
+                   master: str = "fmpy") -> str:
+    """One row per (axis, metric); bands on that metric are shown with their verdict against
+    the band's record (checks.py) and, where the band is the paper's figure, ours over it."""
+    verdicts = _verdicts(sc, metrics, master)
+    lines = ["| axis | metric | value | unit | band | ours / paper | result |",
+             "|---|---|---|---|---|---|---|"]
     units = {a.name: a.unit for a in sc.axes}
     for axis, values in metrics.items():
         for metric, value in values.items():
@@ -48,14 +62,19 @@ def markdown_table(sc: Scenario, metrics: dict[str, dict[str, float]]) -> str:
                 metric, units.get(axis, ""))
             bands = [b for b in sc.bands if b.axis == axis and b.metric == metric]
             if not bands:
-                lines.append(f"| {axis} | {metric} | {_fmt(value)} | {unit} | | |")
+                lines.append(f"| {axis} | {metric} | {_fmt(value)} | {unit} | | | |")
             for b in bands:
-                verdict = "pass" if check_band(value, b) is None else "**FAIL**"
+                v = verdicts[checks.band_key(sc.id, b.axis, b.metric)]
+                shown = {"holds": "pass", "expected failure": "expected failure"}.get(
+                    v.status, f"**{v.status}**")
+                ratio = v.check.paper_ratio
                 lines.append(f"| {axis} | {metric} | {_fmt(value)} | {unit} | "
-                             f"{b.describe()} | {verdict} |")
+                             f"{b.describe()} | {'' if ratio is None else f'{ratio:.3g}'} | "
+                             f"{shown} |")
     for b in sc.bands:
         if b.metric not in metrics.get(b.axis, {}):
-            lines.append(f"| {b.axis} | {b.metric} | not computed | | {b.describe()} | **FAIL** |")
+            lines.append(f"| {b.axis} | {b.metric} | not computed | | {b.describe()} | | "
+                         "**FAIL** |")
     return "\n".join(lines)
 
 
@@ -69,12 +88,14 @@ def write_reports(sc: Scenario, result: SimResult, metrics: dict[str, dict[str, 
           f"seed {sc.seed}; plant {sc.plant}; controller {sc.controller}; "
           f"t = {sc.start_time:g}..{sc.stop_time:g} s, step {sc.step:g} s; "
           f"coupling order {' -> '.join(sc.coupling_order)}", "",
-          markdown_table(sc, metrics), ""]
+          markdown_table(sc, metrics, result.master), ""]
     tot = totals(sc, result)
     if tot:
         md += [totals_table(tot), ""]
-    md.append("All bands hold." if not failures else
-              "Failed bands:\n" + "\n".join(f"- {f}" for f in failures))
+    verdicts = _verdicts(sc, metrics, result.master)
+    md += checks.expected_failures_markdown(list(verdicts.values()))
+    md.append("Every band as recorded." if not failures else
+              "Not as recorded:\n" + "\n".join(f"- {f}" for f in failures))
     if result.notes:
         md += ["", "Notes:"] + [f"- {n}" for n in result.notes]
     if plots:
@@ -85,8 +106,11 @@ def write_reports(sc: Scenario, result: SimResult, metrics: dict[str, dict[str, 
         "metrics": {a: {m: (None if math.isnan(v) else (str(v) if math.isinf(v) else v))
                         for m, v in ms.items()} for a, ms in metrics.items()},
         "bands": [{"metric": b.metric, "axis": b.axis, "band": b.describe(), "source": b.source,
-                   "pass": check_band(metrics.get(b.axis, {}).get(b.metric), b) is None}
-                  for b in sc.bands],
+                   "pass": v.check.holds, "status": v.status,
+                   "side": v.check.side, "paper_ratio": v.check.paper_ratio,
+                   "reason": e.reason if (e := v.check.expected(result.master)) else None}
+                  for b in sc.bands
+                  if (v := verdicts.get(checks.band_key(sc.id, b.axis, b.metric)))],
         "totals": {name: {"value": v, "unit": u} for name, (v, u) in tot.items()},
         "failures": failures, "notes": result.notes,
         "plots": [p.name for p in plots or []],

@@ -4,8 +4,9 @@
         [--results results/] [--plot] [--check]
 
 Writes ``<results>/<id>.md`` and ``<id>.json`` (``<id>-libcosim.*`` for libcosim) and, with
-``--plot``, ``<id>_<axis>.png``. Exit code: 0, or 1 with ``--check`` when a band fails; 2 when
-the run itself fails.
+``--plot``, ``<id>_<axis>.png``. Each band is held to its recorded expectation (checks.py): a
+band known to miss is printed with its side, figure and reason. Exit code: 0, or 1 with
+``--check`` when a band is not as recorded; 2 when the run itself fails.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from . import cosim, master, metrics, plots, report
+from . import checks, cosim, master, metrics, plots, report
 from .result import SimResult
 from .scenario import load_scenario
 from .ssp import consistency_problems, extracted_ssp
@@ -47,23 +48,30 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {sc.id} ({args.master}): {e}", file=sys.stderr)
         return 2
     m = metrics.compute_metrics(result, sc, args.settle_fraction)
-    failures = metrics.check_bands(m, sc.bands)
+    verdicts = checks.verdicts(checks.scenario_checks(sc, m), args.master)
+    failures = checks.problems(verdicts)
     suffix = "" if args.master == "fmpy" else f"-{args.master}"
     pngs = plots.plot_all(sc, result, args.results, suffix) if args.plot else []
     md, js = report.write_reports(sc, result, m, failures, args.results, suffix, pngs)
     print(f"## {sc.id} ({result.master})\n")
-    print(report.markdown_table(sc, m))
+    print(report.markdown_table(sc, m, result.master))
     print()
     tot = report.totals_table(report.totals(sc, result))
     if tot:
         print(tot)
         print()
+    expected = [v for v in verdicts if v.status == "expected failure"]
+    if expected:
+        print("expected failures (recorded with the scenario):")
+        for v in expected:
+            print(f"  - {v.text}")
     if failures:
-        print("FAILED bands:")
+        print("FAILED (not as recorded):")
         for f in failures:
             print(f"  - {f}")
     else:
-        print(f"all {len(sc.bands)} bands hold")
+        print(f"all {len(sc.bands)} bands as recorded ({len(sc.bands) - len(expected)} hold, "
+              f"{len(expected)} expected failures)")
     for n in result.notes:
         print(f"note: {n}")
     print(f"wrote {md}, {js}" + "".join(f", {p}" for p in pngs))

@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from .checks import Expect, parse_expectations
+
 ParamValue = float | int | bool | str
 
 
@@ -55,6 +57,11 @@ class Band:
     min: float | None = None
     range: tuple[float, float] | None = None
     source: str = ""
+    # The paper's own figure, where the band is the paper's (the report shows ours over it).
+    paper: float | None = None
+    # What the band is known to do when it misses, per master (None: every master); see
+    # checks.py.
+    expect: dict[str | None, Expect] = field(default_factory=dict, compare=False, hash=False)
 
     def describe(self) -> str:
         if self.range is not None:
@@ -148,6 +155,8 @@ def _band(d: dict[str, Any]) -> Band:
         min=None if d.get("min") is None else float(d["min"]),
         range=rng,
         source=str(d.get("source", "")),
+        paper=None if d.get("paper") is None else float(d["paper"]),
+        expect=parse_expectations(d, f"band {d.get('axis')}.{d.get('metric')}"),
     )
     if band.max is None and band.min is None and band.range is None:
         raise ValueError(f"band {d!r} has none of max, min, range")

@@ -1,0 +1,1260 @@
+//! The checks known to miss, with what each is expected to do: the side it misses on and the
+//! figure it was measured at (harness master unless a master is named), and why. Applied to
+//! the declarations by [`crate::scenarios::all`] (bands) and [`crate::families::all`]
+//! (orderings and ratios), validated with them (a record must name a declared check and
+//! really miss it on its side) and written with each check into the sidecar and family JSON.
+//!
+//! The figures were measured with the FMUs of this tree in the harness master (`fmpy`) and in
+//! libcosim; the tests (`tests/harness/checks.py`) fail when a check passes, misses on the
+//! other side, or moves by more than [`crate::expect::TOLERANCE`] of its figure. A record
+//! never widens a band: the band stays the paper's, and the record states how far we are.
+
+use crate::expect::{fail, pass, Expect, Side};
+use crate::family::Family;
+use crate::scenario::{Metric, Scenario};
+
+/// What a known check does: misses on a side at a figure, or holds (in the master named).
+#[derive(Debug, Clone, Copy)]
+pub enum Known {
+    Fail(Side, f64),
+    Pass,
+}
+
+impl Known {
+    fn expect(self, reason: &str) -> Expect {
+        match self {
+            Known::Fail(side, value) => fail(side, value, reason),
+            Known::Pass => pass(reason),
+        }
+    }
+}
+
+/// (scenario, axis, metric, master, outcome, reason).
+pub type KnownBand = (
+    &'static str,
+    &'static str,
+    Metric,
+    Option<&'static str>,
+    Known,
+    &'static str,
+);
+/// (family, check key, master, outcome, reason).
+pub type KnownCheck = (
+    &'static str,
+    &'static str,
+    Option<&'static str>,
+    Known,
+    &'static str,
+);
+
+/// Attaches [`BANDS`] to the scenarios; a record for a scenario that does not exist becomes a
+/// problem of the first scenario (reported when the packager validates it).
+pub fn apply_to_scenarios(mut v: Vec<Scenario>, rows: &[KnownBand]) -> Vec<Scenario> {
+    for &(id, axis, metric, master, outcome, reason) in rows {
+        let e = outcome.expect(reason);
+        match v.iter().position(|s| s.id == id) {
+            Some(i) => v[i] = v[i].clone().expect(axis, metric, master, e),
+            None => {
+                if let Some(first) = v.first_mut() {
+                    *first = first
+                        .clone()
+                        .expect(&format!("{id}:{axis}"), metric, master, e);
+                }
+            }
+        }
+    }
+    v
+}
+
+/// Attaches [`CHECKS`] to the families; a record for a family that does not exist becomes a
+/// problem of the first family.
+pub fn apply_to_families(mut v: Vec<Family>, rows: &[KnownCheck]) -> Vec<Family> {
+    for &(id, key, master, outcome, reason) in rows {
+        let e = outcome.expect(reason);
+        let i = v.iter().position(|f| f.id == id);
+        let (i, key) = match i {
+            Some(i) => (i, key.to_owned()),
+            None => (0, format!("{id}: {key}")),
+        };
+        if let Some(f) = v.get_mut(i) {
+            *f = f.clone().expect(&key, master, e);
+        }
+    }
+    v
+}
+
+// --- Reasons -----------------------------------------------------------------------------------
+
+// Seed 002 (servo002).
+const AC_SLOW: &str = "the AC with the paper's gains (k01 2, k02 3, k03 3 1/s) is slower than the \
+    PID on this plant: on the sine its mean |e| beats the PID's but its max and spread do not; on \
+    the multi-sine x 0.1 its mean and spread miss Table 3; see fmu-controller/src/servo002_ac.rs";
+const BLBAC_BETTER: &str = "BLBAC runs on a plant that is exactly its nominal model, and its \
+    model-based discretisation makes it far better relative to the PID than the paper's (38 % and \
+    27 % of the PID's mean |e|): below the band, never above";
+const SERVO_LIBCOSIM: &str = "libcosim's extra step of loop delay (a Jacobi master) costs the AC \
+    more than the harness master's Gauss-Seidel order; the same band in the harness master has its \
+    own record or holds";
+
+// Seed 004 (cyl004).
+const NN_PAPER: &str = "the paper's appendix network is 0.48-1.40 x the analytic b^-1 of the \
+    simulated cylinder, outside the paper's own +/-25 % margin, so FL-neural with the paper's \
+    weights tracks about twice as badly as on the rig (fmu-controller/src/cyl004_fl.rs)";
+const NN_NOT_BEST: &str = "FL-neural is not the best: the paper's appendix network is 0.48-1.40 x \
+    the analytic b^-1 of the simulated cylinder (outside the paper's +/-25 %), and FL-analytic runs \
+    on its exact nominal model";
+const FL_EXACT: &str =
+    "the simulated cylinder is FL-analytic's nominal model (exactly at 30 C, up \
+    to the oil model at 20/40 C) and has none of the rig's unmodelled effects (Sec. 3.2 a-d), so \
+    FL-analytic gains far more over the PID than on the rig: below the band, never above";
+const PID_RIG: &str = "PID and PID+FF with the paper's gains land above the rig's figures on this \
+    plant model (sine 1-20 %, polynomial up to 1.8x for PID+FF at 20/30 C)";
+const RT_20C: &str =
+    "the retrained network, fitted on Table 2's P-controlled sines, misses the RMSE \
+    by 8-15 % at 20 C (and on the 40 C sine)";
+
+// Seed 000 (excavator000).
+const CROSS_TERM: &str =
+    "the barrier laws cancel the step-2 cross term with b2 K e3 / b3, which for \
+    small errors scales the velocity error into the force loop by (F3/F2)^2, about 120 at steady \
+    state with e3 in 10 MPa: it drives the stick's and bucket's valves into saturation (bang-bang \
+    at about 8 Hz); the unbounded SMC's cross term is about 120 times smaller, so its error range \
+    is the lowest";
+const BUCKET_OVERSHOOT: &str =
+    "the bucket's overshoot is a tie between TSBLF and TLBLF (0.18 % of \
+    its 1.44 rad stroke)";
+const SETTLED: &str = "the error starts inside the harness's settling band (2 % of the joint's \
+    range) and stays there, so both settling times are 0 (a tie); the paper's settling criterion \
+    is not given";
+const NN_TRACK: &str = "the networks (one input each, phi(q_i) for f1_hat and phi(q_dot_i) for \
+    f2_hat, adaptation gains cut to 0.1 / 0.2 for stability) absorb every mismatch of the loop \
+    (valve-lag residual, valve saturation), not only the unmodelled terms, and start at W0 = 0.2";
+const BUCKET_BACK: &str =
+    "the bucket's held chamber swings between 0.1 and 8 MPa while its active \
+    valve saturates bang-bang (about 8 Hz)";
+const TRENCH_JACOBI: &str = "libcosim's extra step of loop delay (a Jacobi master) leaves the \
+    TSBLF's narrow margin: the transient agrees with the harness master, then the boom and stick \
+    oscillate and leave F1 from about 2.5 s, and the back pressures and network estimates follow";
+
+// Seed 001 (manip001).
+const PPC_EXACT: &str = "noise-free, C2 is far better relative to C1 than on the rig (paper: mean \
+    |e| 38.7 % / 38.2 %, spread 40.3 % / 39.2 % of the PI's): the plant has none of the rig's \
+    unmodelled effects and C2's RBF and theta estimates learn the payload within seconds; below \
+    the band, never above";
+const C3_VS_C1: &str = "noise-free, C3 is far better relative to C1 than on the rig, as C2 is \
+    (paper 35.0 % / 35.3 % and 37.0 % / 37.2 %): below the band, never above";
+const C3_MEAN: &str = "noise-free, C3 does not beat C2 on the mean error (paper C3/C2 0.904 boom, \
+    0.925 arm): its trained F_D sits on its +/-0.02 V bound, a constant bias (issue 21)";
+const C3_ARM_SIGMA: &str = "noise-free, C3's arm spread is above C2's (paper C3/C2 0.948)";
+const C3_BOOM_SIGMA: &str =
+    "noise-free, C3's boom spread is within about 1 % of C2's: below 1, but \
+    above the cap (1 + paper) / 2 that tells an improvement (paper 0.918) from none";
+const C3_NO_GAIN_RIG: &str =
+    "with the rig's noise C3 is within 0.3-1.7 % of C2 (paper 7.5-9.6 %): \
+    below 1 but above the cap (1 + paper) / 2; its trained F_D sits on its +/-0.02 V bound, a \
+    constant bias (issue 21)";
+const C3_MEAN_LIBCOSIM: &str = "in libcosim C3's mean error is far above C2's: its compensator \
+    does not hold libcosim's extra step of loop delay (the harness master has its own record)";
+const C3_BOOM_SIGMA_LIBCOSIM: &str = "in libcosim C3's boom spread is above C2's (the harness \
+    master: just below it)";
+const C3_ARM_SIGMA_LIBCOSIM: &str = "in libcosim C3's arm spread is far above C2's";
+const LIBCOSIM_DELAY_001: &str = "noise-free, C2 and C3 are far better relative to C1 than on the \
+    rig in libcosim too (below the band, never above); libcosim's extra step of delay moves the \
+    figure by more than the tolerance from the harness master's, so it has its own record";
+const HOLDS_IN_LIBCOSIM_001: &str =
+    "in libcosim C3 loses enough to C1's delay-tolerant PI for the \
+    ratio to land inside the paper's band";
+
+// --- Records -----------------------------------------------------------------------------------
+
+/// Scenario bands known to miss.
+pub const BANDS: &[KnownBand] = &[
+    (
+        "cyl004_poly_20c_pidff",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000649842),
+        PID_RIG,
+    ),
+    (
+        "cyl004_poly_20c_pidff",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.00297484),
+        PID_RIG,
+    ),
+    (
+        "cyl004_poly_20c_fl_nn",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000252877),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_poly_20c_fl_nn_rt",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000150209),
+        RT_20C,
+    ),
+    (
+        "cyl004_poly_30c_pidff",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.00031808),
+        PID_RIG,
+    ),
+    (
+        "cyl004_poly_30c_pidff",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.00120508),
+        PID_RIG,
+    ),
+    (
+        "cyl004_poly_30c_fl_nn",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000216208),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_poly_40c_fl_nn",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000208952),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_poly_40c_fl_nn",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000475507),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_20c_pid",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000433675),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_20c_pidff",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000206872),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_20c_pidff",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000490505),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_20c_fl_nn",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000262943),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_20c_fl_nn",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000439614),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_20c_fl_nn_rt",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000167227),
+        RT_20C,
+    ),
+    (
+        "cyl004_sine_30c_pid",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000369856),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_30c_pid",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000620304),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_30c_pidff",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.00017662),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_30c_pidff",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000496556),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_30c_fl_nn",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.0002438),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_30c_fl_nn",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000443214),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_40c_pid",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000342778),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_40c_pid",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000543368),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_40c_pidff",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000500919),
+        PID_RIG,
+    ),
+    (
+        "cyl004_sine_40c_fl_nn",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.00021693),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_40c_fl_nn",
+        "y",
+        Metric::MaxAbsError,
+        None,
+        Known::Fail(Side::Above, 0.00044944),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_40c_fl_nn_rt",
+        "y",
+        Metric::Rmse,
+        None,
+        Known::Fail(Side::Above, 0.000113763),
+        RT_20C,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 1.23537e+06),
+        BUCKET_BACK,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f1_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.507704),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.68817),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 6.56473),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 11.4673),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.17019),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.01983),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 1.21386e+06),
+        BUCKET_BACK,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "f1_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.605613),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.67079),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 7.3508),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 12.0192),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.16997),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.01957),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 1.22595e+06),
+        BUCKET_BACK,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.949873),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 6.36234),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.20117),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.28085),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.02008),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_smc",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 501101.0),
+        BUCKET_BACK,
+    ),
+    (
+        "excavator000_trench_smc",
+        "f1_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.18831),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_smc",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.804387),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_smc",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.15688),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_smc",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.98811),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_smc",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.999806),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_smc",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.04403),
+        NN_TRACK,
+    ),
+    (
+        "excavator000_trench_tsblf_nominal",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 1.21327e+06),
+        BUCKET_BACK,
+    ),
+    (
+        "excavator000_trench_tlblf_nominal",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 1.22173e+06),
+        BUCKET_BACK,
+    ),
+    (
+        "excavator000_trench_smc_nominal",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 523190.0),
+        BUCKET_BACK,
+    ),
+    (
+        "servo_multisine_ac",
+        "y",
+        Metric::MeanAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000450075),
+        AC_SLOW,
+    ),
+    (
+        "servo_multisine_ac",
+        "y",
+        Metric::StdAbsError,
+        None,
+        Known::Fail(Side::Above, 0.000282169),
+        AC_SLOW,
+    ),
+    (
+        "servo_multisine_ac",
+        "y",
+        Metric::MaxAbsError,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 0.00113143),
+        SERVO_LIBCOSIM,
+    ),
+    (
+        "servo_multisine_ac",
+        "y",
+        Metric::MeanAbsError,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 0.000528634),
+        SERVO_LIBCOSIM,
+    ),
+    (
+        "servo_multisine_ac",
+        "y",
+        Metric::StdAbsError,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 0.000330977),
+        SERVO_LIBCOSIM,
+    ),
+    (
+        "servo_sine_ac",
+        "y",
+        Metric::StdAbsError,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 0.00117719),
+        SERVO_LIBCOSIM,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_boom",
+        Metric::BarrierViolations,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 2570.0),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_stick",
+        Metric::BarrierViolations,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 2287.0),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_bucket",
+        Metric::BarrierViolations,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 138.0),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "p_back_boom",
+        Metric::MeanAbsError,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 237373.0),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "p_back_stick",
+        Metric::MeanAbsError,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 225313.0),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "p_back_bucket",
+        Metric::MeanAbsError,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 1.41768e+06),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f1_boom",
+        Metric::RelativeRmse,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 6.02154),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 8.62574),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 7.28434),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 15.6211),
+        TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 9.15824),
+        TRENCH_JACOBI,
+    ),
+];
+
+/// Family orderings and ratios known to miss.
+pub const CHECKS: &[KnownCheck] = &[
+    (
+        "cyl004_poly_20c",
+        "ordering:y.rmse:cyl004_poly_20c_fl_nn<cyl004_poly_20c_fl<cyl004_poly_20c_pidff<cyl004_poly_20c_pid",
+        None,
+        Known::Fail(Side::Above, 1.68581),
+        NN_NOT_BEST,
+    ),
+    (
+        "cyl004_poly_20c",
+        "ratio:cyl004_poly_20c_pidff/cyl004_poly_20c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Above, 0.626315),
+        PID_RIG,
+    ),
+    (
+        "cyl004_poly_20c",
+        "ratio:cyl004_poly_20c_fl/cyl004_poly_20c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Below, 0.144573),
+        FL_EXACT,
+    ),
+    (
+        "cyl004_poly_20c",
+        "ratio:cyl004_poly_20c_fl_nn/cyl004_poly_20c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Above, 0.243722),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_poly_30c",
+        "ordering:y.rmse:cyl004_poly_30c_fl_nn<cyl004_poly_30c_fl<cyl004_poly_30c_pidff<cyl004_poly_30c_pid",
+        None,
+        Known::Fail(Side::Above, 533.41),
+        NN_NOT_BEST,
+    ),
+    (
+        "cyl004_poly_30c",
+        "ratio:cyl004_poly_30c_fl/cyl004_poly_30c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Below, 0.000646086),
+        FL_EXACT,
+    ),
+    (
+        "cyl004_poly_30c",
+        "ratio:cyl004_poly_30c_fl_nn/cyl004_poly_30c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Above, 0.344629),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_poly_40c",
+        "ordering:y.rmse:cyl004_poly_40c_fl_nn<cyl004_poly_40c_fl<cyl004_poly_40c_pidff<cyl004_poly_40c_pid",
+        None,
+        Known::Fail(Side::Above, 2.10108),
+        NN_NOT_BEST,
+    ),
+    (
+        "cyl004_poly_40c",
+        "ratio:cyl004_poly_40c_fl_nn/cyl004_poly_40c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Above, 0.414865),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_20c",
+        "ordering:y.rmse:cyl004_sine_20c_fl_nn<cyl004_sine_20c_pidff<cyl004_sine_20c_fl<cyl004_sine_20c_pid",
+        None,
+        Known::Fail(Side::Above, 1.31632),
+        NN_NOT_BEST,
+    ),
+    (
+        "cyl004_sine_20c",
+        "ratio:cyl004_sine_20c_fl/cyl004_sine_20c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Below, 0.362389),
+        FL_EXACT,
+    ),
+    (
+        "cyl004_sine_20c",
+        "ratio:cyl004_sine_20c_fl_nn/cyl004_sine_20c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Above, 0.606313),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_30c",
+        "ordering:y.rmse:cyl004_sine_30c_fl_nn<cyl004_sine_30c_fl<cyl004_sine_30c_pidff<cyl004_sine_30c_pid",
+        None,
+        Known::Fail(Side::Above, 809.856),
+        NN_NOT_BEST,
+    ),
+    (
+        "cyl004_sine_30c",
+        "ratio:cyl004_sine_30c_fl/cyl004_sine_30c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Below, 0.000813942),
+        FL_EXACT,
+    ),
+    (
+        "cyl004_sine_30c",
+        "ratio:cyl004_sine_30c_fl_nn/cyl004_sine_30c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Above, 0.659175),
+        NN_PAPER,
+    ),
+    (
+        "cyl004_sine_40c",
+        "ordering:y.rmse:cyl004_sine_40c_fl_nn<cyl004_sine_40c_fl<cyl004_sine_40c_pidff<cyl004_sine_40c_pid",
+        None,
+        Known::Fail(Side::Above, 2.08217),
+        NN_NOT_BEST,
+    ),
+    (
+        "cyl004_sine_40c",
+        "ratio:cyl004_sine_40c_fl/cyl004_sine_40c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Below, 0.303941),
+        FL_EXACT,
+    ),
+    (
+        "cyl004_sine_40c",
+        "ratio:cyl004_sine_40c_fl_nn/cyl004_sine_40c_pid:y.rmse",
+        None,
+        Known::Fail(Side::Above, 0.632857),
+        NN_PAPER,
+    ),
+    (
+        "excavator000_trench",
+        "ordering:q_boom_transient+q_stick_transient+q_bucket_transient.error_range:excavator000_trench_tsblf<excavator000_trench_tlblf<excavator000_trench_smc",
+        None,
+        Known::Fail(Side::Above, 1.10504),
+        CROSS_TERM,
+    ),
+    (
+        "excavator000_trench",
+        "ordering:q_boom_steady+q_stick_steady+q_bucket_steady.error_range:excavator000_trench_tsblf<excavator000_trench_tlblf<excavator000_trench_smc",
+        None,
+        Known::Fail(Side::Above, 1.37286),
+        CROSS_TERM,
+    ),
+    (
+        "excavator000_trench",
+        "ordering:q_stick.settling_time:excavator000_trench_tsblf<excavator000_trench_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        SETTLED,
+    ),
+    (
+        "excavator000_trench",
+        "ordering:q_bucket.overshoot:excavator000_trench_tsblf<excavator000_trench_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0123),
+        BUCKET_OVERSHOOT,
+    ),
+    (
+        "excavator000_trench",
+        "ordering:q_bucket.settling_time:excavator000_trench_tsblf<excavator000_trench_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        SETTLED,
+    ),
+    (
+        "manip001_rig",
+        "ratio:manip001_rig_ac/manip001_rig_ppc:q1.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 0.997939),
+        C3_NO_GAIN_RIG,
+    ),
+    (
+        "manip001_rig",
+        "ratio:manip001_rig_ac/manip001_rig_ppc:q1.std_abs_error",
+        None,
+        Known::Fail(Side::Above, 0.996936),
+        C3_NO_GAIN_RIG,
+    ),
+    (
+        "manip001_rig",
+        "ratio:manip001_rig_ac/manip001_rig_ppc:q2.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 0.993185),
+        C3_NO_GAIN_RIG,
+    ),
+    (
+        "manip001_rig",
+        "ratio:manip001_rig_ac/manip001_rig_ppc:q2.std_abs_error",
+        None,
+        Known::Fail(Side::Above, 0.983635),
+        C3_NO_GAIN_RIG,
+    ),
+    (
+        "manip001_sine",
+        "ordering:q1.mean_abs_error:manip001_sine_ac<manip001_sine_ppc<manip001_sine_pi",
+        None,
+        Known::Fail(Side::Above, 1.07913),
+        C3_MEAN,
+    ),
+    (
+        "manip001_sine",
+        "ordering:q2.mean_abs_error:manip001_sine_ac<manip001_sine_ppc<manip001_sine_pi",
+        None,
+        Known::Fail(Side::Above, 1.00486),
+        C3_MEAN,
+    ),
+    (
+        "manip001_sine",
+        "ordering:q2.std_abs_error:manip001_sine_ac<manip001_sine_ppc<manip001_sine_pi",
+        None,
+        Known::Fail(Side::Above, 1.05879),
+        C3_ARM_SIGMA,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ppc/manip001_sine_pi:q1.mean_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.0357871),
+        PPC_EXACT,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q1.mean_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.0386189),
+        C3_VS_C1,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q1.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 1.07913),
+        C3_MEAN,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ppc/manip001_sine_pi:q1.std_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.124936),
+        PPC_EXACT,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q1.std_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.123426),
+        C3_VS_C1,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q1.std_abs_error",
+        None,
+        Known::Fail(Side::Above, 0.987914),
+        C3_BOOM_SIGMA,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ppc/manip001_sine_pi:q2.mean_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.122301),
+        PPC_EXACT,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q2.mean_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.122895),
+        C3_VS_C1,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q2.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 1.00486),
+        C3_MEAN,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ppc/manip001_sine_pi:q2.std_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.208099),
+        PPC_EXACT,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q2.std_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.220334),
+        C3_VS_C1,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q2.std_abs_error",
+        None,
+        Known::Fail(Side::Above, 1.05879),
+        C3_ARM_SIGMA,
+    ),
+    (
+        "servo_multisine",
+        "ordering:y.mean_abs_error:servo_multisine_blbac<servo_multisine_ac<servo_multisine_pid",
+        None,
+        Known::Fail(Side::Above, 1.24015),
+        AC_SLOW,
+    ),
+    (
+        "servo_multisine",
+        "ordering:y.std_abs_error:servo_multisine_blbac<servo_multisine_ac<servo_multisine_pid",
+        None,
+        Known::Fail(Side::Above, 1.00206),
+        AC_SLOW,
+    ),
+    (
+        "servo_multisine",
+        "ratio:servo_multisine_ac/servo_multisine_pid:y.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 1.24015),
+        AC_SLOW,
+    ),
+    (
+        "servo_multisine",
+        "ratio:servo_multisine_blbac/servo_multisine_pid:y.mean_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.0147989),
+        BLBAC_BETTER,
+    ),
+    (
+        "servo_sine",
+        "ordering:y.max_abs_error:servo_sine_blbac<servo_sine_ac<servo_sine_pid",
+        None,
+        Known::Fail(Side::Above, 1.34137),
+        AC_SLOW,
+    ),
+    (
+        "servo_sine",
+        "ordering:y.std_abs_error:servo_sine_blbac<servo_sine_ac<servo_sine_pid",
+        None,
+        Known::Fail(Side::Above, 1.30321),
+        AC_SLOW,
+    ),
+    (
+        "servo_sine",
+        "ratio:servo_sine_blbac/servo_sine_pid:y.mean_abs_error",
+        None,
+        Known::Fail(Side::Below, 0.0610366),
+        BLBAC_BETTER,
+    ),
+    (
+        "manip001_sine",
+        "ordering:q1.mean_abs_error:manip001_sine_ac<manip001_sine_ppc<manip001_sine_pi",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 2.682),
+        C3_MEAN_LIBCOSIM,
+    ),
+    (
+        "manip001_sine",
+        "ordering:q1.std_abs_error:manip001_sine_ac<manip001_sine_ppc<manip001_sine_pi",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 1.47788),
+        C3_BOOM_SIGMA_LIBCOSIM,
+    ),
+    (
+        "manip001_sine",
+        "ordering:q2.mean_abs_error:manip001_sine_ac<manip001_sine_ppc<manip001_sine_pi",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 2.42269),
+        C3_MEAN_LIBCOSIM,
+    ),
+    (
+        "manip001_sine",
+        "ordering:q2.std_abs_error:manip001_sine_ac<manip001_sine_ppc<manip001_sine_pi",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 1.68797),
+        C3_ARM_SIGMA_LIBCOSIM,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ppc/manip001_sine_pi:q1.mean_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Below, 0.0319956),
+        LIBCOSIM_DELAY_001,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q1.mean_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Below, 0.0858124),
+        LIBCOSIM_DELAY_001,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q1.mean_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 2.682),
+        C3_MEAN_LIBCOSIM,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q1.std_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Below, 0.186521),
+        LIBCOSIM_DELAY_001,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q1.std_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 1.47788),
+        C3_BOOM_SIGMA_LIBCOSIM,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ppc/manip001_sine_pi:q2.mean_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Below, 0.131777),
+        LIBCOSIM_DELAY_001,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q2.mean_abs_error",
+        Some("libcosim"),
+        Known::Pass,
+        HOLDS_IN_LIBCOSIM_001,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q2.mean_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 2.42269),
+        C3_MEAN_LIBCOSIM,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ppc/manip001_sine_pi:q2.std_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Below, 0.246948),
+        LIBCOSIM_DELAY_001,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_pi:q2.std_abs_error",
+        Some("libcosim"),
+        Known::Pass,
+        HOLDS_IN_LIBCOSIM_001,
+    ),
+    (
+        "manip001_sine",
+        "ratio:manip001_sine_ac/manip001_sine_ppc:q2.std_abs_error",
+        Some("libcosim"),
+        Known::Fail(Side::Above, 1.68797),
+        C3_ARM_SIGMA_LIBCOSIM,
+    ),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expect::Outcome;
+
+    #[test]
+    fn records_land_on_their_checks_and_orphans_are_problems() {
+        let s = crate::scenarios::all();
+        let sc = s.iter().find(|s| s.id == "servo_sine_ac").unwrap();
+        let b = sc
+            .bands
+            .iter()
+            .find(|b| b.metric == Metric::StdAbsError)
+            .unwrap();
+        assert!(b.expect.any.is_none());
+        assert!(matches!(
+            b.expect.by_master[0].1.outcome,
+            Outcome::Fail {
+                side: Side::Above,
+                ..
+            }
+        ));
+        let rows: &[KnownBand] = &[(
+            "no_such_scenario",
+            "y",
+            Metric::Rmse,
+            None,
+            Known::Fail(Side::Above, 1.0),
+            "r",
+        )];
+        let v = apply_to_scenarios(crate::scenarios::servo_sine(), rows);
+        let models = crate::registry::models();
+        let p = v[0].problems(&models);
+        assert!(
+            p.iter().any(|p| p.contains("no_such_scenario:y.rmse")),
+            "{p:?}"
+        );
+        let rows: &[KnownCheck] = &[("servo_sine", "ordering:nothing", None, Known::Pass, "r")];
+        let f = apply_to_families(crate::families::all(), rows);
+        let p = f[0].problems(&s);
+        assert!(p.iter().any(|p| p.contains("ordering:nothing")), "{p:?}");
+    }
+}
