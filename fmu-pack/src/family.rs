@@ -84,6 +84,55 @@ impl Ratio {
     }
 }
 
+/// The condition a family's comparison is run under, declared before it is run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Condition {
+    /// What the paper itself assumes: its valve model, sampling, the uncertainty and the
+    /// disturbances it states, and nothing else. The paper's table bands apply here.
+    Paper,
+    /// A realistic machine: the plant carries the unmodelled effects the paper lists as the
+    /// reason for its controller, the controllers keep their nominal parameters, and each claim
+    /// is decided over seeded draws of the uncertain parameters.
+    Rig,
+}
+
+impl Condition {
+    pub fn name(self) -> &'static str {
+        match self {
+            Condition::Paper => "paper",
+            Condition::Rig => "rig",
+        }
+    }
+}
+
+/// The distribution of one uncertain quantity of a `rig` family.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Dist {
+    /// Uniform on [lo, hi].
+    Uniform(f64, f64),
+    /// Normal(mean, sd) truncated to [lo, hi] (redrawn until inside).
+    Normal {
+        mean: f64,
+        sd: f64,
+        lo: f64,
+        hi: f64,
+    },
+    /// An integer seed (e.g. of sensor noise): draw i takes `base + i`.
+    Seed { base: u32 },
+}
+
+/// One uncertain quantity: `target` is `component.variable` (a parameter, or an input no
+/// connection drives), drawn from `dist`; `source` says where the range comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Uncertain {
+    pub target: String,
+    pub dist: Dist,
+    pub source: String,
+}
+
+/// The least number of draws a `rig` claim is decided over.
+pub const MIN_DRAWS: usize = 20;
+
 /// A family of scenarios. Build one with [`Family::new`] and the builder methods.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Family {
@@ -96,6 +145,15 @@ pub struct Family {
     pub orderings: Vec<Ordering>,
     pub ratios: Vec<Ratio>,
     pub notes: String,
+    /// The condition (default `paper`); a `rig` family has `draws` seeded draws of its
+    /// `uncertainty` (the same draws for every scenario: matched pairs), from `draw_seed`.
+    pub condition: Condition,
+    pub draws: usize,
+    pub draw_seed: u64,
+    pub uncertainty: Vec<Uncertain>,
+    /// The least relative margin by which an ordering must hold over the draws (the median
+    /// of the paired ratios below `1 - margin`), besides the paired test.
+    pub margin: f64,
     /// Expectations given for a key that names no check of the family: problems.
     orphan_expectations: Vec<String>,
 }
@@ -112,6 +170,11 @@ impl Family {
             orderings: Vec::new(),
             ratios: Vec::new(),
             notes: String::new(),
+            condition: Condition::Paper,
+            draws: 0,
+            draw_seed: 0,
+            uncertainty: Vec::new(),
+            margin: 0.0,
             orphan_expectations: Vec::new(),
         }
     }
@@ -185,6 +248,24 @@ impl Family {
         }
         self
     }
+    /// Declares the family a `rig` comparison: `draws` seeded draws (from `seed`) of the
+    /// uncertain quantities, orderings decided by a paired test with at least `margin`.
+    pub fn rig(mut self, draws: usize, seed: u64, margin: f64) -> Family {
+        self.condition = Condition::Rig;
+        self.draws = draws;
+        self.draw_seed = seed;
+        self.margin = margin;
+        self
+    }
+    /// Adds an uncertain quantity of a `rig` family.
+    pub fn uncertain(mut self, target: &str, dist: Dist, source: &str) -> Family {
+        self.uncertainty.push(Uncertain {
+            target: target.to_owned(),
+            dist,
+            source: source.to_owned(),
+        });
+        self
+    }
     pub fn notes(mut self, notes: &str) -> Family {
         self.notes = notes.to_owned();
         self
@@ -221,6 +302,62 @@ impl Family {
         };
         for row in &self.paper {
             member(&row.scenario, "paper row", &mut p);
+        }
+        match self.condition {
+            Condition::Paper => {
+                if self.draws != 0 || !self.uncertainty.is_empty() {
+                    p.push("a paper family has no draws and no uncertainty".to_owned());
+                }
+            }
+            Condition::Rig => {
+                if self.draws < MIN_DRAWS {
+                    p.push(format!(
+                        "a rig family decides over at least {MIN_DRAWS} draws, not {}",
+                        self.draws
+                    ));
+                }
+                if self.uncertainty.is_empty() {
+                    p.push("a rig family states its uncertainty".to_owned());
+                }
+                if !(self.margin.is_finite() && (0.0..0.5).contains(&self.margin)) {
+                    p.push(format!("margin {} must be in [0, 0.5)", self.margin));
+                }
+            }
+        }
+        for (i, u) in self.uncertainty.iter().enumerate() {
+            let at = format!("uncertain {}", u.target);
+            if self.uncertainty[..i].iter().any(|o| o.target == u.target) {
+                p.push(format!("{at}: listed twice"));
+            }
+            if u.source.trim().is_empty() {
+                p.push(format!("{at}: the source is missing"));
+            }
+            let ok = match u.dist {
+                Dist::Uniform(lo, hi) => lo.is_finite() && hi.is_finite() && lo < hi,
+                Dist::Normal { mean, sd, lo, hi } => {
+                    [mean, sd, lo, hi].iter().all(|x| x.is_finite())
+                        && sd > 0.0
+                        && lo <= mean
+                        && mean <= hi
+                        && lo < hi
+                }
+                Dist::Seed { .. } => true,
+            };
+            if !ok {
+                p.push(format!("{at}: bad distribution {:?}", u.dist));
+            }
+            match u.target.split_once('.') {
+                Some((comp, _)) => {
+                    for id in &self.scenarios {
+                        if let Some(s) = find(id) {
+                            if !s.components.iter().any(|c| c.name == comp) {
+                                p.push(format!("{at}: scenario {id:?} has no component {comp:?}"));
+                            }
+                        }
+                    }
+                }
+                None => p.push(format!("{at}: not component.variable")),
+            }
         }
         for key in &self.orphan_expectations {
             p.push(format!(
@@ -363,6 +500,20 @@ impl Family {
                 v
             }).collect::<Vec<_>>(),
             "notes": self.notes,
+            "condition": self.condition.name(),
+            "draws": self.draws,
+            "draw_seed": self.draw_seed,
+            "margin": self.margin,
+            "uncertainty": self.uncertainty.iter().map(|u| {
+                let dist = match u.dist {
+                    Dist::Uniform(lo, hi) => json!({ "kind": "uniform", "lo": lo, "hi": hi }),
+                    Dist::Normal { mean, sd, lo, hi } => json!({
+                        "kind": "normal", "mean": mean, "sd": sd, "lo": lo, "hi": hi,
+                    }),
+                    Dist::Seed { base } => json!({ "kind": "seed", "base": base }),
+                };
+                json!({ "target": u.target, "distribution": dist, "source": u.source })
+            }).collect::<Vec<_>>(),
         }))
     }
 }
@@ -406,6 +557,45 @@ mod tests {
             json!(1.0)
         );
         assert_eq!(j["orderings"][0]["ascending"], json!(["a", "b"]));
+    }
+
+    #[test]
+    fn a_rig_family_states_its_draws_and_uncertainty() {
+        let s: Vec<Scenario> = scenarios()
+            .into_iter()
+            .map(|s| s.component("r", "reference", [("gain", crate::scenario::real(1.0))]))
+            .collect();
+        let j = family().to_json(&s).unwrap();
+        assert_eq!(j["condition"], json!("paper"));
+        let rig =
+            family()
+                .rig(20, 7, 0.05)
+                .uncertain("r.gain", Dist::Uniform(0.9, 1.1), "paper, Sec. 3");
+        assert_eq!(rig.problems(&s), Vec::<String>::new());
+        let j = rig.to_json(&s).unwrap();
+        assert_eq!(j["condition"], json!("rig"));
+        assert_eq!(j["draws"], json!(20));
+        assert_eq!(
+            j["uncertainty"][0]["distribution"]["kind"],
+            json!("uniform")
+        );
+        let p = family().rig(5, 7, 0.05).problems(&s);
+        assert!(p.iter().any(|p| p.contains("at least 20 draws")), "{p:?}");
+        assert!(
+            p.iter().any(|p| p.contains("states its uncertainty")),
+            "{p:?}"
+        );
+        let p = family()
+            .rig(20, 7, 0.05)
+            .uncertain("x.gain", Dist::Uniform(1.0, 1.0), " ")
+            .problems(&s);
+        assert!(p.iter().any(|p| p.contains("no component \"x\"")), "{p:?}");
+        assert!(p.iter().any(|p| p.contains("bad distribution")), "{p:?}");
+        assert!(p.iter().any(|p| p.contains("source is missing")), "{p:?}");
+        let p = family()
+            .uncertain("r.gain", Dist::Seed { base: 1 }, "s")
+            .problems(&s);
+        assert!(p.iter().any(|p| p.contains("paper family")), "{p:?}");
     }
 
     #[test]

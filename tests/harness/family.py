@@ -71,6 +71,13 @@ class Family:
     ratios: list[Ratio]
     notes: str = ""
     path: Path | None = None
+    # "paper" (the paper's own assumptions) or "rig" (a realistic machine, decided over
+    # `draws` seeded draws of `uncertainty` from `draw_seed`, orderings with `margin`).
+    condition: str = "paper"
+    draws: int = 0
+    draw_seed: int = 0
+    margin: float = 0.0
+    uncertainty: list[dict[str, Any]] = field(default_factory=list)
 
 
 def load_family(path: str | Path) -> Family:
@@ -93,6 +100,9 @@ def load_family(path: str | Path) -> Family:
         id=d["id"], seed=d["seed"], title=d["title"], scenarios=scenarios,
         paper_source=d["paper"]["source"], paper=paper, orderings=orderings, ratios=ratios,
         notes=d.get("notes", ""), path=path,
+        condition=str(d.get("condition", "paper")), draws=int(d.get("draws", 0)),
+        draw_seed=int(d.get("draw_seed", 0)), margin=float(d.get("margin", 0.0)),
+        uncertainty=list(d.get("uncertainty", [])),
     )
 
 
