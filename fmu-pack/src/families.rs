@@ -1,12 +1,14 @@
 //! The scenario families: one per comparison table of a paper; [`all`] lists them.
 
-use crate::family::Family;
+use crate::family::{Dist, Family};
 use crate::scenario::{Limit, Metric};
 
 /// Every family.
 pub fn all() -> Vec<Family> {
     let mut v = servo002();
+    v.extend(servo002_rig(&v));
     v.extend(boom003());
+    v.extend(boom003_rig(&v));
     v.extend(cyl004());
     v.extend(excavator000());
     v.extend(manip001());
@@ -191,6 +193,154 @@ fn servo002() -> Vec<Family> {
             ],
         ),
     ]
+}
+
+/// Draws of every rig family of seeds 002 and 003, their seed, and the least margin of an
+/// ordering over the draws (5 %: a claim "X beats Y" needs X's median paired error at most
+/// 95 % of Y's, besides the paired test).
+const RIG_DRAWS: usize = 20;
+const RIG_SEED: u64 = 19;
+const RIG_MARGIN: f64 = 0.05;
+
+/// Seed 002 on a realistic machine (`<family>_rig`): the same comparisons, decided over
+/// [`RIG_DRAWS`] draws of the plant's parametric error (Remark 1 of the paper: C_d, rho, K, B,
+/// beta_e, C_i uncertain; "load variation, oil leakage"), a valve spool lag the paper's static
+/// valve leaves out, and a constant external force (Remark 2: |f| <= f_max). The controllers
+/// keep their nominal (Table 1) parameters. The paper gives no magnitudes; the ranges are
+/// engineering tolerances stated here before the first rig run (docs/conditions.md says what
+/// was known then: the review's one-at-a-time mismatch runs).
+fn servo002_rig(paper: &[Family]) -> Vec<Family> {
+    ["servo_sine", "servo_multisine"]
+        .iter()
+        .filter_map(|id| paper.iter().find(|f| f.id == *id))
+        .map(|f| {
+            f.variant(
+                &format!("{}_rig", f.id),
+                &format!(
+                    "{} (rig: parametric error, valve lag, external force)",
+                    f.title
+                ),
+                "Condition rig: the plant's mass, friction, bulk modulus, valve gain and leakage \
+                 drawn around Table 1, a 1-3 ms valve spool lag and a constant external force; \
+                 the controllers keep Table 1's values. The nominal run (no draw) is the paper \
+                 family's.",
+            )
+            .rig(RIG_DRAWS, RIG_SEED, RIG_MARGIN)
+            .uncertain(
+                "plant.m",
+                Dist::Uniform(180.0, 260.0),
+                "seed 002, Sec. 1 and Remark 1 (load variation; no range given): -10 % .. +30 % \
+                 of Table 1's 200 kg",
+            )
+            .uncertain(
+                "plant.b_visc",
+                Dist::Uniform(700.0, 1500.0),
+                "seed 002, Remark 1 (B uncertain; no range given): -30 % .. +50 % of 1000 N.s/m",
+            )
+            .uncertain(
+                "plant.beta_e",
+                Dist::Normal {
+                    mean: 7e8,
+                    sd: 7e7,
+                    lo: 5.6e8,
+                    hi: 8.4e8,
+                },
+                "seed 002, Remark 1 (beta_e uncertain): sd 10 % within +/-20 % of 700 MPa \
+                 (entrained air lowers it)",
+            )
+            .uncertain(
+                "plant.k_valve",
+                Dist::Uniform(1.8e-8, 2.2e-8),
+                "seed 002, Remark 1 (C_d, rho enter the flow gain): +/-10 % of the plant's \
+                 2e-8, a servo valve's flow-gain tolerance",
+            )
+            .uncertain(
+                "plant.c_t",
+                Dist::Uniform(0.5e-11, 2e-11),
+                "seed 002, Remark 1 and Sec. 1 (oil leakage; C_i uncertain): x0.5 .. x2 of the \
+                 plant's 1e-11 m3/(s.Pa)",
+            )
+            .uncertain(
+                "plant.tau_valve",
+                Dist::Uniform(1e-3, 3e-3),
+                "unmodelled dynamics (seed 002, Sec. 1 and conclusion): the paper's valve is \
+                 static; a servo valve of 50-160 Hz bandwidth has a 1-3 ms spool lag",
+            )
+            .uncertain(
+                "plant.f_ext",
+                Dist::Uniform(-200.0, 200.0),
+                "seed 002, Remark 2 (|f| <= f_max, no value given): a constant force up to \
+                 200 N, 3 % of the ram's A P_s",
+            )
+        })
+        .collect()
+}
+
+/// Seed 003 on a realistic machine (`boom003_sine_rig`): the plant as it is (400 kg payload
+/// the controllers do not know, Coulomb friction, two-segment flow gain, pilot lag) plus a
+/// spread of its parameters, including the dead band the ARC's inverse assumes exactly.
+fn boom003_rig(paper: &[Family]) -> Vec<Family> {
+    paper
+        .iter()
+        .filter(|f| f.id == "boom003_sine")
+        .map(|f| {
+            f.variant(
+                "boom003_sine_rig",
+                &format!("{} (rig: parameter spread)", f.title),
+                "Condition rig: the boom003 plant as in the paper family plus a spread of its \
+                 payload, bulk modulus, load-sensing margin, friction, dead band and pilot lag; \
+                 the controllers keep their nominal values.",
+            )
+            .rig(RIG_DRAWS, RIG_SEED, RIG_MARGIN)
+            .uncertain(
+                "plant.m_payload",
+                Dist::Uniform(200.0, 800.0),
+                "seed 003, Sec. V (unknown payload): 0.5 .. 2 x the scenario's 400 kg",
+            )
+            .uncertain(
+                "plant.beta_e",
+                Dist::Normal {
+                    mean: 7e8,
+                    sd: 7e7,
+                    lo: 5.6e8,
+                    hi: 8.4e8,
+                },
+                "bulk modulus: sd 10 % within +/-20 % of 700 MPa (as for seed 002)",
+            )
+            .uncertain(
+                "plant.margin",
+                Dist::Normal {
+                    mean: 2e6,
+                    sd: 1e5,
+                    lo: 1.7e6,
+                    hi: 2.3e6,
+                },
+                "LUDV load-sensing margin: sd 5 % within +/-15 % of 2 MPa (pump regulator \
+                 setting)",
+            )
+            .uncertain(
+                "plant.b_joint",
+                Dist::Uniform(250.0, 1000.0),
+                "viscous joint friction: 0.5 .. 2 x the plant's 500 N.m.s/rad (not in the paper)",
+            )
+            .uncertain(
+                "plant.t_coulomb",
+                Dist::Uniform(250.0, 1000.0),
+                "Coulomb joint friction: 0.5 .. 2 x the plant's 500 N.m (not in the paper)",
+            )
+            .uncertain(
+                "plant.dead_band",
+                Dist::Uniform(0.2, 0.3),
+                "seed 003, eq. (14): the dead band x_d, +/-20 % of the plant's 0.25 (the ARC's \
+                 inverse of eq. (25) keeps 0.25)",
+            )
+            .uncertain(
+                "plant.tau_pilot",
+                Dist::Uniform(0.05, 0.1),
+                "pilot-stage lag: 50-100 ms about the plant's 75 ms (not in the paper)",
+            )
+        })
+        .collect()
 }
 
 /// Seed 003: the ARC, its ablation without the dead-band inverse, and the PID on the boom sine.
