@@ -3,7 +3,7 @@
 use planner::compare::compare;
 use planner::plan::{csv_comments, csv_text, plan, problem_json, summary, Optimizer};
 use planner::problem::{Config, Problem};
-use planner::sparrow::Settings;
+use planner::sparrow::{CauchyTau, Issa, OppositionBounds, Settings, TentRange};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -19,6 +19,10 @@ OPTIONS (defaults: the paper's Sec. V-A settings and this crate's limits and wei
   --discoverers F     0.2        --alerters F       0.2
   --mutation F        0.35       --safety F         0.8 (ST)
   --adaptive-k F      0.1 (ISSA adaptive discoverer fraction)
+  --cauchy-tau single|per-coordinate      single (ISSA eq. (12): one tau per candidate)
+  --tent-range box|population             box (ISSA eq. (10): d_min, d_max)
+  --opposition-bounds clamp|reflect|resample   clamp (ISSA eq. (7) outside the box)
+  --issa-components all|none|LIST         all (LIST of chaotic,opposition,mutation,adaptive)
   --vmax B,S,K        0.40,0.35,0.50 rad/s     (boom, stick, bucket)
   --amax B,S,K        0.8,1.0,1.5 rad/s2
   --jmax B,S,K        4,5,7.5 rad/s3
@@ -37,6 +41,40 @@ fn list(v: &str, what: &str) -> Result<Vec<f64>, String> {
                 .map_err(|_| format!("{what}: '{x}' is not a number"))
         })
         .collect()
+}
+
+/// `all`, `none` or a comma list of `chaotic,opposition,mutation,adaptive`; readings kept.
+fn components(v: &str, readings: Issa) -> Result<Issa, String> {
+    let mut c = Issa {
+        chaotic_init: false,
+        opposition: false,
+        mutation: false,
+        adaptive_share: false,
+        ..readings
+    };
+    if v == "none" {
+        return Ok(c);
+    }
+    for part in v.split(',') {
+        match part.trim() {
+            "all" => {
+                c.chaotic_init = true;
+                c.opposition = true;
+                c.mutation = true;
+                c.adaptive_share = true;
+            }
+            "chaotic" => c.chaotic_init = true,
+            "opposition" => c.opposition = true,
+            "mutation" => c.mutation = true,
+            "adaptive" => c.adaptive_share = true,
+            o => {
+                return Err(format!(
+                    "--issa-components: '{o}' is not one of all, none, chaotic, opposition, mutation, adaptive"
+                ))
+            }
+        }
+    }
+    Ok(c)
 }
 
 fn num<T: std::str::FromStr>(v: &str, what: &str) -> Result<T, String> {
@@ -102,6 +140,12 @@ fn run(args: &[String]) -> Result<(), String> {
             "--mutation" => settings.mutation_probability = num(value, flag)?,
             "--safety" => settings.safety_threshold = num(value, flag)?,
             "--adaptive-k" => settings.adaptive_k = num(value, flag)?,
+            "--cauchy-tau" => settings.issa.cauchy_tau = CauchyTau::parse(value)?,
+            "--tent-range" => settings.issa.tent_range = TentRange::parse(value)?,
+            "--opposition-bounds" => {
+                settings.issa.opposition_bounds = OppositionBounds::parse(value)?
+            }
+            "--issa-components" => settings.issa = components(value, settings.issa)?,
             "--vmax" => config.limits.velocity = list(value, flag)?,
             "--amax" => config.limits.acceleration = list(value, flag)?,
             "--jmax" => config.limits.jerk = list(value, flag)?,

@@ -27,7 +27,7 @@
 
 use crate::bspline::Piecewise;
 use crate::problem::{Evaluation, Problem, JOINTS};
-use crate::sparrow::{optimize, RunResult, Settings, Variant};
+use crate::sparrow::{optimize, Counters, RunResult, Settings, Variant};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
@@ -84,6 +84,10 @@ pub struct Plan {
     pub evaluations: usize,
     /// Best fitness per iteration (empty for `uniform`).
     pub history: Vec<f64>,
+    /// `(evaluations, best-so-far fitness)` at every improvement (empty for `uniform`).
+    pub trace: Vec<(usize, f64)>,
+    /// Operator counts (zero for `uniform` and for operators that are off).
+    pub counters: Counters,
 }
 
 /// Plans with `optimizer`.
@@ -106,6 +110,8 @@ pub fn plan(
                 repair_scale: 1.0,
                 evaluations: 0,
                 history: Vec::new(),
+                trace: Vec::new(),
+                counters: Counters::default(),
             });
         }
         Optimizer::Issa => Variant::Issa,
@@ -119,6 +125,9 @@ pub fn plan(
         best_f,
         evaluations,
         history,
+        trace,
+        counters,
+        ..
     } = optimize(variant, settings, &lo, &hi, seed, |h| problem.fitness(h))?;
     let (eval, repair_scale) = problem.repair(problem.evaluate(&best_x)?)?;
     Ok(Plan {
@@ -130,6 +139,8 @@ pub fn plan(
         repair_scale,
         evaluations,
         history,
+        trace,
+        counters,
     })
 }
 
@@ -290,6 +301,8 @@ pub fn summary(
             "evaluations": p.evaluations,
             "best_fitness": p.raw_fitness,
             "history": p.history,
+            "trace_evaluations_best": p.trace,
+            "counters": p.counters,
             "repair_scale": p.repair_scale,
         }),
     };

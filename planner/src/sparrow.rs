@@ -28,31 +28,64 @@
 //!
 //! # ISSA (the paper, Sec. III, eqs. (5)–(12))
 //!
-//! * **Initialisation**: cat-map chaos, eq. (5) with `a = b = 1` (Arnold's cat map),
-//!   `[X; W] ← [[1, a], [b, ab + 1]] [X; W] mod 1`, one orbit per individual from a random start,
-//!   successive `X` values mapped to the box by eq. (6); then the random-opposition population,
-//!   eq. (7), `X' = q (X_min + X_max) − X` with `q ~ U(0,1)` per individual (the printed
-//!   `q (X_min − X_max) − X` is always outside a positive box; read as the usual `+`), clamped.
-//!   The best `n` of the `2n` are kept.
-//! * **Adaptive discoverer/follower split**: `PD(t) = round(r n)` with
+//! Every component can be switched on or off ([`Issa`]); `Variant::Issa` with every component
+//! off is SSA drawn from another random stream, which is how the ablation runs "one component
+//! alone on SSA". Three of the operators admit more than one reading of the paper's text; each
+//! reading is an option ([`CauchyTau`], [`TentRange`], [`OppositionBounds`]), the alternatives
+//! are measured in `data/readings.md` and the defaults are stated below.
+//!
+//! * **Chaotic initialisation** (`chaotic_init`): cat-map chaos, eq. (5) with `a = b = 1`
+//!   (Arnold's cat map), `[X; W] ← [[1, a], [b, ab + 1]] [X; W] mod 1`, one orbit per individual
+//!   from a random start, successive `X` values mapped to the box by eq. (6). (Off: uniform in
+//!   the box, as SSA.)
+//! * **Opposition** (`opposition`): the random-opposition population, eq. (7),
+//!   `X' = q (X_min + X_max) − X` with `q ~ U(0,1)` per individual (the printed
+//!   `q (X_min − X_max) − X` is always outside a positive box; read as the usual `+`). The best
+//!   `n` of the `2n` are kept. About half of the opposite coordinates fall outside the box (for
+//!   `q (lo + hi) < X + lo`); what is done with them is not in the paper: by default they are
+//!   clamped to the bound ([`OppositionBounds::Clamp`], as every other operator's output is);
+//!   the alternatives reflect them at the bound or redraw them uniformly in the box.
+//! * **Adaptive discoverer/follower split** (`adaptive_share`): `PD(t) = round(r n)` with
 //!   `r = b (tan(π/4 − π t / (4 iter_max)) − k · U(0,1))`, `b = 0.2` (the paper's 20 %),
 //!   `k = 0.1`, clamped to `[1, n − 1]`: about 20 % discoverers at the start (exploration),
 //!   falling to one at the end (exploitation). The paper gives no formula; this is the
 //!   tangent schedule common in SSA variants, with our `k`.
-//! * **Tent perturbation and Cauchy mutation** (eqs. (8)–(12)), after the memory update, to each
-//!   individual with the paper's mutation probability `p_m = 0.35`: if its fitness is better than
-//!   the population mean (a crowded, "concentrated" region) a Cauchy mutation
-//!   `x_d (1 + tan(π(τ_d − 0.5)))`, `τ_d ~ U(0,1)` per coordinate (eq. (12)); otherwise
-//!   ("dispersed") the tent perturbation: `z ← (2z mod 1) + U(0,1)/N_T`, folded into `[0, 1)`
-//!   (eq. (9), one chaotic state per coordinate, `N_T = n`), `X_new = X_min + (X_max − X_min) z`
-//!   (eq. (10)), `X'_new = (X' + X_new)/2` (eq. (11)). The candidate replaces the memory only
-//!   when it is better (greedy). Which operator goes with which side of the mean is not in the
-//!   paper; we follow the fusion-crossover-mutation SSA (Hindawi MPE 2021, 9952606, Alg. 2).
-//!   Producers, scroungers and alerters are as in SSA.
+//! * **Tent perturbation and Cauchy mutation** (`mutation`, eqs. (8)–(12)), after the memory
+//!   update, to each individual with the paper's mutation probability `p_m = 0.35`: if its
+//!   fitness is better than the population mean (a crowded, "concentrated" region) a Cauchy
+//!   mutation `x (1 + tan(π(τ − 0.5)))`; otherwise ("dispersed") the tent perturbation:
+//!   `z ← (2z mod 1) + U(0,1)/N_T`, folded into `[0, 1)` (eq. (9), one chaotic state per
+//!   coordinate, `N_T = n`), `X_new = d_min + (d_max − d_min) z` (eq. (10)),
+//!   `X'_new = (X' + X_new)/2` (eq. (11)). The candidate replaces the memory only when it is
+//!   better (greedy). Which operator goes with which side of the mean is not in the paper; we
+//!   follow the fusion-crossover-mutation SSA (Hindawi MPE 2021, 9952606, Alg. 2).
+//!   * Cauchy `τ`: eq. (12) has one `τ`, so by default one `τ` per candidate multiplies every
+//!     coordinate by the same factor ([`CauchyTau::Single`]: for this problem a uniform time
+//!     stretch that keeps the allocation). The earlier reading, one `τ` per coordinate, is
+//!     [`CauchyTau::PerCoordinate`].
+//!   * Tent range `d_min, d_max`: "the minimum and maximum values of the d-th dimensional
+//!     variable". By default the box bounds ([`TentRange::Box`]: the variable's admissible
+//!     range, how chaotic perturbations are usually mapped); the alternative is the
+//!     population's current range of coordinate `d` ([`TentRange::Population`]).
 //!
-//! Both report the number of fitness evaluations: ISSA spends `2n` on its initialisation and
-//! about `0.35 n` per iteration more than SSA (the paper compares at equal population and
-//! iterations, as we do).
+//! Producers, scroungers and alerters are as in SSA.
+//!
+//! # Counters and histories
+//!
+//! A run returns, besides its best point, the best fitness after the initialisation and after
+//! every iteration (`history`), every improvement of the best-so-far fitness with the
+//! evaluation count at which it happened (`trace`: the best after any number of evaluations is
+//! read from it, [`best_at`]), and per operator how often it was applied, how often its
+//! candidate was accepted and how often it gave a new global best ([`Counters`]).
+//!
+//! ISSA spends `2n` evaluations on its initialisation (with opposition) and about `0.35 n` per
+//! iteration more than SSA (mutation); the paper compares at equal population and iterations;
+//! `compare` does too, and the studies (`study.rs`) also compare at equal evaluations.
+//!
+//! # Random search
+//!
+//! `Variant::Random`: `n` uniform points at the start and `n` more per iteration, the best kept.
+//! The baseline of the convergence curves.
 
 use crate::rng::Rng;
 use serde::Serialize;
@@ -63,8 +96,10 @@ use serde::Serialize;
 pub enum Variant {
     /// Standard sparrow search.
     Ssa,
-    /// The paper's improved sparrow search.
+    /// The paper's improved sparrow search (components in [`Settings::issa`]).
     Issa,
+    /// Uniform random search, `n` points per iteration.
+    Random,
 }
 
 impl Variant {
@@ -73,6 +108,7 @@ impl Variant {
         match self {
             Variant::Ssa => "ssa",
             Variant::Issa => "issa",
+            Variant::Random => "random",
         }
     }
 
@@ -80,6 +116,154 @@ impl Variant {
         match self {
             Variant::Ssa => 1,
             Variant::Issa => 2,
+            Variant::Random => 3,
+        }
+    }
+}
+
+/// How many `τ` the Cauchy mutation (eq. (12)) draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CauchyTau {
+    /// One `τ` per candidate, one factor for every coordinate (eq. (12) as printed; default).
+    Single,
+    /// One `τ` per coordinate.
+    PerCoordinate,
+}
+
+/// The range `[d_min, d_max]` the tent perturbation maps its chaotic variable to (eq. (10)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TentRange {
+    /// The search box (default).
+    Box,
+    /// The population's current (memory) range of each coordinate.
+    Population,
+}
+
+/// What the opposition initialisation does with coordinates outside the box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum OppositionBounds {
+    /// Clamp to the violated bound (default).
+    Clamp,
+    /// Reflect at the violated bound (folded until inside).
+    Reflect,
+    /// Redraw uniformly in the box.
+    Resample,
+}
+
+impl CauchyTau {
+    /// Parses `single`, `per-coordinate`.
+    pub fn parse(s: &str) -> Result<CauchyTau, String> {
+        match s {
+            "single" => Ok(CauchyTau::Single),
+            "per-coordinate" => Ok(CauchyTau::PerCoordinate),
+            o => Err(format!(
+                "Cauchy tau '{o}' is not one of single, per-coordinate"
+            )),
+        }
+    }
+    /// The name `parse` reads.
+    pub fn name(self) -> &'static str {
+        match self {
+            CauchyTau::Single => "single",
+            CauchyTau::PerCoordinate => "per-coordinate",
+        }
+    }
+}
+
+impl TentRange {
+    /// Parses `box`, `population`.
+    pub fn parse(s: &str) -> Result<TentRange, String> {
+        match s {
+            "box" => Ok(TentRange::Box),
+            "population" => Ok(TentRange::Population),
+            o => Err(format!("tent range '{o}' is not one of box, population")),
+        }
+    }
+    /// The name `parse` reads.
+    pub fn name(self) -> &'static str {
+        match self {
+            TentRange::Box => "box",
+            TentRange::Population => "population",
+        }
+    }
+}
+
+impl OppositionBounds {
+    /// Parses `clamp`, `reflect`, `resample`.
+    pub fn parse(s: &str) -> Result<OppositionBounds, String> {
+        match s {
+            "clamp" => Ok(OppositionBounds::Clamp),
+            "reflect" => Ok(OppositionBounds::Reflect),
+            "resample" => Ok(OppositionBounds::Resample),
+            o => Err(format!(
+                "opposition bounds '{o}' is not one of clamp, reflect, resample"
+            )),
+        }
+    }
+    /// The name `parse` reads.
+    pub fn name(self) -> &'static str {
+        match self {
+            OppositionBounds::Clamp => "clamp",
+            OppositionBounds::Reflect => "reflect",
+            OppositionBounds::Resample => "resample",
+        }
+    }
+}
+
+/// ISSA's components and readings (ignored by SSA and random search).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Issa {
+    /// Cat-map chaotic initialisation (eqs. (5)–(6)); off: uniform.
+    pub chaotic_init: bool,
+    /// Random-opposition initialisation (eq. (7)), best `n` of `2n` kept.
+    pub opposition: bool,
+    /// Tent perturbation and Cauchy mutation (eqs. (8)–(12)).
+    pub mutation: bool,
+    /// Adaptive discoverer share; off: SSA's fixed share.
+    pub adaptive_share: bool,
+    /// Reading of eq. (12).
+    pub cauchy_tau: CauchyTau,
+    /// Reading of eq. (10).
+    pub tent_range: TentRange,
+    /// Opposite coordinates outside the box.
+    pub opposition_bounds: OppositionBounds,
+}
+
+impl Default for Issa {
+    fn default() -> Self {
+        Issa {
+            chaotic_init: true,
+            opposition: true,
+            mutation: true,
+            adaptive_share: true,
+            cauchy_tau: CauchyTau::Single,
+            tent_range: TentRange::Box,
+            opposition_bounds: OppositionBounds::Clamp,
+        }
+    }
+}
+
+impl Issa {
+    /// Every component off (SSA), readings at their defaults.
+    pub fn none() -> Issa {
+        Issa {
+            chaotic_init: false,
+            opposition: false,
+            mutation: false,
+            adaptive_share: false,
+            ..Issa::default()
+        }
+    }
+
+    /// The reading used before issue 22 (one `τ` per coordinate); the committed
+    /// `trench_issa` trajectory was made with it.
+    pub fn per_coordinate_tau() -> Issa {
+        Issa {
+            cauchy_tau: CauchyTau::PerCoordinate,
+            ..Issa::default()
         }
     }
 }
@@ -106,6 +290,8 @@ pub struct Settings {
     pub cat_a: f64,
     /// ISSA: cat-map parameter b.
     pub cat_b: f64,
+    /// ISSA: components and readings.
+    pub issa: Issa,
 }
 
 impl Default for Settings {
@@ -120,6 +306,7 @@ impl Default for Settings {
             adaptive_k: 0.1,
             cat_a: 1.0,
             cat_b: 1.0,
+            issa: Issa::default(),
         }
     }
 }
@@ -146,6 +333,73 @@ impl Settings {
         }
         Ok(())
     }
+
+    /// SSA's fixed discoverer count.
+    pub fn fixed_discoverers(&self) -> usize {
+        ((self.discoverer_fraction * self.population as f64).round() as usize)
+            .clamp(1, self.population - 1)
+    }
+
+    /// SSA's evaluation count: `n` at the start, `n` plus the alerters per iteration.
+    pub fn ssa_evaluations(&self) -> usize {
+        let n = self.population;
+        let sd = ((self.alerter_fraction * n as f64).round() as usize).min(n);
+        n + self.iterations * (n + sd)
+    }
+}
+
+/// How often an operator was applied, accepted (its candidate kept) and gave a new global
+/// best.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct OperatorCount {
+    /// Candidates made.
+    pub applied: usize,
+    /// Candidates kept (greedy acceptance; for the initialisation: among the `n` kept).
+    pub accepted: usize,
+    /// Candidates that were a new global best when accepted.
+    pub new_best: usize,
+}
+
+impl OperatorCount {
+    fn add(&mut self, o: &OperatorCount) {
+        self.applied += o.applied;
+        self.accepted += o.accepted;
+        self.new_best += o.new_best;
+    }
+}
+
+/// Per-operator counts of one run (zero for operators that are off).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+pub struct Counters {
+    /// Chaotic (cat-map) initial points; accepted = kept among the initial `n`.
+    pub chaotic_init: OperatorCount,
+    /// Opposite initial points; accepted = kept among the initial `n`; new_best = the initial
+    /// best is an opposite point.
+    pub opposition: OperatorCount,
+    /// Opposite coordinates that fell outside the box (then clamped, reflected or redrawn).
+    pub opposition_out_of_box: usize,
+    /// Cauchy mutations.
+    pub cauchy: OperatorCount,
+    /// Tent perturbations.
+    pub tent: OperatorCount,
+    /// Adaptive share: individual moves whose role (discoverer or follower) differs from
+    /// SSA's fixed split; accepted = the move improved the individual's memory (alerted
+    /// individuals excluded).
+    pub adaptive_switched: OperatorCount,
+    /// Discoverers in the first and in the last iteration.
+    pub discoverers_first_last: [usize; 2],
+}
+
+impl Counters {
+    /// Sums counts over runs (the discoverer counts are kept from `self`).
+    pub fn add(&mut self, o: &Counters) {
+        self.chaotic_init.add(&o.chaotic_init);
+        self.opposition.add(&o.opposition);
+        self.opposition_out_of_box += o.opposition_out_of_box;
+        self.cauchy.add(&o.cauchy);
+        self.tent.add(&o.tent);
+        self.adaptive_switched.add(&o.adaptive_switched);
+    }
 }
 
 /// The outcome of one run.
@@ -159,6 +413,22 @@ pub struct RunResult {
     pub evaluations: usize,
     /// Best fitness after the initialisation and after each iteration.
     pub history: Vec<f64>,
+    /// `(evaluations, best-so-far fitness)` at every improvement of the best-so-far.
+    pub trace: Vec<(usize, f64)>,
+    /// Evaluations spent by the end of the initialisation and of each iteration.
+    pub evaluations_at: Vec<usize>,
+    /// Operator counts.
+    pub counters: Counters,
+}
+
+/// The best-so-far fitness after `evaluations` evaluations (+∞ before the first).
+pub fn best_at(trace: &[(usize, f64)], evaluations: usize) -> f64 {
+    let k = trace.partition_point(|&(e, _)| e <= evaluations);
+    if k == 0 {
+        f64::INFINITY
+    } else {
+        trace[k - 1].1
+    }
 }
 
 fn frac(x: f64) -> f64 {
@@ -173,6 +443,17 @@ fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
+/// Reflects `x` into `[lo, hi]` (folding with period `2 (hi − lo)`).
+fn reflect(x: f64, lo: f64, hi: f64) -> f64 {
+    if x.is_nan() {
+        return lo;
+    }
+    let w = hi - lo;
+    let y = (x - lo) - 2.0 * w * ((x - lo) / (2.0 * w)).floor();
+    let r = if y <= w { lo + y } else { lo + 2.0 * w - y };
+    clamp(r, lo, hi)
+}
+
 /// Indices sorted by fitness, ties by index (deterministic).
 fn ranking(fit: &[f64]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..fit.len()).collect();
@@ -183,17 +464,20 @@ fn ranking(fit: &[f64]) -> Vec<usize> {
 struct Counted<F> {
     f: F,
     evaluations: usize,
+    best: f64,
+    trace: Vec<(usize, f64)>,
 }
 
 impl<F: FnMut(&[f64]) -> f64> Counted<F> {
     fn eval(&mut self, x: &[f64]) -> f64 {
         self.evaluations += 1;
         let v = (self.f)(x);
-        if v.is_nan() {
-            f64::INFINITY
-        } else {
-            v
+        let v = if v.is_nan() { f64::INFINITY } else { v };
+        if v < self.best {
+            self.best = v;
+            self.trace.push((self.evaluations, v));
         }
+        v
     }
 }
 
@@ -213,52 +497,123 @@ pub fn optimize<F: FnMut(&[f64]) -> f64>(
         return Err("the box needs lo < hi in every dimension".into());
     }
     let n = s.population;
+    let comp = match variant {
+        Variant::Issa => s.issa,
+        Variant::Ssa | Variant::Random => Issa::none(),
+    };
     let mut rng = Rng::new(seed, variant.stream());
-    let mut fx = Counted { f, evaluations: 0 };
+    let mut fx = Counted {
+        f,
+        evaluations: 0,
+        best: f64::INFINITY,
+        trace: Vec::new(),
+    };
+    let mut counters = Counters::default();
     let clamp_all = |x: &mut [f64]| {
         for k in 0..d {
             x[k] = clamp(x[k], lo[k], hi[k]);
         }
     };
+    let uniform_point = |rng: &mut Rng| -> Vec<f64> {
+        (0..d)
+            .map(|k| lo[k] + (hi[k] - lo[k]) * rng.uniform())
+            .collect()
+    };
+
+    if variant == Variant::Random {
+        let mut best_x = Vec::new();
+        let mut best_f = f64::INFINITY;
+        let mut history = Vec::with_capacity(s.iterations + 1);
+        let mut evaluations_at = Vec::with_capacity(s.iterations + 1);
+        for _ in 0..=s.iterations {
+            for _ in 0..n {
+                let x = uniform_point(&mut rng);
+                let v = fx.eval(&x);
+                if v < best_f {
+                    best_f = v;
+                    best_x = x;
+                }
+            }
+            history.push(best_f);
+            evaluations_at.push(fx.evaluations);
+        }
+        return Ok(RunResult {
+            best_x,
+            best_f,
+            evaluations: fx.evaluations,
+            history,
+            trace: fx.trace,
+            evaluations_at,
+            counters,
+        });
+    }
 
     // ----- initial population --------------------------------------------------------------
-    let (mut px, mut pfit): (Vec<Vec<f64>>, Vec<f64>) = match variant {
-        Variant::Ssa => {
-            let x: Vec<Vec<f64>> = (0..n)
-                .map(|_| {
-                    (0..d)
-                        .map(|k| lo[k] + (hi[k] - lo[k]) * rng.uniform())
-                        .collect()
+    let mut cand: Vec<Vec<f64>> = Vec::with_capacity(2 * n);
+    if comp.chaotic_init {
+        let (a, b) = (s.cat_a, s.cat_b);
+        for _ in 0..n {
+            let (mut cx, mut cw) = (rng.uniform(), rng.uniform());
+            let xi: Vec<f64> = (0..d)
+                .map(|k| {
+                    let nx = frac(cx + a * cw);
+                    let nw = frac(b * cx + (a * b + 1.0) * cw);
+                    cx = nx;
+                    cw = nw;
+                    lo[k] + (hi[k] - lo[k]) * cx
                 })
                 .collect();
-            let fit = x.iter().map(|xi| fx.eval(xi)).collect();
-            (x, fit)
+            cand.push(xi);
         }
-        Variant::Issa => {
-            let (a, b) = (s.cat_a, s.cat_b);
-            let mut cand: Vec<Vec<f64>> = Vec::with_capacity(2 * n);
-            for _ in 0..n {
-                let (mut cx, mut cw) = (rng.uniform(), rng.uniform());
-                let xi: Vec<f64> = (0..d)
-                    .map(|k| {
-                        let nx = frac(cx + a * cw);
-                        let nw = frac(b * cx + (a * b + 1.0) * cw);
-                        cx = nx;
-                        cw = nw;
-                        lo[k] + (hi[k] - lo[k]) * cx
-                    })
-                    .collect();
-                cand.push(xi);
+        counters.chaotic_init.applied = n;
+    } else {
+        for _ in 0..n {
+            let p = uniform_point(&mut rng);
+            cand.push(p);
+        }
+    }
+    if comp.opposition {
+        for i in 0..n {
+            let q = rng.uniform();
+            let mut xo: Vec<f64> = (0..d).map(|k| q * (lo[k] + hi[k]) - cand[i][k]).collect();
+            for k in 0..d {
+                if xo[k] < lo[k] || xo[k] > hi[k] || xo[k].is_nan() {
+                    counters.opposition_out_of_box += 1;
+                    xo[k] = match comp.opposition_bounds {
+                        OppositionBounds::Clamp => clamp(xo[k], lo[k], hi[k]),
+                        OppositionBounds::Reflect => reflect(xo[k], lo[k], hi[k]),
+                        OppositionBounds::Resample => lo[k] + (hi[k] - lo[k]) * rng.uniform(),
+                    };
+                }
             }
-            for i in 0..n {
-                let q = rng.uniform();
-                let mut xo: Vec<f64> = (0..d).map(|k| q * (lo[k] + hi[k]) - cand[i][k]).collect();
-                clamp_all(&mut xo);
-                cand.push(xo);
+            cand.push(xo);
+        }
+        counters.opposition.applied = n;
+    }
+    let (mut px, mut pfit): (Vec<Vec<f64>>, Vec<f64>) = {
+        let fit: Vec<f64> = cand.iter().map(|xi| fx.eval(xi)).collect();
+        if !comp.opposition {
+            // n points, kept in the order drawn.
+            if comp.chaotic_init {
+                counters.chaotic_init.accepted = n;
+                counters.chaotic_init.new_best = 1;
             }
-            let fit: Vec<f64> = cand.iter().map(|xi| fx.eval(xi)).collect();
+            (cand, fit)
+        } else {
             let order = ranking(&fit);
             let keep = &order[..n];
+            for &i in keep {
+                if i >= n {
+                    counters.opposition.accepted += 1;
+                } else if comp.chaotic_init {
+                    counters.chaotic_init.accepted += 1;
+                }
+            }
+            if comp.opposition && order[0] >= n {
+                counters.opposition.new_best = 1;
+            } else if comp.chaotic_init {
+                counters.chaotic_init.new_best = 1;
+            }
             (
                 keep.iter().map(|&i| cand[i].clone()).collect(),
                 keep.iter().map(|&i| fit[i]).collect(),
@@ -271,11 +626,16 @@ pub fn optimize<F: FnMut(&[f64]) -> f64>(
     let mut best_x = px[first].clone();
     let mut best_f = pfit[first];
     let mut history = vec![best_f];
+    let mut evaluations_at = vec![fx.evaluations];
     // ISSA's tent-map state, one per coordinate.
-    let mut tent: Vec<f64> = match variant {
-        Variant::Issa => (0..d).map(|_| rng.uniform()).collect(),
-        Variant::Ssa => Vec::new(),
+    let mut tent: Vec<f64> = if comp.mutation {
+        (0..d).map(|_| rng.uniform()).collect()
+    } else {
+        Vec::new()
     };
+    let fixed = s.fixed_discoverers();
+    let mut switched = vec![false; n];
+    let mut alerted = vec![false; n];
 
     let iter_max = s.iterations as f64;
     for t in 1..=s.iterations {
@@ -283,23 +643,31 @@ pub fn optimize<F: FnMut(&[f64]) -> f64>(
         let worst = order[n - 1];
         let f_worst = pfit[worst];
         let x_worst = px[worst].clone();
-        let pnum = match variant {
-            Variant::Ssa => (s.discoverer_fraction * n as f64).round() as usize,
-            Variant::Issa => {
-                let r = s.discoverer_fraction
-                    * (libm::tan(
-                        std::f64::consts::FRAC_PI_4
-                            - std::f64::consts::PI * t as f64 / (4.0 * iter_max),
-                    ) - s.adaptive_k * rng.uniform());
-                let c = (r * n as f64).round();
-                if c < 1.0 {
-                    1
-                } else {
-                    c as usize
-                }
+        let pnum = if comp.adaptive_share {
+            let r = s.discoverer_fraction
+                * (libm::tan(
+                    std::f64::consts::FRAC_PI_4
+                        - std::f64::consts::PI * t as f64 / (4.0 * iter_max),
+                ) - s.adaptive_k * rng.uniform());
+            let c = (r * n as f64).round();
+            if c < 1.0 {
+                1
+            } else {
+                c as usize
             }
+        } else {
+            (s.discoverer_fraction * n as f64).round() as usize
         }
         .clamp(1, n - 1);
+        if t == 1 {
+            counters.discoverers_first_last[0] = pnum;
+        }
+        counters.discoverers_first_last[1] = pnum;
+        for (rank, &idx) in order.iter().enumerate() {
+            // Role differs from SSA's fixed split: ranks between the two counts.
+            switched[idx] = comp.adaptive_share && ((rank < pnum) != (rank < fixed));
+            alerted[idx] = false;
+        }
 
         // Producers.
         let r2 = rng.uniform();
@@ -354,6 +722,7 @@ pub fn optimize<F: FnMut(&[f64]) -> f64>(
         // Alerters.
         let sd = ((s.alerter_fraction * n as f64).round() as usize).min(n);
         for idx in rng.sample_distinct(n, sd) {
+            alerted[idx] = true;
             if pfit[idx] > best_f {
                 for k in 0..d {
                     let beta = rng.normal();
@@ -372,28 +741,61 @@ pub fn optimize<F: FnMut(&[f64]) -> f64>(
 
         // Memories and the global best.
         for i in 0..n {
+            let counted = switched[i] && !alerted[i];
+            if counted {
+                counters.adaptive_switched.applied += 1;
+            }
             if fit[i] < pfit[i] {
                 pfit[i] = fit[i];
                 px[i].clone_from(&x[i]);
+                if counted {
+                    counters.adaptive_switched.accepted += 1;
+                }
             }
             if pfit[i] < best_f {
                 best_f = pfit[i];
                 best_x.clone_from(&px[i]);
+                if counted {
+                    counters.adaptive_switched.new_best += 1;
+                }
             }
         }
 
         // ISSA: Cauchy mutation / tent perturbation, greedy.
-        if variant == Variant::Issa {
+        if comp.mutation {
             let mean = pfit.iter().sum::<f64>() / n as f64;
+            let (dlo, dhi): (Vec<f64>, Vec<f64>) = match comp.tent_range {
+                TentRange::Box => (lo.to_vec(), hi.to_vec()),
+                TentRange::Population => (0..d)
+                    .map(|k| {
+                        px.iter()
+                            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                                (a.min(p[k]), b.max(p[k]))
+                            })
+                    })
+                    .unzip(),
+            };
             for i in 0..n {
                 if rng.uniform() >= s.mutation_probability {
                     continue;
                 }
                 let mut cand = px[i].clone();
-                if pfit[i] < mean {
-                    for c in cand.iter_mut() {
-                        let tau = rng.open01();
-                        *c *= 1.0 + libm::tan(std::f64::consts::PI * (tau - 0.5));
+                let cauchy = pfit[i] < mean;
+                if cauchy {
+                    match comp.cauchy_tau {
+                        CauchyTau::PerCoordinate => {
+                            for c in cand.iter_mut() {
+                                let tau = rng.open01();
+                                *c *= 1.0 + libm::tan(std::f64::consts::PI * (tau - 0.5));
+                            }
+                        }
+                        CauchyTau::Single => {
+                            let tau = rng.open01();
+                            let factor = 1.0 + libm::tan(std::f64::consts::PI * (tau - 0.5));
+                            for c in cand.iter_mut() {
+                                *c *= factor;
+                            }
+                        }
                     }
                 } else {
                     for k in 0..d {
@@ -402,16 +804,24 @@ pub fn optimize<F: FnMut(&[f64]) -> f64>(
                             z -= 1.0;
                         }
                         tent[k] = z;
-                        let xnew = lo[k] + (hi[k] - lo[k]) * z;
+                        let xnew = dlo[k] + (dhi[k] - dlo[k]) * z;
                         cand[k] = 0.5 * (cand[k] + xnew);
                     }
                 }
                 clamp_all(&mut cand);
                 let fc = fx.eval(&cand);
+                let count = if cauchy {
+                    &mut counters.cauchy
+                } else {
+                    &mut counters.tent
+                };
+                count.applied += 1;
                 if fc < pfit[i] {
+                    count.accepted += 1;
                     pfit[i] = fc;
                     px[i] = cand;
                     if fc < best_f {
+                        count.new_best += 1;
                         best_f = fc;
                         best_x.clone_from(&px[i]);
                     }
@@ -419,11 +829,15 @@ pub fn optimize<F: FnMut(&[f64]) -> f64>(
             }
         }
         history.push(best_f);
+        evaluations_at.push(fx.evaluations);
     }
     Ok(RunResult {
         best_x,
         best_f,
         evaluations: fx.evaluations,
         history,
+        trace: fx.trace,
+        evaluations_at,
+        counters,
     })
 }
