@@ -10,7 +10,10 @@
 //! * [`sparrow`]: SSA and ISSA (eqs. (5)–(12), Sec. V-A settings).
 //! * [`plan`]: one trajectory, its 1 ms CSV for the reference FMU and its JSON summary.
 //! * [`compare`]: the ISSA-vs-SSA study over seeds, with the paper's claims as bands.
-//! * [`stats`]: medians, Mann–Whitney U.
+//! * [`reference`]: the reference optima (multi-start Nelder–Mead in the scale-optimal form).
+//! * [`study`]: convergence curves, budget sweep, operator readings and ablation against the
+//!   reference optima.
+//! * [`stats`]: medians, quantiles, Mann–Whitney U.
 //!
 //! # Determinism
 //!
@@ -26,6 +29,8 @@ pub mod bspline;
 pub mod compare;
 pub mod plan;
 pub mod problem;
+pub mod reference;
 pub mod rng;
 pub mod sparrow;
 pub mod stats;
+pub mod study;

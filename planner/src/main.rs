@@ -4,6 +4,7 @@ use planner::compare::compare;
 use planner::plan::{csv_comments, csv_text, plan, problem_json, summary, Optimizer};
 use planner::problem::{Config, Problem};
 use planner::sparrow::{CauchyTau, Issa, OppositionBounds, Settings, TentRange};
+use planner::study;
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -31,7 +32,142 @@ OPTIONS (defaults: the paper's Sec. V-A settings and this crate's limits and wei
   --h-min S           0.1        --h-max S          4.0 (search box of each interval, s)
   plan:    --seed 1, --dt 0.001 (CSV sample step, s)
   compare: --seeds 30, --first-seed 1
+
+STUDIES (default weighting and time-dominant (1,0,0); defaults limits, penalty, box)
+  planner reference   [--starts 60] [--start-seed 1]                   reference_optima.{json,md}
+  planner convergence [--seeds 30]                                     convergence*.{json,md,csv}
+  planner sweep       [--seeds 30] [--populations 10,25,50,100,200] [--iterations-list 10,25,50]
+                                                                       sweep.{json,md}, sweep_runs.csv
+  planner readings    [--seeds 30] [--budgets 200x50,40x15]            readings.{json,md}
+  planner ablation    [--seeds 30] [--budgets 200x50,40x15]            ablation.{json,md}
+  common: --out-dir planner/data, --reference planner/data/reference_optima.json, --threads 2
 ";
+
+const STUDIES: [&str; 5] = ["reference", "convergence", "sweep", "readings", "ablation"];
+
+fn usizes(v: &str, what: &str) -> Result<Vec<usize>, String> {
+    v.split(',').map(|x| num(x, what)).collect()
+}
+
+fn study(cmd: &str, args: &[String]) -> Result<(), String> {
+    let command = format!(
+        "cargo run -p planner --release -- {cmd} {}",
+        args.iter().map(|a| quote(a)).collect::<Vec<_>>().join(" ")
+    )
+    .trim_end()
+    .to_owned();
+    let mut out_dir = "planner/data".to_owned();
+    let mut reference = "planner/data/reference_optima.json".to_owned();
+    let mut threads = 2usize;
+    let mut seeds = 30usize;
+    let mut starts = 60usize;
+    let mut start_seed = 1u64;
+    let mut pops = vec![10, 25, 50, 100, 200];
+    let mut iters = vec![10, 25, 50];
+    let mut budgets = vec![(200, 50), (40, 15)];
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        let value = it
+            .next()
+            .ok_or_else(|| format!("{flag} needs a value"))?
+            .as_str();
+        match flag.as_str() {
+            "--out-dir" => out_dir = value.to_owned(),
+            "--reference" => reference = value.to_owned(),
+            "--threads" => threads = num(value, flag)?,
+            "--seeds" if cmd != "reference" => seeds = num(value, flag)?,
+            "--starts" if cmd == "reference" => starts = num(value, flag)?,
+            "--start-seed" if cmd == "reference" => start_seed = num(value, flag)?,
+            "--populations" if cmd == "sweep" => pops = usizes(value, flag)?,
+            "--iterations-list" if cmd == "sweep" => iters = usizes(value, flag)?,
+            "--budgets" if cmd == "readings" || cmd == "ablation" => {
+                budgets = value
+                    .split(',')
+                    .map(|b| {
+                        let (n, i) = b
+                            .split_once('x')
+                            .ok_or_else(|| format!("{flag}: '{b}' is not NxI"))?;
+                        Ok((num(n, flag)?, num(i, flag)?))
+                    })
+                    .collect::<Result<_, String>>()?
+            }
+            other => return Err(format!("unknown option '{other}' for '{cmd}'\n\n{HELP}")),
+        }
+    }
+    if seeds < 2 || starts < 1 || pops.iter().chain(&iters).any(|&x| x < 1) {
+        return Err(
+            "--seeds needs at least 2, --starts, populations and iterations at least 1".into(),
+        );
+    }
+    if pops
+        .iter()
+        .chain(budgets.iter().map(|b| &b.0))
+        .any(|&n| n < 4)
+    {
+        return Err("populations must be at least 4".into());
+    }
+    let dir = std::path::Path::new(&out_dir);
+    std::fs::create_dir_all(dir).map_err(|e| format!("{out_dir}: {e}"))?;
+    let write = |name: &str, text: &str| -> Result<(), String> {
+        let p = dir.join(name);
+        std::fs::write(&p, text).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        eprintln!("wrote {}", p.display());
+        Ok(())
+    };
+    let pretty = |v: &serde_json::Value| {
+        serde_json::to_string_pretty(v)
+            .map(|s| s + "\n")
+            .map_err(|e| e.to_string())
+    };
+    let start = Instant::now();
+    if cmd == "reference" {
+        let (v, md) = study::reference_study(starts, start_seed, threads, &command)?;
+        write("reference_optima.json", &pretty(&v)?)?;
+        write("reference_optima.md", &md)?;
+    } else {
+        let text = std::fs::read_to_string(&reference).map_err(|e| {
+            format!(
+                "cannot read the reference optima {reference}: {e} (run `planner reference` first)"
+            )
+        })?;
+        let r: serde_json::Value =
+            serde_json::from_str(&text).map_err(|e| format!("{reference}: {e}"))?;
+        match cmd {
+            "convergence" => {
+                let (v, csv_it, csv_ev, md) = study::convergence(&r, seeds, threads, &command)?;
+                write("convergence.json", &pretty(&v)?)?;
+                write("convergence_iterations.csv", &csv_it)?;
+                write("convergence_evaluations.csv", &csv_ev)?;
+                write("convergence.md", &md)?;
+            }
+            "sweep" => {
+                let (v, csv, md) = study::sweep(&r, &pops, &iters, seeds, threads, &command)?;
+                write("sweep.json", &pretty(&v)?)?;
+                write("sweep_runs.csv", &csv)?;
+                write("sweep.md", &md)?;
+            }
+            _ => {
+                let (title, set) = if cmd == "readings" {
+                    (
+                        "ISSA operator readings, each alternative alone",
+                        study::readings_set(),
+                    )
+                } else {
+                    (
+                        "ISSA ablation: each component alone on SSA",
+                        study::ablation_set(),
+                    )
+                };
+                let (v, md) =
+                    study::variants_table(title, &set, &r, &budgets, seeds, threads, &command)?;
+                write(&format!("{cmd}.json"), &pretty(&v)?)?;
+                write(&format!("{cmd}.md"), &md)?;
+            }
+        }
+    }
+    eprintln!("{cmd}: {:.1} s", start.elapsed().as_secs_f64());
+    Ok(())
+}
 
 fn list(v: &str, what: &str) -> Result<Vec<f64>, String> {
     v.split(',')
@@ -98,6 +234,9 @@ fn run(args: &[String]) -> Result<(), String> {
     if cmd == "--help" || cmd == "-h" || cmd == "help" {
         print!("{HELP}");
         return Ok(());
+    }
+    if STUDIES.contains(&cmd.as_str()) {
+        return study(cmd, &args[1..]);
     }
     if cmd != "plan" && cmd != "compare" {
         return Err(format!("unknown command '{cmd}'\n\n{HELP}"));

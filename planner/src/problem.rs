@@ -42,12 +42,17 @@
 //!   headline objective. Under a uniform time stretch `s` the three terms go as `s`, `s⁻²`,
 //!   `s⁻³`, so at the baseline the marginal effects are +0.6 (time) against −0.4 (energy) and
 //!   −0.6 (jerk): time is weighed against the pair (energy, jerk), neither side dominating.
-//!   What that gives (seed 1, ISSA): T stays close to the baseline's (6.25 s against 6.28 s) and
-//!   the non-uniform allocation is spent on energy and jerk (objective 0.845: F2 −28 %,
-//!   F3 −48 %); the optimum is interior, no limit is active (smallest relative margin 23 %, the
-//!   bucket's velocity). A time-dominant choice puts it on the limits: `--weights 0.8,0.1,0.1`
-//!   gives T ≈ 4.77 s, `--weights 1,0,0` (time-optimal) T ≈ 4.25 s, both with the bucket at its
-//!   velocity limit (`data/sensitivity_weights_*.md`).
+//!   What that gives: the optimum (`data/reference_optima.md`, multi-start Nelder–Mead) has
+//!   f* = 0.845033 at T = 6.262 s, close to the baseline's 6.28 s; the non-uniform allocation
+//!   is spent on energy and jerk (F2 −28 %, F3 −48 %); it is interior, no limit is active
+//!   (smallest relative margin 23 %, the bucket's velocity). The baseline is not the best
+//!   *uniform* spline: stretched by 1.153 (T = 7.25 s) that scores 0.973, so the non-uniform
+//!   allocation gains 13 % over the best uniform spline (15.5 % over the baseline).
+//!   A time-dominant choice puts the optimum on the limits: `--weights 1,0,0` is time-optimal
+//!   at T* = 4.1458 s (stick velocity, bucket velocity and bucket jerk at their limits;
+//!   `data/reference_optima.md`). SSA and ISSA at the paper's budget end about 2.4 % above it
+//!   (median T ≈ 4.25 s, `data/sweep.md`): that 4.25 s is *not* time-optimal, as the docs said
+//!   before issue 22.
 //! * Penalty `ρ = 1000` per unit of relative violation (an L1 exact penalty: far above the
 //!   O(1) Lagrange multipliers of the weighted sum, so the penalised optimum is feasible).
 //!   Whatever the optimiser returns is checked: a slightly infeasible best (possible with a

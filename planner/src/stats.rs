@@ -13,6 +13,27 @@ pub fn median(v: &[f64]) -> f64 {
     }
 }
 
+/// Quantile `q` in `[0, 1]` by linear interpolation between order statistics (the "type 7"
+/// definition: `q = 0` the minimum, `q = 1` the maximum). Panics on an empty slice.
+pub fn quantile(v: &[f64], q: f64) -> f64 {
+    assert!(!v.is_empty(), "quantile of nothing");
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let h = (s.len() - 1) as f64 * q.clamp(0.0, 1.0);
+    let (k, frac) = (h.floor() as usize, h - h.floor());
+    if k + 1 < s.len() {
+        s[k] + frac * (s[k + 1] - s[k])
+    } else {
+        s[k]
+    }
+}
+
+/// Arithmetic mean. Panics on an empty slice.
+pub fn mean(v: &[f64]) -> f64 {
+    assert!(!v.is_empty(), "mean of nothing");
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
 /// The result of a one-sided Mann–Whitney U test of "x tends to be smaller than y".
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MannWhitney {
@@ -124,6 +145,17 @@ pub fn mann_whitney_less(x: &[f64], y: &[f64]) -> MannWhitney {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quantiles() {
+        let v = [4.0, 1.0, 3.0, 2.0, 5.0];
+        assert_eq!(quantile(&v, 0.0), 1.0);
+        assert_eq!(quantile(&v, 1.0), 5.0);
+        assert_eq!(quantile(&v, 0.5), 3.0);
+        assert!((quantile(&v, 0.1) - 1.4).abs() < 1e-15);
+        assert!((quantile(&v, 0.9) - 4.6).abs() < 1e-15);
+        assert_eq!(mean(&v), 3.0);
+    }
 
     #[test]
     fn medians() {

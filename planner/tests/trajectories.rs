@@ -6,7 +6,7 @@ mod common;
 use common::{data_dir, parse_csv, temp_dir, Csv};
 use planner::plan::{csv_columns, csv_comments, csv_text, plan, summary, Optimizer, Plan};
 use planner::problem::{trench_key_points, Config, Limits, Problem, JOINTS};
-use planner::sparrow::Settings;
+use planner::sparrow::{Issa, Settings};
 use serde_json::Value;
 use std::process::Command;
 use std::sync::OnceLock;
@@ -214,7 +214,25 @@ fn committed_trajectories_are_reproduced_byte_for_byte() {
     let p = Problem::new(Config::default()).unwrap();
     for (name, o) in [("issa", Optimizer::Issa), ("uniform", Optimizer::Uniform)] {
         let (json, _, text) = committed(name);
-        let pl = plan(&p, o, &Settings::default(), 1).unwrap();
+        // The committed ISSA trench keeps the reading it was first made with (one Cauchy τ
+        // per coordinate), so that the tables shipped in the joint-reference FMU stay valid.
+        let settings = if o == Optimizer::Issa {
+            assert!(json["command"]
+                .as_str()
+                .unwrap()
+                .contains("--cauchy-tau per-coordinate"));
+            assert_eq!(
+                json["optimiser"]["settings"]["issa"]["cauchy_tau"],
+                "per-coordinate"
+            );
+            Settings {
+                issa: Issa::per_coordinate_tau(),
+                ..Settings::default()
+            }
+        } else {
+            Settings::default()
+        };
+        let pl = plan(&p, o, &settings, 1).unwrap();
         let command = json["command"].as_str().unwrap();
         let (fresh_csv, rows) = csv_text(&pl.eval.traj, 0.001, &csv_comments(&pl, command));
         assert!(
