@@ -99,9 +99,12 @@ fn the_committed_full_study_is_reproduced_by_the_code() {
 /// Why the paper's ISSA-vs-SSA bands are expected to fail (strictly: a band that starts to
 /// hold fails its test, so that the mark is removed).
 const NOT_REPRODUCED: &str = "not reproduced: at the paper's settings (population 200, 50 \
-     iterations) ISSA and SSA converge to the same optimum of this problem (medians within \
-     0.1 %, one-sided Mann-Whitney p > 0.1 on 30 seeds; data/compare_30.md), so none of the \
-     paper's ISSA gains (-9.1 % time, -8..-25 % peaks) appears";
+     iterations) ISSA and SSA converge to the same optimum of this problem (median gap to the \
+     reference optimum 5e-6 relative for both, data/sweep.md; medians of every metric within \
+     0.4 %, data/compare_30.md); where a one-sided rank test is significant (stick peak \
+     velocity, p = 0.010) the change is -0.19 %, a thirtieth of the band's smallest magnitude; \
+     at equal evaluations ISSA is worse (p(ISSA higher) < 0.001), and no single ISSA/SSA pair \
+     of the 900 shows the paper's -9.1 % time (docs/planner.md)";
 
 /// Strict expected failure: `check` must panic; if it passes, this panics (XPASS).
 fn expected_failure(reason: &str, check: impl FnOnce() + std::panic::UnwindSafe) {
