@@ -21,8 +21,9 @@
 //! our own conversions ([`rng`]); `exp`, `log`, `cos`, `tan`, `cbrt`, `erfc` come from the
 //! pure-Rust `libm` crate rather than the platform's C library; everything else is `+ − × ÷`,
 //! `sqrt`, `floor` (correctly rounded in IEEE 754); Rust does not fuse multiply-adds on its own,
-//! and the code calls no `mul_add` nor `powi`/`powf`. Sorting breaks ties by index and
-//! nothing runs in parallel. Release and debug builds give the same results (a test checks the
+//! and the code calls no `mul_add` nor `powi`/`powf`. Sorting breaks ties by index. Each run
+//! is sequential; the studies ([`study`]) spread independent runs over threads and collect
+//! them by index, so the thread count changes no result. Release and debug builds give the same results (a test checks the
 //! committed, release-made data from a debug build).
 
 pub mod bspline;

@@ -50,9 +50,9 @@
 //!   allocation gains 13 % over the best uniform spline (15.5 % over the baseline).
 //!   A time-dominant choice puts the optimum on the limits: `--weights 1,0,0` is time-optimal
 //!   at T* = 4.1458 s (stick velocity, bucket velocity and bucket jerk at their limits;
-//!   `data/reference_optima.md`). SSA and ISSA at the paper's budget end about 2.4 % above it
-//!   (median T ≈ 4.25 s, `data/sweep.md`): that 4.25 s is *not* time-optimal, as the docs said
-//!   before issue 22.
+//!   `data/reference_optima.md`). SSA and ISSA at the paper's budget end about 2.3 % above it
+//!   (median T 4.246 s and 4.241 s, `data/sweep.md`): that T ≈ 4.25 s is *not* time-optimal,
+//!   although these docs called it so before issue 22.
 //! * Penalty `ρ = 1000` per unit of relative violation (an L1 exact penalty: far above the
 //!   O(1) Lagrange multipliers of the weighted sum, so the penalised optimum is feasible).
 //!   Whatever the optimiser returns is checked: a slightly infeasible best (possible with a
