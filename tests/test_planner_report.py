@@ -31,3 +31,24 @@ def test_section_without_data_says_so(tmp_path: Path) -> None:
     frag = planner_section(tmp_path)
     assert "<img" not in frag
     assert "planner/scripts/studies.sh" in frag
+
+
+def test_plot_script_remakes_the_plots_from_the_committed_csv(tmp_path: Path) -> None:
+    """planner/scripts/plot_convergence.py rebuilds both PNGs from the committed curves."""
+    import shutil
+    import subprocess
+    import sys
+
+    import pytest
+
+    pytest.importorskip("matplotlib")
+    data = REPO / "planner" / "data"
+    for name in ("convergence_iterations.csv", "convergence_evaluations.csv"):
+        shutil.copy(data / name, tmp_path / name)
+    out = subprocess.run([sys.executable, str(REPO / "planner" / "scripts" / "plot_convergence.py"),
+                          "--data", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    for w in ("default", "time-dominant"):
+        png = tmp_path / f"convergence_{w}.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert 10_000 < png.stat().st_size < 200_000

@@ -383,3 +383,82 @@ fn paper_issa_time_minus_9_1_pct_at_the_papers_budget() {
         assert!((rec.t - t.1).abs() < 1e-8, "{alg}: {} vs {}", rec.t, t.1);
     }
 }
+
+/// The study commands in quick mode write their files, with the command that made them, and
+/// bad arguments are one-line errors.
+#[test]
+fn study_commands_write_their_files() {
+    let dir = common::temp_dir("studies");
+    let bin = env!("CARGO_BIN_EXE_planner");
+    let reference = common::data_dir().join("reference_optima.json");
+    let run = |args: &[&str]| std::process::Command::new(bin).args(args).output().unwrap();
+    let d = dir.to_str().unwrap();
+    let r = reference.to_str().unwrap();
+    for (args, files) in [
+        (
+            vec![
+                "sweep",
+                "--seeds",
+                "2",
+                "--populations",
+                "8",
+                "--iterations-list",
+                "3",
+            ],
+            vec!["sweep.json", "sweep.md", "sweep_runs.csv"],
+        ),
+        (
+            vec!["readings", "--seeds", "2", "--budgets", "8x3"],
+            vec!["readings.json", "readings.md"],
+        ),
+        (
+            vec![
+                "ablation",
+                "--seeds",
+                "2",
+                "--budgets",
+                "8x3",
+                "--threads",
+                "1",
+            ],
+            vec!["ablation.json", "ablation.md"],
+        ),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--out-dir", d, "--reference", r]);
+        let out = run(&a);
+        assert!(
+            out.status.success(),
+            "{a:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        for f in files {
+            let text = std::fs::read_to_string(dir.join(f)).unwrap();
+            if f.ends_with(".json") {
+                let v: Value = serde_json::from_str(&text).unwrap();
+                assert!(v["command"]
+                    .as_str()
+                    .unwrap()
+                    .starts_with(&format!("cargo run -p planner --release -- {}", args[0])));
+            }
+        }
+    }
+    // 8 x 3 ablation: one SSA row and six others per weighting and budget.
+    let v: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("ablation.json")).unwrap()).unwrap();
+    assert_eq!(v["tables"].as_array().unwrap().len(), 2);
+    assert_eq!(v["tables"][0]["rows"].as_array().unwrap().len(), 7);
+    for bad in [
+        &["sweep", "--seeds", "1"][..],
+        &["ablation", "--budgets", "10x"],
+        &["readings", "--populations", "10"],
+        &["convergence", "--reference", "/nonexistent.json"],
+        &["sweep", "--populations", "2"],
+    ] {
+        let out = run(bad);
+        assert!(!out.status.success(), "{bad:?} succeeded");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.starts_with("planner: "), "{err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
