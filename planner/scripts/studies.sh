@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Makes every committed study of planner/data (issue 22) and its plots, from the workspace root:
 #   PYTHON=<a python with matplotlib> bash planner/scripts/studies.sh
-# About 10-20 minutes on two cores. Each step writes the command that made it into its files.
+# About 20 minutes on two shared cores (reference 2, convergence 3, sweep 5.5, readings 5, ablation 4.5 min). Each step writes the command that made it into its files.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -p planner
