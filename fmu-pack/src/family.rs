@@ -404,9 +404,12 @@ impl Family {
             if o.source.trim().is_empty() {
                 p.push(format!("{what}: the source is missing"));
             }
+            // On the rig an ordering also misses when its paired test is not significant, at
+            // any figure; at one condition it misses only at a worst ratio of 1 or more.
+            let rig = self.condition == Condition::Rig;
             p.extend(
                 o.expect
-                    .problems(&o.key(), |side, v| side == Side::Above && v >= 1.0),
+                    .problems(&o.key(), |side, v| side == Side::Above && (rig || v >= 1.0)),
             );
         }
         for r in &self.ratios {
@@ -613,6 +616,33 @@ mod tests {
             .uncertain("r.gain", Dist::Seed { base: 1 }, "s")
             .problems(&s);
         assert!(p.iter().any(|p| p.contains("paper family")), "{p:?}");
+    }
+
+    #[test]
+    fn a_rig_ordering_may_miss_below_one_but_a_paper_ordering_may_not() {
+        let s: Vec<Scenario> = scenarios()
+            .into_iter()
+            .map(|s| s.component("r", "reference", [("gain", crate::scenario::real(1.0))]))
+            .collect();
+        let key = "ordering:y.mean_abs_error:a<b";
+        let record = crate::expect::fail(Side::Above, 0.9, "not significant over the draws");
+        let paper = family().expect(key, None, record.clone());
+        assert!(
+            paper.problems(&s).iter().any(|p| p.contains(key)),
+            "{:?}",
+            paper.problems(&s)
+        );
+        let rig = family()
+            .rig(20, 7, 0.05)
+            .uncertain("r.gain", Dist::Uniform(0.9, 1.1), "s")
+            .expect(key, None, record);
+        assert_eq!(rig.problems(&s), Vec::<String>::new());
+        let below = crate::expect::fail(Side::Below, 0.9, "r");
+        let rig = family()
+            .rig(20, 7, 0.05)
+            .uncertain("r.gain", Dist::Uniform(0.9, 1.1), "s")
+            .expect(key, None, below);
+        assert!(rig.problems(&s).iter().any(|p| p.contains(key)));
     }
 
     #[test]

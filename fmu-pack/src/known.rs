@@ -96,6 +96,16 @@ const SERVO_LIBCOSIM: &str = "libcosim's extra step of loop delay (a Jacobi mast
     more than the harness master's Gauss-Seidel order; the same band in the harness master has its \
     own record or holds";
 
+const SERVO_RIG: &str = "on the rig (Remark 1's parameter errors, a 1-3 ms valve lag, up to \
+    200 N of constant force) AC and BLBAC, which keep Table 1's nominal model, lose to the PID by \
+    one to two orders of magnitude: each drawn quantity alone at an end of its range breaks them, \
+    the valve gain, leakage and valve lag most (the attribution table in docs/results.md); \
+    BLBAC's adaptation covers only its B and K terms, the valve gain is outside its regressor \
+    (docs/conditions.md)";
+const SERVO_RIG_ORDER: &str = "on the rig BLBAC beats the AC in every draw, but both lose to the \
+    PID by one to two orders of magnitude, so the ordering misses at its AC / PID step \
+    (docs/conditions.md)";
+
 // Seed 004 (cyl004).
 const NN_PAPER: &str = "the paper's appendix network is 0.48-1.40 x the analytic b^-1 of the \
     simulated cylinder, outside the paper's own +/-25 % margin, so FL-neural with the paper's \
@@ -1086,6 +1096,76 @@ pub const CHECKS: &[KnownCheck] = &[
         None,
         Known::Fail(Side::Below, 0.0147989),
         BLBAC_BETTER,
+    ),
+    (
+        "servo_sine_rig",
+        "ordering:y.max_abs_error:servo_sine_blbac<servo_sine_ac<servo_sine_pid",
+        None,
+        Known::Fail(Side::Above, 62.736),
+        SERVO_RIG_ORDER,
+    ),
+    (
+        "servo_sine_rig",
+        "ordering:y.mean_abs_error:servo_sine_blbac<servo_sine_ac<servo_sine_pid",
+        None,
+        Known::Fail(Side::Above, 52.2338),
+        SERVO_RIG_ORDER,
+    ),
+    (
+        "servo_sine_rig",
+        "ordering:y.std_abs_error:servo_sine_blbac<servo_sine_ac<servo_sine_pid",
+        None,
+        Known::Fail(Side::Above, 57.3606),
+        SERVO_RIG_ORDER,
+    ),
+    (
+        "servo_sine_rig",
+        "ratio:servo_sine_ac/servo_sine_pid:y.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 49.6222),
+        SERVO_RIG,
+    ),
+    (
+        "servo_sine_rig",
+        "ratio:servo_sine_blbac/servo_sine_pid:y.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 22.8745),
+        SERVO_RIG,
+    ),
+    (
+        "servo_multisine_rig",
+        "ordering:y.max_abs_error:servo_multisine_blbac<servo_multisine_ac<servo_multisine_pid",
+        None,
+        Known::Fail(Side::Above, 59.225),
+        SERVO_RIG_ORDER,
+    ),
+    (
+        "servo_multisine_rig",
+        "ordering:y.mean_abs_error:servo_multisine_blbac<servo_multisine_ac<servo_multisine_pid",
+        None,
+        Known::Fail(Side::Above, 100.817),
+        SERVO_RIG_ORDER,
+    ),
+    (
+        "servo_multisine_rig",
+        "ordering:y.std_abs_error:servo_multisine_blbac<servo_multisine_ac<servo_multisine_pid",
+        None,
+        Known::Fail(Side::Above, 64.5949),
+        SERVO_RIG_ORDER,
+    ),
+    (
+        "servo_multisine_rig",
+        "ratio:servo_multisine_ac/servo_multisine_pid:y.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 95.7764),
+        SERVO_RIG,
+    ),
+    (
+        "servo_multisine_rig",
+        "ratio:servo_multisine_blbac/servo_multisine_pid:y.mean_abs_error",
+        None,
+        Known::Fail(Side::Above, 8.26938),
+        SERVO_RIG,
     ),
     (
         "servo_sine",

@@ -278,10 +278,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-plot", action="store_true")
     ap.add_argument("--check", action="store_true",
                     help="exit 1 when a check is not as recorded (see checks.py)")
+    ap.add_argument("--draws", type=int, default=None,
+                    help="rig families: this many draws instead of the family's (a quick look; "
+                         "the claims are decided over the family's own number)")
+    ap.add_argument("--workers", type=int, default=2,
+                    help="rig families: Dask workers on this machine (1: serial)")
+    ap.add_argument("--scheduler", default=None,
+                    help="rig families: the address of a running Dask scheduler")
     args = ap.parse_args(argv)
     failed = False
     for path in args.families:
         fam = load_family(path)
+        if fam.condition == "rig":
+            failed = _run_rig(fam, args) or failed
+            continue
         try:
             run = run_family(fam, args.master)
         except Exception as e:  # noqa: BLE001 - the CLI reports any failure of a run
@@ -292,6 +302,28 @@ def main(argv: list[str] | None = None) -> int:
         print("wrote " + ", ".join(str(f) for f in files))
         failed = failed or bool(run.failures)
     return 1 if failed and args.check else 0
+
+
+def _run_rig(fam: Family, args: argparse.Namespace) -> bool:
+    """Run a rig family over its draws; write ``<family>.md`` and ``.json``. True when a
+    claim is not as recorded."""
+    from . import rig
+
+    try:
+        run = rig.run_rig(fam, n=args.draws, workers=args.workers, scheduler=args.scheduler,
+                          progress=True)
+    except Exception as e:  # noqa: BLE001 - the CLI reports any failure of a run
+        print(f"error: family {fam.id} (rig): {e}", file=sys.stderr)
+        raise SystemExit(2) from None
+    args.results.mkdir(parents=True, exist_ok=True)
+    md = rig.markdown(run)
+    md_path = args.results / f"{fam.id}.md"
+    js_path = args.results / f"{fam.id}.json"
+    md_path.write_text(md)
+    js_path.write_text(json.dumps(rig.to_json(run), indent=1, allow_nan=True) + "\n")
+    print(md)
+    print(f"wrote {md_path}, {js_path}")
+    return bool(run.failures)
 
 
 if __name__ == "__main__":

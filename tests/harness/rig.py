@@ -174,7 +174,9 @@ def spread(values: Sequence[float]) -> Spread:
         return Spread(0, math.nan, math.nan, math.nan, math.nan)
     fin = a[np.isfinite(a)]
     mean = float(fin.mean()) if fin.size == a.size else math.inf
-    p05, p50, p95 = (float(v) for v in np.percentile(a, [5, 50, 95], method="linear"))
+    # Linear interpolation, except across a failed run's inf (no interpolation there).
+    method = "linear" if fin.size == a.size else "inverted_cdf"
+    p05, p50, p95 = (float(v) for v in np.percentile(a, [5, 50, 95], method=method))
     return Spread(int(a.size), mean, p05, p50, p95)
 
 
@@ -417,9 +419,13 @@ def committed_checks(fam: Family, result: dict[str, Any]) -> list[Check]:
         c = by_key[key]
         out.append(Check(key, "ordering" if key.startswith("ordering:") else "ratio",
                          bool(c["holds"]), float(c["value"]), c["side"],
-                         f"{key} (committed result, {result['draws']} draws) = "
+                         f"{key} (committed result{_of_draws(result)}) = "
                          f"{float(c['value']):.4g}", e))
     return out
+
+
+def _of_draws(result: dict[str, Any]) -> str:
+    return f", {result['draws']} draws" if "draws" in result else ""
 
 
 def load_result(path: Path) -> dict[str, Any]:
