@@ -223,7 +223,10 @@ def test_written_families_load(dist: Path) -> None:
 # --- the families in dist/, run in the harness master ---------------------------------------
 
 def _family_ids(dist_dir: Path) -> list[str]:
-    return sorted(p.name.removesuffix(".family.json") for p in dist_dir.glob("*.family.json"))
+    """The families decided by one run: a rig family is decided over its draws
+    (tests/test_rig.py judges its committed full result), not by its nominal run."""
+    return sorted(p.name.removesuffix(".family.json") for p in dist_dir.glob("*.family.json")
+                  if load_family(p).condition != "rig")
 
 
 @pytest.fixture(scope="module")
