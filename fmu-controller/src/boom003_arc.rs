@@ -688,7 +688,7 @@ impl Model for Boom003Arc {
         let model = BoomModel::read(values);
         let p = Params::read(values);
         let inp = read_inputs(values);
-        if let Some(due) = self.clock.due(p.ts, t, h) {
+        if let Some(due) = self.clock.due(p.ts, t, h)? {
             let mut next = self.clone();
             next.sample(&model, &p, &inp, t)
                 .map_err(|e| StepError::Discard(format!("boom003_arc: {e}")))?;

@@ -188,7 +188,7 @@ impl Model for Boom003Pid {
     ) -> Result<(), StepError> {
         StepError::check_interval("boom003_pid", t, h)?;
         let p = Params::read(values);
-        if let Some(due) = self.clock.due(p.ts, t, h) {
+        if let Some(due) = self.clock.due(p.ts, t, h)? {
             let mut next = self.clone();
             let u_unsat = next.sample(&p, values, t);
             next.clock.take(due);

@@ -404,7 +404,7 @@ impl FlCore {
         StepError::check_interval(name, t, h)?;
         let p = CascadeParams::read(values);
         let inp = Cyl004Inputs::read(values);
-        if let Some(due) = self.clock.due(p.ts, t, h) {
+        if let Some(due) = self.clock.due(p.ts, t, h)? {
             let terms = Self::compute(&p, &inp, inverse);
             if !terms.u_unsat.is_finite() {
                 return Err(StepError::Discard(format!(

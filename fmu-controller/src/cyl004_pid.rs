@@ -216,7 +216,7 @@ impl PidCore {
     ) -> Result<(), StepError> {
         StepError::check_interval(name, t, h)?;
         let inp = Cyl004Inputs::read(values);
-        if let Some(due) = self.clock.due(values.real(V::TS), t, h) {
+        if let Some(due) = self.clock.due(values.real(V::TS), t, h)? {
             let mut next = self.clone();
             let u_ff = next.load(values, &inp);
             // The wrapped PID's events name it; this module reports its own.

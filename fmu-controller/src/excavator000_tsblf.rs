@@ -1026,7 +1026,7 @@ impl<const LAW: u8> Model for Excavator000Ctl<LAW> {
         }
         let p = Self::params(values);
         let inp = Inputs::read(values);
-        if let Some(due) = self.clock.due(p.ts, t, h) {
+        if let Some(due) = self.clock.due(p.ts, t, h)? {
             let mut next = self.clone();
             let dt = if next.last_sample.is_finite() {
                 t - next.last_sample

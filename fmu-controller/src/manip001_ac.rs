@@ -523,7 +523,7 @@ impl Model for Manip001Ac {
         let pv = ppc_values(values);
         let p = Params::read(&pv);
         let a = AcParams::read(values);
-        if let Some(due) = self.core.clock.due(p.ts, t, h) {
+        if let Some(due) = self.core.clock.due(p.ts, t, h)? {
             let inp = manip001_inputs!(values, V);
             let mut next = self.clone();
             let u_unsat = next

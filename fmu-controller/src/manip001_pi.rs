@@ -192,7 +192,7 @@ impl Model for Manip001Pi {
     ) -> Result<(), StepError> {
         StepError::check_interval("manip001_pi", t, h)?;
         let p = Params::read(values);
-        if let Some(due) = self.clock.due(p.ts, t, h) {
+        if let Some(due) = self.clock.due(p.ts, t, h)? {
             let inp = manip001_inputs!(values, V);
             let mut next = self.clone();
             let u_unsat = next.sample(&p, &inp, t);

@@ -736,7 +736,7 @@ impl Model for Manip001Ppc {
     ) -> Result<(), StepError> {
         StepError::check_interval("manip001_ppc", t, h)?;
         let p = Params::read(values);
-        if let Some(due) = self.clock.due(p.ts, t, h) {
+        if let Some(due) = self.clock.due(p.ts, t, h)? {
             let inp = manip001_inputs!(values, V);
             let mut next = self.clone();
             let u_unsat = next

@@ -1063,7 +1063,7 @@ impl<const N: usize> Backstep<N> {
     ) -> Result<(), StepError> {
         StepError::check_interval(name, t, h)?;
         let inp = ServoInputs::read(values);
-        if let Some(due) = self.clock.due(cfg.ts, t, h) {
+        if let Some(due) = self.clock.due(cfg.ts, t, h)? {
             let mut next = self.clone();
             // Held until the next sample: ts, or the step when it is longer (or ts = 0).
             next.sample(cfg, &inp, t, cfg.ts.max(h));

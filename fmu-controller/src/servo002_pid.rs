@@ -359,7 +359,7 @@ impl Model for Servo002Pid {
         StepError::check_interval("servo002_pid", t, h)?;
         let p = Params::read(values);
         let inp = Inputs::read(values);
-        if let Some(due) = self.clock.due(p.ts, t, h) {
+        if let Some(due) = self.clock.due(p.ts, t, h)? {
             let mut next = self.clone();
             next.sample(&p, &inp, t);
             next.clock.take(due);
