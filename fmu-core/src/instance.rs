@@ -361,8 +361,11 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Runs the model's initialisation on the current values (initialisation mode).
+    /// Runs the model's cross-variable checks and then its initialisation on the current
+    /// values (initialisation mode).
     fn initialize_model(&mut self) -> Result<(), String> {
+        M::validate(&self.core.values)
+            .map_err(|e| format!("{e} (the instance stays in initialisation mode)"))?;
         let mut events = Vec::new();
         let (resources, start, core) = self.ctx_parts();
         let mut ctx = Ctx::new(resources, start, &mut events);
@@ -434,8 +437,9 @@ impl<M: Model> Instance<M> {
         Ok(fmi2OK)
     }
 
-    /// Validates all values first, then applies them, then the model's cross-checks; on any
-    /// failure the previous values are restored.
+    /// Validates all values first (each against its own declaration), then applies them; after
+    /// initialisation also the model's cross-checks. On any failure the previous values are
+    /// restored.
     fn set<T: Copy>(
         &mut self,
         vrs: &[fmi2ValueReference],
@@ -467,15 +471,20 @@ impl<M: Model> Instance<M> {
                 old.push((i, std::mem::replace(slot, v)));
             }
         }
-        if let Err(e) = M::validate(&self.core.values) {
-            for (i, v) in old.into_iter().rev() {
-                if let Some(slot) = self.core.values.get_mut(i) {
-                    *slot = v;
+        // Before the end of initialisation a set of parameters is not complete yet (a master
+        // sets one value per call, an SSP parameter set has no order): the cross-variable
+        // checks wait for the model's initialisation. After it, a set that breaks them is
+        // refused at once.
+        if phase == Phase::Run {
+            if let Err(e) = M::validate(&self.core.values) {
+                for (i, v) in old.into_iter().rev() {
+                    if let Some(slot) = self.core.values.get_mut(i) {
+                        *slot = v;
+                    }
                 }
+                return Err(e);
             }
-            return Err(e);
-        }
-        if phase != Phase::Run {
+        } else {
             self.core.dirty = true;
         }
         Ok(fmi2OK)

@@ -116,8 +116,13 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         ctx: &mut Ctx<'_>,
     ) -> Result<(), StepError>;
 
-    /// Cross-variable checks after the master set values (e.g. `min_x < max_x`), before they
-    /// are accepted. The default accepts everything the declaration accepts.
+    /// Cross-variable checks (e.g. `min_x < max_x`). Before initialisation ends they run when
+    /// the model initialises (`fmi2ExitInitializationMode`, or a get in initialisation mode
+    /// after a change), so that the order in which a master sets a consistent parameter set
+    /// does not matter; a failure is an `fmi2Error` with this message and the instance stays in
+    /// initialisation mode. After initialisation they run after every set, and a set that
+    /// breaks them is refused and rolled back. The default accepts everything the declaration
+    /// accepts.
     fn validate(_values: &Values<Self::Var>) -> Result<(), String> {
         Ok(())
     }

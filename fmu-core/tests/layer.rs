@@ -1197,16 +1197,12 @@ fn bad_values_are_refused_and_rolled_back() {
         fmi2Error,
         &["tau = 1000000000"],
     );
-    // One the model's cross-check refuses (|y0| > 10 tau) is rolled back, also repeated refs.
+    // A refused value among repeated refs rolls back all of them (the model's cross-checks
+    // wait for initialisation: `cross_checks_wait_for_initialisation_in_any_order`).
     f.expect(
-        f.set_reals(&[(V::k, 3.0), (V::y0, 20.0)]),
+        f.set_reals(&[(V::k, 3.0), (V::k, 4.0), (V::u, 1.0), (V::y0, 200.0)]),
         fmi2Error,
-        &["fmi2SetReal", "y0 = 20 is more than 10 tau"],
-    );
-    f.expect(
-        f.set_reals(&[(V::k, 3.0), (V::k, 4.0), (V::u, 1.0), (V::y0, 20.0)]),
-        fmi2Error,
-        &["y0 = 20"],
+        &["y0 = 200", "outside"],
     );
     // NULL arrays with values announced.
     f.expect(
@@ -1256,6 +1252,77 @@ fn bad_values_are_refused_and_rolled_back() {
     assert_eq!(f.step(0.1, 0.1), fmi2OK);
     let y = f.real(V::y);
     assert!((y - lag(20.0, 2.0, 1.0, 2.0, 0.2)).abs() < 1e-12, "{y}");
+    f.assert_quiet();
+}
+
+/// A master sets one value per call and an SSP parameter set has no order: before the end of
+/// initialisation only each value's own range is checked, and the model's cross-checks run when
+/// it initialises. Here `tau = 2, y0 = 20` is consistent, but `y0 = 20` alone breaks
+/// `|y0| <= 10 tau` with the start `tau = 0.5`.
+#[test]
+fn cross_checks_wait_for_initialisation_in_any_order() {
+    let orders = [
+        [(V::y0, 20.0), (V::tau, 2.0)],
+        [(V::tau, 2.0), (V::y0, 20.0)],
+    ];
+    // Both orders, before initialisation, in initialisation mode, and split across the two.
+    for order in orders {
+        for split in 0..3 {
+            let f = Fmu::new("order");
+            assert_eq!(f.setup(0.0, None), fmi2OK);
+            for (i, (v, x)) in order.into_iter().enumerate() {
+                if i == split {
+                    assert_eq!(f.enter_init(), fmi2OK);
+                }
+                assert_eq!(f.set_real(v, x), fmi2OK, "{order:?}, split {split}");
+            }
+            if split == 2 {
+                assert_eq!(f.enter_init(), fmi2OK);
+            }
+            assert_eq!(f.exit_init(), fmi2OK, "{order:?}, split {split}");
+            assert_eq!(f.real(V::y), 20.0);
+            f.assert_quiet();
+        }
+    }
+    // An inconsistent set is accepted value by value and refused when the model initialises,
+    // with the model's message; the instance stays in initialisation mode to be corrected.
+    let f = Fmu::new("inconsistent");
+    assert_eq!(f.set_real(V::y0, 20.0), fmi2OK);
+    assert_eq!(f.setup(0.0, None), fmi2OK);
+    assert_eq!(f.enter_init(), fmi2OK);
+    f.expect(
+        f.get_reals(&[V::y]).0,
+        fmi2Error,
+        &["fmi2GetReal", "y0 = 20 is more than 10 tau = 5"],
+    );
+    f.expect(
+        f.exit_init(),
+        fmi2Error,
+        &[
+            "fmi2ExitInitializationMode",
+            "y0 = 20 is more than 10 tau = 5",
+            "stays in initialisation mode",
+        ],
+    );
+    assert_eq!(f.set_real(V::tau, 2.0), fmi2OK);
+    assert_eq!(f.exit_init(), fmi2OK);
+    f.assert_quiet();
+    // After initialisation a set that breaks a cross-check (of the tunable k: |k y0| <= 150) is
+    // refused at once and rolled back, also inside a multi-value set.
+    let before = f.obs();
+    f.expect(
+        f.set_real(V::k, 8.0),
+        fmi2Error,
+        &["fmi2SetReal", "k y0 = 160"],
+    );
+    f.expect(
+        f.set_reals(&[(V::u, 1.0), (V::k, -8.0)]),
+        fmi2Error,
+        &["k y0 = -160"],
+    );
+    assert_eq!(f.obs(), before);
+    assert_eq!(f.set_real(V::k, 7.0), fmi2OK);
+    assert_eq!(f.step(0.0, 0.1), fmi2OK);
     f.assert_quiet();
 }
 

@@ -17,6 +17,7 @@
 //! | file `fail` in the resources | `instantiate` | `Err` |
 //! | file `panic` in the resources | `instantiate` | panics |
 //! | `abs(y0) > 10 tau` | `validate` | cross-variable check fails (for the rollback tests) |
+//! | `abs(k y0) > 150` | `validate` | cross-check on a tunable (refused at once after initialisation) |
 //!
 //! The resources folder is visible through `resources_found` (it exists) and `resource_text`
 //! (the contents of `resources/toy.txt`, read at instantiation).
@@ -197,6 +198,10 @@ impl Model for Toy {
                 "y0 = {y0} is more than 10 tau = {} from 0",
                 10.0 * tau
             ));
+        }
+        let k = values.real(V::k);
+        if (k * y0).abs() > 150.0 {
+            return Err(format!("k y0 = {} exceeds 150 in magnitude", k * y0));
         }
         Ok(())
     }
