@@ -11,7 +11,7 @@
 //! folder or absolute); outside the table's time range the angles are held with zero
 //! derivatives.
 
-use crate::reference::{parse_table, table_path, Signal, Table, INTERP_NATURAL_SPLINE};
+use crate::reference::{parse_table, Signal, Table, INTERP_NATURAL_SPLINE};
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
@@ -96,11 +96,11 @@ pub struct JointReference {
 
 impl JointReference {
     fn load(values: &Values<V>, resources: Option<&Path>) -> Result<[Table; 3], String> {
-        let file = values.string(V::table_file);
-        let path = table_path(file, resources)?;
-        let source = format!("table_file '{file}' ({})", path.display());
-        let text =
-            std::fs::read_to_string(&path).map_err(|e| format!("cannot read {source}: {e}"))?;
+        let fmu_core::resource::ResourceText { text, source } = fmu_core::resource::read_resource(
+            "table_file",
+            values.string(V::table_file),
+            resources,
+        )?;
         let mut tables = Vec::with_capacity(3);
         for column in COLUMNS {
             let (t, y) = parse_table(&text, values.string(column), &source)?;

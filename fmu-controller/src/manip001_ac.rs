@@ -261,10 +261,8 @@ impl WeightsFile {
 
 /// Reads and checks the weights file `file` (relative to `resources`, or absolute).
 pub fn load_weights(file: &str, resources: Option<&Path>) -> Result<WeightsFile, String> {
-    let path = fmu_core::resource::resource_file("weights_file", file, resources)?;
-    let source = format!("weights_file '{file}' ({})", path.display());
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {source}: {e}"))?;
-    WeightsFile::parse(&text, &source)
+    let r = fmu_core::resource::read_resource("weights_file", file, resources)?;
+    WeightsFile::parse(&r.text, &r.source)
 }
 
 /// Compensator parameters of one sample.

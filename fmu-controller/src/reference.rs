@@ -29,7 +29,7 @@ use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// `mode`: sum of up to four sines.
 pub const MODE_SINES: i32 = 0;
@@ -482,17 +482,10 @@ pub fn parse_table(text: &str, column: &str, source: &str) -> Result<(Vec<f64>, 
     Ok((ts, ys))
 }
 
-/// Where `table_file` is: relative to the resources folder, or absolute.
-pub(crate) fn table_path(file: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
-    fmu_core::resource::resource_file("table_file", file, resources)
-}
-
 /// Reads and interpolates the table the parameters name.
 fn load_table(values: &Values<V>, resources: Option<&Path>) -> Result<Table, String> {
-    let file = values.string(V::table_file);
-    let path = table_path(file, resources)?;
-    let source = format!("table_file '{file}' ({})", path.display());
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {source}: {e}"))?;
+    let fmu_core::resource::ResourceText { text, source } =
+        fmu_core::resource::read_resource("table_file", values.string(V::table_file), resources)?;
     let (t, y) = parse_table(&text, values.string(V::table_column), &source)?;
     let scale = values.real(V::table_scale);
     let y = y.into_iter().map(|v| scale * v).collect();
@@ -614,6 +607,7 @@ impl Model for Reference {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+    use std::path::PathBuf;
 
     fn init(
         set: impl FnOnce(&mut Values<V>),

@@ -1,4 +1,15 @@
-//! Turning `fmuResourceLocation` into a path.
+//! Turning `fmuResourceLocation` into a path, and reading the files a model's parameters name.
+//!
+//! # Reading a resource file
+//!
+//! [`read_resource`] is the one way a model reads a file: it requires a regular file (a
+//! directory, a device such as `/dev/zero`, a FIFO or a socket is refused before it is opened,
+//! so nothing blocks and nothing streams forever), opens it non-blocking, checks the opened file
+//! again, and reads at most [`MAX_RESOURCE_BYTES`] (8 MiB) of it; a larger file, or one that is
+//! not UTF-8, is an error naming the parameter and the path. The shipped resources are at most a
+//! few hundred kB.
+//!
+//! # The resource location
 //!
 //! Hosts send the resource location in many spellings: `file:///abs/path` (fmpy, the `fmi`
 //! crate), `file:/abs/path`, `file://localhost/abs/path`, with percent-encoded characters
@@ -6,8 +17,100 @@
 //! are accepted; a remote host, another scheme, a relative path or a bad escape is an error.
 
 use std::ffi::OsString;
+use std::io::Read;
 use std::os::unix::ffi::OsStringExt;
+use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
 use std::path::{Path, PathBuf};
+
+/// The largest resource file a model reads (8 MiB).
+pub const MAX_RESOURCE_BYTES: u64 = 8 * 1024 * 1024;
+
+/// A resource file read by [`read_resource`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ResourceText {
+    /// The file's contents.
+    pub text: String,
+    /// How messages name it: `<param> '<file>' (<path>)`.
+    pub source: String,
+}
+
+/// Reads the text file named by the string parameter `param` (value `file`, resolved by
+/// [`resource_file`]), bounded as the [module documentation](self) says.
+///
+/// # Errors
+/// A message naming the parameter and the path when the name does not resolve, the file is
+/// missing or not a regular file, is larger than [`MAX_RESOURCE_BYTES`], cannot be read or is
+/// not UTF-8.
+pub fn read_resource(
+    param: &str,
+    file: &str,
+    resources: Option<&Path>,
+) -> Result<ResourceText, String> {
+    let path = resource_file(param, file, resources)?;
+    let source = format!("{param} '{file}' ({})", path.display());
+    let text = read_bounded(&path).map_err(|e| format!("cannot read {source}: {e}"))?;
+    Ok(ResourceText { text, source })
+}
+
+/// What kind of file system object `t` is, for messages.
+fn kind_of(t: std::fs::FileType) -> &'static str {
+    if t.is_dir() {
+        "a directory"
+    } else if t.is_fifo() {
+        "a FIFO"
+    } else if t.is_socket() {
+        "a socket"
+    } else if t.is_char_device() {
+        "a character device"
+    } else if t.is_block_device() {
+        "a block device"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// Checks that `meta` is a regular file within the size limit.
+fn check_regular(meta: &std::fs::Metadata) -> Result<(), String> {
+    if !meta.is_file() {
+        return Err(format!(
+            "it is {}; a resource must be a regular file",
+            kind_of(meta.file_type())
+        ));
+    }
+    if meta.len() > MAX_RESOURCE_BYTES {
+        return Err(format!(
+            "it has {} bytes; resource files are limited to {MAX_RESOURCE_BYTES} bytes (8 MiB)",
+            meta.len()
+        ));
+    }
+    Ok(())
+}
+
+/// Reads a regular file of at most [`MAX_RESOURCE_BYTES`] as UTF-8 text.
+fn read_bounded(path: &Path) -> Result<String, String> {
+    // The type is checked before opening: opening a FIFO for reading would block until a
+    // writer appears.
+    check_regular(&std::fs::metadata(path).map_err(|e| e.to_string())?)?;
+    // Non-blocking, in case the path was replaced by a FIFO after the check; then the opened
+    // file is checked again (that check cannot race).
+    let file = std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(path)
+        .map_err(|e| e.to_string())?;
+    check_regular(&file.metadata().map_err(|e| e.to_string())?)?;
+    let mut bytes = Vec::new();
+    // One byte more than the limit tells a file that grew since the check.
+    file.take(MAX_RESOURCE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > MAX_RESOURCE_BYTES {
+        return Err(format!(
+            "it grew beyond {MAX_RESOURCE_BYTES} bytes (8 MiB) while being read"
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| format!("it is not UTF-8 text ({e})"))
+}
 
 /// Where the file named by the string parameter `param` (value `file`) is: `file` itself when
 /// absolute, else inside the resources folder `resources`; an empty name, or a relative one
@@ -122,6 +225,70 @@ mod tests {
         assert!(resource_file("f", "a.csv", None)
             .unwrap_err()
             .contains("f 'a.csv' is relative"));
+    }
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir =
+            std::env::temp_dir().join(format!("fmu-core-resource-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn read_resource_reads_a_regular_file() {
+        let dir = scratch("regular");
+        std::fs::write(dir.join("t.csv"), "t,y\n0,1\n").unwrap();
+        let r = read_resource("table_file", "t.csv", Some(&dir)).unwrap();
+        assert_eq!(r.text, "t,y\n0,1\n");
+        assert_eq!(
+            r.source,
+            format!("table_file 't.csv' ({})", dir.join("t.csv").display())
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Devices, FIFOs, directories, oversized and non-UTF-8 files are refused with a message
+    /// naming the parameter and saying why, without blocking or reading without end.
+    #[test]
+    fn read_resource_refuses_what_is_not_a_bounded_regular_file() {
+        let dir = scratch("refused");
+        let fifo = dir.join("fifo");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        assert!(made.is_ok_and(|s| s.success()), "mkfifo {}", fifo.display());
+        let big = dir.join("big.csv");
+        let f = std::fs::File::create(&big).unwrap();
+        f.set_len(MAX_RESOURCE_BYTES + 1).unwrap();
+        std::fs::write(dir.join("latin1.csv"), [0x74u8, 0xe9, 0x0a]).unwrap();
+        let exactly = dir.join("exactly.csv");
+        std::fs::File::create(&exactly)
+            .unwrap()
+            .set_len(MAX_RESOURCE_BYTES)
+            .unwrap();
+        for (file, why) in [
+            ("/dev/zero", "a character device"),
+            ("/dev/urandom", "a character device"),
+            ("fifo", "a FIFO"),
+            (".", "a directory"),
+            ("big.csv", "limited to 8388608 bytes"),
+            ("latin1.csv", "not UTF-8"),
+            ("missing.csv", "No such file"),
+        ] {
+            let e = read_resource("weights_file", file, Some(&dir)).unwrap_err();
+            assert!(
+                e.starts_with(&format!("cannot read weights_file '{file}'")) && e.contains(why),
+                "{file}: {e}"
+            );
+        }
+        // The limit itself is allowed (zeros are valid UTF-8).
+        assert_eq!(
+            read_resource("f", "exactly.csv", Some(&dir))
+                .unwrap()
+                .text
+                .len() as u64,
+            MAX_RESOURCE_BYTES
+        );
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]

@@ -112,7 +112,9 @@ impl Model for Toy {
             if dir.join("fail").exists() {
                 return Err("toy: the resources ask instantiate to fail".into());
             }
-            resource_text = std::fs::read_to_string(dir.join("toy.txt")).unwrap_or_default();
+            resource_text = fmu_core::resource::read_resource("toy.txt", "toy.txt", Some(dir))
+                .map(|r| r.text)
+                .unwrap_or_default();
         }
         ctx.event(format!(
             "toy: instantiated (resources: {})",
