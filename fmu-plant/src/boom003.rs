@@ -30,6 +30,15 @@
 //! (a larger machine: 4.24 m, 762 kg boom). The cylinder's pins are chosen (no drawing is
 //! given) so that the 0.85 m stroke spans the boom's −48…+41° (the paper's test needs
 //! −42…+38°) with 0.45–0.60 m of lever. Everything is an estimate that needs a spec sheet.
+//!
+//! # Work per communication step
+//!
+//! One `fmi2DoStep` takes at most `hydraulics::MAX_SUBSTEPS` = 10^6 RK4 sub-steps (about a
+//! second of work), each of the sub-step actually taken (`max_substep`, shorter when the
+//! stiffest mode asks for it). With the default `max_substep = 1e-4 s` the largest step is
+//! therefore 100 s, or less. A longer step is refused with `fmi2Discard` and a message that
+//! names the largest step accepted at that state; the instance keeps its state at `t`, so the
+//! master can retry with shorter steps.
 
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
@@ -481,7 +490,9 @@ impl Model for Boom003 {
             (boom 3.7 m / 420 kg, stick 1.7 m / 200 kg, bucket 0.85 m / 180 kg, cylinder \
             110/65 mm x 0.85 m, margin 2 MPa, relief 25 MPa, dead band 25 %, pilot lag 75 ms, \
             C_ic 1e-12 m3/(s.Pa), beta 0.7 GPa). P1 starts at the holding pressure for \
-            p2_start. Integrated with fixed-step RK4 in sub-steps of at most max_substep.",
+            p2_start. Integrated with fixed-step RK4 in sub-steps of at most max_substep. One step takes at most \
+            10^6 sub-steps (at most 100 s with the default max_substep); a longer step is \
+            discarded with a message naming the largest step accepted.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {

@@ -68,6 +68,15 @@
 //!   0.49/0.27 m/s without the line losses; with the valve wide open the lines alone allow
 //!   0.127/0.081 m/s. The lines and B act as a linear damper of 19.3 kN·s/m (extending) and
 //!   14.7 kN·s/m (retracting) against the stall forces A1 p_s = 2455 N and A2 p_s = 1185 N.
+//!
+//! # Work per communication step
+//!
+//! One `fmi2DoStep` takes at most `hydraulics::MAX_SUBSTEPS` = 10^6 RK4 sub-steps (about a
+//! second of work), each of the sub-step actually taken (`max_substep`, shorter when the
+//! stiffest mode asks for it). With the default `max_substep = 2e-5 s` the largest step is
+//! therefore 20 s, or less. A longer step is refused with `fmi2Discard` and a message that
+//! names the largest step accepted at that state; the instance keeps its state at `t`, so the
+//! master can retry with shorter steps.
 
 use crate::units::{M2_PER_S, PA_S_PER_M3, PER_K};
 use fmu_core::{
@@ -588,7 +597,9 @@ impl Model for Cyl004 {
             (mu/mu_ref)^n_line (n = 0: coupler losses independent of viscosity, which the \
             paper's 20 C sine requires). The parameters in force are the locals beta_eff, \
             b_eff, k_v1_eff, nu_oil. Integrated with fixed-step RK4 in sub-steps of at most \
-            max_substep, inputs held over each communication step.",
+            max_substep, inputs held over each communication step. One step takes at most \
+            10^6 sub-steps (at most 20 s with the default max_substep); a longer step is \
+            discarded with a message naming the largest step accepted.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {

@@ -70,6 +70,15 @@
 //!   all the paper's arm has;
 //! - valve gain k = 2.5e-3/sqrt(3.5e6) = 1.336e-6 m³/(s·Pa^0.5); its laminar slope at zero drop
 //!   into the smallest chamber, βe k/(sqrt(dp_reg) V_dead) = 1.41e4 1/s, is the stiffest mode.
+//!
+//! # Work per communication step
+//!
+//! One `fmi2DoStep` takes at most `hydraulics::MAX_SUBSTEPS` = 10^6 RK4 sub-steps (about a
+//! second of work), each of the sub-step actually taken (`max_substep`, shorter when the
+//! stiffest mode asks for it). With the default `max_substep = 1e-4 s` the largest step is
+//! therefore 100 s, or less. A longer step is refused with `fmi2Discard` and a message that
+//! names the largest step accepted at that state; the instance keeps its state at `t`, so the
+//! master can retry with shorter steps.
 
 use fmu_core::units::{self, DisplayUnit, Unit};
 use fmu_core::{variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var};
@@ -1260,7 +1269,9 @@ impl Model for Excavator000 {
             split between the chambers by d2_split); the true terms are outputs. Integrated \
             with fixed-step RK4 in sub-steps sized from the stiffest mode (at most \
             max_substep), inputs held over each communication step; pressures are clamped to \
-            their limits after every sub-step.",
+            their limits after every sub-step. One step takes at most \
+            10^6 sub-steps (at most 100 s with the default max_substep); a longer step is \
+            discarded with a message naming the largest step accepted.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {

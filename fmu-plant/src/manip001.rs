@@ -48,6 +48,15 @@
 //! computes from the cylinder lengths (Sec. 5's conversion), so the position noise reaches
 //! `q` as `n_x / J_ha` (the first-order inverse of the hinge). The 10 ms sampling belongs to
 //! the controllers.
+//!
+//! # Work per communication step
+//!
+//! One `fmi2DoStep` takes at most `hydraulics::MAX_SUBSTEPS` = 10^6 RK4 sub-steps (about a
+//! second of work), each of the sub-step actually taken (`max_substep`, shorter when the
+//! stiffest mode asks for it). With the default `max_substep = 1e-4 s` the largest step is
+//! therefore 100 s, or less. A longer step is refused with `fmi2Discard` and a message that
+//! names the largest step accepted at that state; the instance keeps its state at `t`, so the
+//! master can retry with shorter steps.
 
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
@@ -526,7 +535,9 @@ impl Model for Manip001 {
             each cylinder's displacement (reaching q as n/J_ha) and +/-0.07 MPa on each \
             pressure. Chamber pressures stay in [P_r, p_relief]; end stops at both stroke ends. \
             Starts at rest at q1_start, q2_start with holding pressures. RK4 in sub-steps of at \
-            most max_substep.",
+            most max_substep. One step takes at most \
+            10^6 sub-steps (at most 100 s with the default max_substep); a longer step is \
+            discarded with a message naming the largest step accepted.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {

@@ -24,6 +24,15 @@
 //!   = 0.018 + 1.43` — overdamped by the leakage: open-loop poles at −63 and −342 rad/s;
 //! - the 002 sine `x_d = 60 sin(5πt)` mm needs 0.94 m/s (17.6 L/min) and at most 3.1 kN
 //!   (P_L = 10 MPa); the valve passes 55 L/min at 10 V with no load.
+//!
+//! # Work per communication step
+//!
+//! One `fmi2DoStep` takes at most `hydraulics::MAX_SUBSTEPS` = 10^6 RK4 sub-steps (about a
+//! second of work), each of the sub-step actually taken (`max_substep`, shorter when the
+//! stiffest mode asks for it). With the default `max_substep = 1e-5 s` the largest step is
+//! therefore 10 s, or less. A longer step is refused with `fmi2Discard` and a message that
+//! names the largest step accepted at that state; the instance keeps its state at `t`, so the
+//! master can retry with shorter steps.
 
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
@@ -350,7 +359,9 @@ impl Model for Servo002 {
             the defaults use P_s = 21 MPa, k = 2e-8 m3/(s.V.Pa0.5), K = 0 and C_t = 1e-11 \
             m3/(s.Pa), which the paper's PID gains need to be stable at rest. Integrated with \
             fixed-step RK4 in sub-steps of at most max_substep, inputs held over each \
-            communication step.",
+            communication step. One step takes at most \
+            10^6 sub-steps (at most 10 s with the default max_substep); a longer step is \
+            discarded with a message naming the largest step accepted.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {

@@ -23,9 +23,12 @@
 //! - **Inputs are held over the communication step** (FMI co-simulation semantics), so the
 //!   right-hand side is smooth within a step and a fourth-order method keeps its order.
 
-/// Most sub-steps one communication step may take. A master asking for a step this many times
-/// `max_substep` long gets an error instead of a call that never seems to return.
-pub const MAX_SUBSTEPS: u64 = 100_000_000;
+/// Most sub-steps one communication step may take: 10^6, which bounds the work of one
+/// `fmi2DoStep` to about a second (4 right-hand sides per sub-step). A master asking for a
+/// longer step than `MAX_SUBSTEPS` sub-steps cover gets an error naming the largest step
+/// accepted (the plants turn it into `fmi2Discard`; the master may retry shorter steps), instead
+/// of a call that cannot be cancelled and seems never to return.
+pub const MAX_SUBSTEPS: u64 = 1_000_000;
 
 /// A communication step `h` split into `count` equal sub-steps of length `dt`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +43,15 @@ impl SubSteps {
     /// The quotient is reduced by a relative 1e-12 before rounding up, so that a step that is
     /// an exact multiple of `max_substep` in decimal (1e-3 / 1e-5 = 100.00000000000001 in
     /// binary) is not split into one sub-step more than intended.
+    /// The longest communication step that [`SubSteps::new`] accepts with sub-steps of at
+    /// most `max_substep`: [`MAX_SUBSTEPS`] of them.
+    pub fn largest_step(max_substep: f64) -> f64 {
+        MAX_SUBSTEPS as f64 * max_substep
+    }
+
+    /// # Errors
+    /// A message when `h` or `max_substep` is not positive and finite, or when `h` needs more
+    /// than [`MAX_SUBSTEPS`] sub-steps (it names the largest step accepted).
     pub fn new(h: f64, max_substep: f64) -> Result<SubSteps, String> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!(
@@ -54,8 +66,9 @@ impl SubSteps {
         let n = (h / max_substep * (1.0 - 1e-12)).ceil().max(1.0);
         if n > MAX_SUBSTEPS as f64 {
             return Err(format!(
-                "a step of {h} s needs {n:e} sub-steps of at most {max_substep} s \
-                 (limit {MAX_SUBSTEPS}); use a shorter communication step"
+                "a step of {h} s needs {n:e} sub-steps of at most {max_substep:e} s, more than \
+                 the {MAX_SUBSTEPS} one step may take; the largest step accepted now is {:.3e} s",
+                Self::largest_step(max_substep)
             ));
         }
         // In range by the check above: 1 <= n <= MAX_SUBSTEPS, an integer-valued float.
@@ -132,6 +145,19 @@ mod tests {
         assert!(SubSteps::new(1e-3, 0.0).is_err());
         assert!(SubSteps::new(1e-3, f64::INFINITY).is_err());
         assert!(SubSteps::new(1e6, 1e-8).is_err());
+    }
+
+    /// One step takes at most 10^6 sub-steps; beyond, the message names the largest step.
+    #[test]
+    fn substeps_are_capped_at_a_million() {
+        assert_eq!(MAX_SUBSTEPS, 1_000_000);
+        assert_eq!(SubSteps::new(10.0, 1e-5).unwrap().count, 1_000_000);
+        for (h, dt) in [(10.001, 1e-5), (1000.0, 1e-5), (1e20, 1e-4), (1.0, 1e-8)] {
+            let e = SubSteps::new(h, dt).unwrap_err();
+            let largest = format!("the largest step accepted now is {:.3e} s", 1e6 * dt);
+            assert!(e.contains(&largest), "{h} / {dt}: {e}");
+        }
+        assert!((SubSteps::largest_step(1e-5) - 10.0).abs() < 1e-12);
     }
 
     /// dx/dt = λ x, x(0) = 1: the global error at t = 1 must fall as dt⁴.
