@@ -4,13 +4,21 @@
         [--results results/] [--plot] [--check]
 
 Writes ``<results>/<id>.md`` and ``<id>.json`` (``<id>-libcosim.*`` for libcosim) and, with
-``--plot``, ``<id>_<axis>.png``. Exit code: 0, or 1 with ``--check`` when a band fails; 2 when
-the run itself fails.
+``--plot``, ``<id>_<axis>.png``.
+
+Exit codes:
+  0  the run completed (and, with --check, every band holds)
+  1  with --check: a band failed
+  2  bad input (a missing or unreadable sidecar, invalid JSON, a missing or invalid field:
+     non-finite or non-positive times and steps, start_time not before stop_time, a
+     non-finite band limit, an unknown metric), reported in one line naming the file and the
+     field; or the run itself failed
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -32,7 +40,12 @@ def main(argv: list[str] | None = None) -> int:
                     help="settling band as a fraction of the reference range (default 0.02)")
     args = ap.parse_args(argv)
 
-    sc = load_scenario(args.scenario)
+    try:
+        sc = load_scenario(args.scenario)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, ValueError) as e:
+        text = str(e).splitlines()[0] if str(e) else type(e).__name__
+        print(f"error: {args.scenario}: {text}", file=sys.stderr)
+        return 2
     try:
         with extracted_ssp(sc.ssp) as system:
             for p in consistency_problems(sc, system):

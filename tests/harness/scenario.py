@@ -13,6 +13,7 @@ signals ("comp.var") or give constants; the barrier_violations metric needs them
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -122,6 +123,34 @@ _KNOWN = {
 }
 
 
+def _number(d: dict[str, Any], key: str, where: str = "") -> float:
+    """``d[key]`` as a finite float; a ValueError naming the field otherwise."""
+    v = d[key]
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise ValueError(f"{where}{key} = {v!r} is not a number")
+    x = float(v)
+    if not math.isfinite(x):
+        raise ValueError(f"{where}{key} = {x} must be finite")
+    return x
+
+
+def _items(d: dict[str, Any], key: str, parse: Any) -> list[Any]:
+    """Parses each element of the list ``d[key]``; errors name ``key[i]``."""
+    if not isinstance(d[key], list):
+        raise ValueError(f"{key} must be a list, got {type(d[key]).__name__}")
+    out = []
+    for i, x in enumerate(d[key]):
+        try:
+            if not isinstance(x, dict):
+                raise ValueError(f"must be an object, got {x!r}")
+            out.append(parse(x))
+        except KeyError as e:
+            raise ValueError(f"{key}[{i}]: missing field {e}") from None
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"{key}[{i}]: {e}") from None
+    return out
+
+
 def _axis(d: dict[str, Any]) -> Axis:
     return Axis(
         name=str(d["name"]),
@@ -130,22 +159,34 @@ def _axis(d: dict[str, Any]) -> Axis:
         unit=str(d.get("unit", "")),
         lower=d.get("lower"),
         upper=d.get("upper"),
-        window=(float(d["window"][0]), float(d["window"][1])) if "window" in d else None,
+        window=_window(d["window"]) if "window" in d else None,
         plot=tuple(str(x) for x in d.get("plot", ())),
     )
+
+
+def _window(w: Any) -> tuple[float, float]:
+    if not isinstance(w, list) or len(w) != 2:
+        raise ValueError(f"window must be [from, to], got {w!r}")
+    lo, hi = _number({"window[0]": w[0]}, "window[0]"), _number({"window[1]": w[1]}, "window[1]")
+    if not lo < hi:
+        raise ValueError(f"window [{lo}, {hi}] must have from < to")
+    return (lo, hi)
 
 
 def _band(d: dict[str, Any]) -> Band:
     rng = d.get("range")
     if rng is not None:
-        if len(rng) != 2:
+        if not isinstance(rng, list) or len(rng) != 2:
             raise ValueError(f"band range must be [lo, hi], got {rng!r}")
-        rng = (float(rng[0]), float(rng[1]))
+        rng = (_number({"range[0]": rng[0]}, "range[0]"), _number({"range[1]": rng[1]}, "range[1]"))
+        if rng[0] > rng[1]:
+            raise ValueError(f"band range [{rng[0]}, {rng[1]}] must have lo <= hi")
+    # A non-finite limit (JSON's Infinity or NaN) would make the band always pass or fail.
     band = Band(
         metric=str(d["metric"]),
         axis=str(d["axis"]),
-        max=None if d.get("max") is None else float(d["max"]),
-        min=None if d.get("min") is None else float(d["min"]),
+        max=None if d.get("max") is None else _number(d, "max"),
+        min=None if d.get("min") is None else _number(d, "min"),
         range=rng,
         source=str(d.get("source", "")),
     )
@@ -171,6 +212,8 @@ def resolve_ssp(ssp: str, json_path: Path | None) -> Path:
 
 
 def scenario_from_dict(d: dict[str, Any], json_path: Path | None = None) -> Scenario:
+    if not isinstance(d, dict):
+        raise ValueError(f"the sidecar must be a JSON object, got {type(d).__name__}")
     missing = [k for k in _KNOWN - {"notes"} if k not in d]
     if missing:
         raise ValueError(f"sidecar {json_path or d.get('id')}: missing keys {sorted(missing)}")
@@ -190,11 +233,11 @@ def scenario_from_dict(d: dict[str, Any], json_path: Path | None = None) -> Scen
         parameters={str(c): dict(v) for c, v in d["parameters"].items()},
         connections=conns,
         coupling_order=[str(c) for c in d["coupling_order"]],
-        start_time=float(d["start_time"]),
-        stop_time=float(d["stop_time"]),
-        step=float(d["step"]),
-        axes=[_axis(a) for a in d["axes"]],
-        bands=[_band(b) for b in d["bands"]],
+        start_time=_number(d, "start_time"),
+        stop_time=_number(d, "stop_time"),
+        step=_number(d, "step"),
+        axes=_items(d, "axes", _axis),
+        bands=_items(d, "bands", _band),
         notes=d.get("notes", "") if isinstance(d.get("notes", ""), str) else json.dumps(d["notes"]),
         path=json_path.resolve() if json_path is not None else None,
         extra={k: v for k, v in d.items() if k not in _KNOWN},
@@ -230,8 +273,17 @@ def validate_scenario(sc: Scenario) -> None:
     for b in sc.bands:
         if b.axis not in names:
             raise ValueError(f"{sc.id}: band on unknown axis {b.axis!r}")
+    from .metrics import METRICS  # here: metrics imports this module
+
+    for i, b in enumerate(sc.bands):
+        if b.metric not in METRICS:
+            raise ValueError(
+                f"{sc.id}: bands[{i}]: unknown metric {b.metric!r} (known: {', '.join(METRICS)})")
     if sc.step <= 0:
-        raise ValueError(f"{sc.id}: step must be positive")
+        raise ValueError(f"{sc.id}: step = {sc.step} must be positive")
+    if not sc.start_time < sc.stop_time:
+        raise ValueError(
+            f"{sc.id}: start_time = {sc.start_time} must be before stop_time = {sc.stop_time}")
     sc.n_steps  # noqa: B018  (raises when the horizon is not a whole number of steps)
 
 

@@ -25,6 +25,7 @@ import zipfile
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
+from urllib.parse import unquote
 
 from .scenario import ParamValue, Scenario
 
@@ -173,7 +174,8 @@ def _resolve_inside(root: Path, source: str) -> Path:
     """Resolve a relative SSP URI (posix, no scheme) against the SSD's folder."""
     if "://" in source or source.startswith("file:"):
         raise SspError(f"only relative sources are supported, got {source!r}")
-    rel = PurePosixPath(source.split("#", 1)[0])
+    # A source is a URI reference (SSP 1.0): percent-escapes such as %20 are decoded.
+    rel = PurePosixPath(unquote(source.split("#", 1)[0]))
     p = (root / Path(*rel.parts)).resolve()
     if root.resolve() not in p.parents and p != root.resolve():
         raise SspError(f"source {source!r} points outside the archive")
