@@ -35,14 +35,23 @@ use std::ptr;
 /// The states of the FMI 2.0 co-simulation state machine (standard, section 4.2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum MachineState {
+    /// After `fmi2Instantiate` (and `fmi2Reset`).
     Instantiated,
+    /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
     InitializationMode,
+    /// Initialised, between communication steps.
     StepComplete,
+    /// An asynchronous step runs (never entered: steps are synchronous).
     StepInProgress,
+    /// The last `fmi2DoStep` returned `fmi2Discard`.
     StepFailed,
+    /// A step was cancelled (never entered).
     StepCanceled,
+    /// After `fmi2Terminate`.
     Terminated,
+    /// After an `fmi2Error` that leaves the instance unusable until reset.
     Error,
+    /// After `fmi2Fatal` (a caught panic): only `fmi2FreeInstance` is allowed.
     Fatal,
 }
 
@@ -200,7 +209,14 @@ impl Logger {
 }
 
 /// One FMU instance: what the component pointer points to.
+///
+/// `#[repr(C)]` with the tag first: the tag is at offset 0 of every `Instance<M>`, whatever the
+/// model, so reading it through a component of another model (a host mixing up two FMUs in
+/// one process) reads that model's tag, an initialised `u64`, and the mismatch is caught
+/// before any other field is touched.
+#[repr(C)]
 pub struct Instance<M: Model> {
+    /// [`tag`]`::<M>()` while alive, 0 once freed. Must stay the first field.
     tag: u64,
     log: Logger,
     resources: Option<PathBuf>,
@@ -293,8 +309,11 @@ unsafe fn with_instance<M: Model>(
         return fmi2Error;
     }
     let p = c.cast::<Instance<M>>();
-    // SAFETY: the caller guarantees `c` came from `instantiate::<M>` (a live `Box<Instance<M>>`)
-    // or is NULL (handled above); the tag read is an aligned read of the first field.
+    // SAFETY: the caller guarantees `c` is NULL (handled above) or a live component, i.e. a
+    // live `Box<Instance<N>>` of some model N built on this layer (this library's, or another
+    // FMU's in the same process). `Instance` is
+    // `#[repr(C)]` with `tag: u64` first, so for every N the read is an aligned read of the
+    // initialised `u64` at offset 0; a component of another model N != M has another tag.
     if unsafe { (*p).tag } != tag::<M>() {
         return fmi2Error;
     }
@@ -692,7 +711,8 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         return;
     }
     let p = c.cast::<Instance<M>>();
-    // SAFETY: the caller guarantees a live component of this model (or NULL, handled).
+    // SAFETY: as in `with_instance`: `c` is a live `Instance<N>` of some model N, whose
+    // `#[repr(C)]` layout puts the initialised `tag: u64` at offset 0 (NULL is handled above).
     if unsafe { (*p).tag } != tag::<M>() {
         return;
     }
@@ -1340,5 +1360,105 @@ pub unsafe fn get_string_status<M: Model>(
             inst.log.status(fmi2Discard, &format!("fmi2GetStringStatus: status kind {kind} is not provided (no asynchronous steps)"));
             Ok(fmi2Discard)
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{DefaultExperiment, ModelInfo};
+    use crate::vars::Values;
+
+    crate::variables! {
+        /// One input.
+        #[allow(dead_code)] // only the declaration is needed
+        pub enum A {
+            /// An input.
+            u = crate::Var::real(0.0).input(),
+        }
+    }
+    crate::variables! {
+        /// Two variables of other kinds.
+        #[allow(dead_code)] // only the declaration is needed
+        pub enum B {
+            /// A string parameter.
+            s = crate::Var::string("b").parameter(),
+            /// A counter.
+            n = crate::Var::INTEGER.output(),
+        }
+    }
+
+    const INFO: ModelInfo = ModelInfo {
+        identifier: "layout_a",
+        name: "",
+        description: "",
+        seed: "",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.1,
+            tolerance: 0.0,
+        },
+        state_version: 1,
+        documentation: "",
+    };
+
+    /// A model with a small state.
+    #[derive(Clone, Serialize, Deserialize)]
+    struct Small(u8);
+    /// A model with a larger state of another shape.
+    #[derive(Clone, Serialize, Deserialize)]
+    struct Large(Vec<f64>, [u64; 9], String);
+
+    macro_rules! impl_model {
+        ($t:ty, $v:ty, $id:literal, $make:expr) => {
+            impl Model for $t {
+                type Var = $v;
+                const INFO: ModelInfo = ModelInfo {
+                    identifier: $id,
+                    ..INFO
+                };
+                fn instantiate(_: &Values<$v>, _: &mut Ctx<'_>) -> Result<Self, String> {
+                    Ok($make)
+                }
+                fn initialize(
+                    &mut self,
+                    _: &mut Values<$v>,
+                    _: &mut Ctx<'_>,
+                ) -> Result<(), String> {
+                    Ok(())
+                }
+                fn step(
+                    &mut self,
+                    _: &mut Values<$v>,
+                    _: f64,
+                    _: f64,
+                    _: &mut Ctx<'_>,
+                ) -> Result<(), StepError> {
+                    Ok(())
+                }
+            }
+        };
+    }
+    impl_model!(Small, A, "layout_small", Small(0));
+    impl_model!(
+        Large,
+        B,
+        "layout_large",
+        Large(Vec::new(), [0; 9], String::new())
+    );
+
+    /// The tag is the first field of every `Instance<M>` (`#[repr(C)]`), whatever the model: a
+    /// component of another model read as this model's instance yields that model's tag, which
+    /// differs, so the layer refuses it before touching anything else (see `with_instance`).
+    #[test]
+    fn the_tag_is_first_in_every_instance() {
+        assert_eq!(std::mem::offset_of!(Instance<Small>, tag), 0);
+        assert_eq!(std::mem::offset_of!(Instance<Large>, tag), 0);
+        assert_ne!(tag::<Small>(), tag::<Large>());
+        assert_ne!(
+            std::mem::size_of::<Instance<Small>>(),
+            std::mem::size_of::<Instance<Large>>()
+        );
     }
 }
