@@ -93,24 +93,24 @@ macro_rules! boom003_variables {
                 // ----- outputs (shared interface) --------------------------------------------
                 /// Normalised valve command u (1), the command for the communication step that
                 /// starts at the current communication point.
-                u = ::fmu_core::Var::real(0.0)
+                u = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::ONE)
                     .range(-1.0, 1.0),
                 /// Tracking error e = theta - theta_d (rad) at the last sample.
-                e = ::fmu_core::Var::real(0.0)
+                e = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::RAD)
                     .nominal(0.01),
                 /// The reference angle of the last sample (rad), for the scenarios' axes.
-                theta_ref = ::fmu_core::Var::real(0.0)
+                theta_ref = ::fmu_core::Var::REAL
                     .local()
                     .discrete()
                     .unit(&::fmu_core::units::RAD),
                 /// The measured angle of the last sample (rad), for the scenarios' axes.
-                theta_meas = ::fmu_core::Var::real(0.0)
+                theta_meas = ::fmu_core::Var::REAL
                     .local()
                     .discrete()
                     .unit(&::fmu_core::units::RAD),
@@ -138,19 +138,19 @@ boom003_variables! {
     pub enum V {
         // ----- outputs: estimates and bounds ---------------------------------------------
         /// Estimate of q1 = 1/(1 + m_L l_e^2/D_c) (1).
-        q1_hat = Var::real(1.0).output().discrete().unit(&units::ONE),
+        q1_hat = Var::REAL.output().discrete().unit(&units::ONE),
         /// Estimate of q2, the lumped disturbance acceleration (rad/s2).
-        q2_hat = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S2),
+        q2_hat = Var::REAL.output().discrete().unit(&units::RAD_PER_S2),
         /// Estimate of q3 = beta_e (Pa).
-        q3_hat = Var::real(7e8).output().discrete().unit(&units::PA).nominal(1e9),
+        q3_hat = Var::REAL.output().discrete().unit(&units::PA).nominal(1e9),
         /// Payload implied by q1_hat, m_L = (1/q1 - 1) D_c / l_e^2 (kg).
-        m_payload_hat = Var::real(0.0).output().discrete().unit(&units::KG).nominal(100.0),
+        m_payload_hat = Var::REAL.output().discrete().unit(&units::KG).nominal(100.0),
         /// Desired load force P_Ld (N).
-        p_ld = Var::real(0.0).output().discrete().unit(&units::N).nominal(1e5),
+        p_ld = Var::REAL.output().discrete().unit(&units::N).nominal(1e5),
         /// Load-force error z3 = P_L - P_Ld (N).
-        z3 = Var::real(0.0).output().discrete().unit(&units::N).nominal(1e3),
+        z3 = Var::REAL.output().discrete().unit(&units::N).nominal(1e3),
         /// Net valve opening x_nav of eq. (24), normalised to the live stroke (1).
-        x_nav = Var::real(0.0).output().discrete().unit(&units::ONE),
+        x_nav = Var::REAL.output().discrete().unit(&units::ONE),
 
         // ----- parameters: gains ---------------------------------------------------------
         // Not in the paper (no gains printed). Tuned on boom003 with the scenario (payload

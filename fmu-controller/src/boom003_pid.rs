@@ -45,7 +45,7 @@ boom003_variables! {
     /// Variables of the seed-003 PID (after the shared boom interface).
     pub enum V {
         /// Integral part u_i (1).
-        u_i = Var::real(0.0).local().discrete().unit(&units::ONE),
+        u_i = Var::REAL.local().discrete().unit(&units::ONE),
         // Tuned on boom003 with the scenario (payload 400 kg, 20 s sine; boom003_test.rs), the
         // best of a small grid (peak error, deg): kp 8 / ki 4: 4.78; kp 15: 3.63; kp 25: 3.42;
         // kp 25 / ki 20: 2.87; kp 20 / ki 40: 2.66; kp 25 / ki 80: 3.37; kp 40 or more rings

@@ -127,13 +127,13 @@ macro_rules! cyl004_variables {
                 // ----- outputs (shared interface) --------------------------------------------
                 /// Valve command u (V), saturated to [u_min, u_max]; the command for the
                 /// communication step that starts at the current communication point.
-                u = ::fmu_core::Var::real(0.0)
+                u = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::V)
                     .range(-$crate::cyl004::U_RATED, $crate::cyl004::U_RATED),
                 /// Tracking error e = y - x_d (m) at the last communication point.
-                e = ::fmu_core::Var::real(0.0)
+                e = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::M)

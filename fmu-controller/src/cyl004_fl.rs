@@ -91,19 +91,19 @@ macro_rules! fl_variables {
             pub enum $name {
                 // ----- locals (values of the last sample) ------------------------------------
                 /// Desired hydraulic force F_Hd of eq. (11) (N).
-                f_hd = Var::real(0.0).local().discrete().unit(&units::N),
+                f_hd = Var::REAL.local().discrete().unit(&units::N),
                 /// Its time derivative dF_Hd/dt (N/s).
-                f_hd_dot = Var::real(0.0).local().discrete().unit(&N_PER_S),
+                f_hd_dot = Var::REAL.local().discrete().unit(&N_PER_S),
                 /// Force error F_H - F_Hd (N).
-                f_h_error = Var::real(0.0).local().discrete().unit(&units::N),
+                f_h_error = Var::REAL.local().discrete().unit(&units::N),
                 /// Auxiliary error z = dy~/dt + lambda y~ of eq. (10) (m/s).
-                z = Var::real(0.0).local().discrete().unit(&units::M_PER_S),
+                z = Var::REAL.local().discrete().unit(&units::M_PER_S),
                 /// The bracket of eq. (15), dF_Hd/dt - K_p F~_H + f (N/s).
-                w = Var::real(0.0).local().discrete().unit(&N_PER_S),
+                w = Var::REAL.local().discrete().unit(&N_PER_S),
                 /// The inverse used: b^-1 (eq. (15)) or Omega (eq. (17)) (V/(N/s)).
-                inverse = Var::real(0.0).local().discrete().unit(&V_PER_N_PER_S),
+                inverse = Var::REAL.local().discrete().unit(&V_PER_N_PER_S),
                 /// Command before saturation (V).
-                u_unsat = Var::real(0.0).local().discrete().unit(&units::V),
+                u_unsat = Var::REAL.local().discrete().unit(&units::V),
 
                 // ----- parameters: gains (Sec. 6) -------------------------------------------
                 // Paper: "K_d = 5000 s^-1"; as the gain on z (m/s) giving a force: N.s/m.

@@ -42,13 +42,13 @@ macro_rules! pid_variables {
             pub enum $name {
                 // ----- locals (values of the last sample) ------------------------------------
                 /// Feedback part K_p e + K_i int(e) + K_d de/dt, after the shifted saturation (V).
-                u_pid = Var::real(0.0).local().discrete().unit(&units::V),
+                u_pid = Var::REAL.local().discrete().unit(&units::V),
                 /// Feed-forward part x_d_dot F_f of eq. (32) (V).
-                u_ff = Var::real(0.0).local().discrete().unit(&units::V),
+                u_ff = Var::REAL.local().discrete().unit(&units::V),
                 /// Integral part K_i int(e) (V).
-                u_i = Var::real(0.0).local().discrete().unit(&units::V),
+                u_i = Var::REAL.local().discrete().unit(&units::V),
                 /// Command before saturation (V).
-                u_unsat = Var::real(0.0).local().discrete().unit(&units::V),
+                u_unsat = Var::REAL.local().discrete().unit(&units::V),
 
                 // ----- parameters --------------------------------------------------------------
                 // Paper: K_p = 420 (V/m, see the module documentation).

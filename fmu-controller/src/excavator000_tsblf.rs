@@ -156,110 +156,110 @@ variables! {
         p2_bucket = Var::real(2e6).input().unit(&units::PA).nominal(1e7),
         // ----- outputs ----------------------------------------------------------------
         /// boom cap-side valve opening (1).
-        u1_boom = Var::real(0.0).output().discrete().unit(&units::ONE).range(-1.0, 1.0),
+        u1_boom = Var::REAL.output().discrete().unit(&units::ONE).range(-1.0, 1.0),
         /// boom rod-side valve opening (1).
-        u2_boom = Var::real(0.0).output().discrete().unit(&units::ONE).range(-1.0, 1.0),
+        u2_boom = Var::REAL.output().discrete().unit(&units::ONE).range(-1.0, 1.0),
         /// boom joint error e1 = q - x_d at the last sample (rad).
-        e1_boom = Var::real(0.0).output().discrete().unit(&units::RAD).nominal(0.01),
+        e1_boom = Var::REAL.output().discrete().unit(&units::RAD).nominal(0.01),
         /// boom rate error e2 = q_dot - alpha1 at the last sample (rad/s).
-        e2_boom = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
+        e2_boom = Var::REAL.output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
         /// boom force error e3 = (x3 - alpha2)/A1 at the last sample, a cap-side pressure (Pa).
-        e3_boom = Var::real(0.0).output().discrete().unit(&units::PA).nominal(1e6),
+        e3_boom = Var::REAL.output().discrete().unit(&units::PA).nominal(1e6),
         /// boom boundary F1(t) at the end of the step (rad).
-        bound1_boom = Var::real(0.0).output().unit(&units::RAD).nominal(0.01),
+        bound1_boom = Var::REAL.output().unit(&units::RAD).nominal(0.01),
         /// boom boundary F2(t) at the end of the step (rad/s).
-        bound2_boom = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        bound2_boom = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// boom boundary F3(t) at the end of the step, a cap-side pressure (Pa).
-        bound3_boom = Var::real(0.0).output().unit(&units::PA).nominal(1e6),
+        bound3_boom = Var::REAL.output().unit(&units::PA).nominal(1e6),
         /// boom reference angle extrapolated to the end of the step (rad).
-        q_d_boom = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_d_boom = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// boom lower barrier q_d - F1 at the end of the step (rad).
-        q_lo_boom = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_lo_boom = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// boom upper barrier q_d + F1 at the end of the step (rad).
-        q_hi_boom = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_hi_boom = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// boom network estimate f1_hat (unknown joint acceleration, rad/s2).
-        nn1_boom = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S2).nominal(1.0),
+        nn1_boom = Var::REAL.output().discrete().unit(&units::RAD_PER_S2).nominal(1.0),
         /// boom network estimate f2_hat (unknown force rate over A1, Pa/s).
-        nn2_boom = Var::real(0.0).output().discrete().unit(&units::PA_PER_S).nominal(1e6),
+        nn2_boom = Var::REAL.output().discrete().unit(&units::PA_PER_S).nominal(1e6),
         /// boom flow-controlled chamber: 1 cap side (compression), 2 rod side (tension).
-        active_boom = Var::integer(1).output().discrete(),
+        active_boom = Var::INTEGER.output().discrete(),
         /// boom estimate theta_beta of the return-pressure loop (Pa).
-        theta_beta_boom = Var::real(1e9).output().discrete().unit(&units::PA).nominal(1e9),
+        theta_beta_boom = Var::REAL.output().discrete().unit(&units::PA).nominal(1e9),
         /// stick cap-side valve opening (1).
-        u1_stick = Var::real(0.0).output().discrete().unit(&units::ONE).range(-1.0, 1.0),
+        u1_stick = Var::REAL.output().discrete().unit(&units::ONE).range(-1.0, 1.0),
         /// stick rod-side valve opening (1).
-        u2_stick = Var::real(0.0).output().discrete().unit(&units::ONE).range(-1.0, 1.0),
+        u2_stick = Var::REAL.output().discrete().unit(&units::ONE).range(-1.0, 1.0),
         /// stick joint error e1 = q - x_d at the last sample (rad).
-        e1_stick = Var::real(0.0).output().discrete().unit(&units::RAD).nominal(0.01),
+        e1_stick = Var::REAL.output().discrete().unit(&units::RAD).nominal(0.01),
         /// stick rate error e2 = q_dot - alpha1 at the last sample (rad/s).
-        e2_stick = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
+        e2_stick = Var::REAL.output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
         /// stick force error e3 = (x3 - alpha2)/A1 at the last sample, a cap-side pressure (Pa).
-        e3_stick = Var::real(0.0).output().discrete().unit(&units::PA).nominal(1e6),
+        e3_stick = Var::REAL.output().discrete().unit(&units::PA).nominal(1e6),
         /// stick boundary F1(t) at the end of the step (rad).
-        bound1_stick = Var::real(0.0).output().unit(&units::RAD).nominal(0.01),
+        bound1_stick = Var::REAL.output().unit(&units::RAD).nominal(0.01),
         /// stick boundary F2(t) at the end of the step (rad/s).
-        bound2_stick = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        bound2_stick = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// stick boundary F3(t) at the end of the step, a cap-side pressure (Pa).
-        bound3_stick = Var::real(0.0).output().unit(&units::PA).nominal(1e6),
+        bound3_stick = Var::REAL.output().unit(&units::PA).nominal(1e6),
         /// stick reference angle extrapolated to the end of the step (rad).
-        q_d_stick = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_d_stick = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// stick lower barrier q_d - F1 at the end of the step (rad).
-        q_lo_stick = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_lo_stick = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// stick upper barrier q_d + F1 at the end of the step (rad).
-        q_hi_stick = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_hi_stick = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// stick network estimate f1_hat (unknown joint acceleration, rad/s2).
-        nn1_stick = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S2).nominal(1.0),
+        nn1_stick = Var::REAL.output().discrete().unit(&units::RAD_PER_S2).nominal(1.0),
         /// stick network estimate f2_hat (unknown force rate over A1, Pa/s).
-        nn2_stick = Var::real(0.0).output().discrete().unit(&units::PA_PER_S).nominal(1e6),
+        nn2_stick = Var::REAL.output().discrete().unit(&units::PA_PER_S).nominal(1e6),
         /// stick flow-controlled chamber: 1 cap side (compression), 2 rod side (tension).
-        active_stick = Var::integer(1).output().discrete(),
+        active_stick = Var::INTEGER.output().discrete(),
         /// stick estimate theta_beta of the return-pressure loop (Pa).
-        theta_beta_stick = Var::real(1e9).output().discrete().unit(&units::PA).nominal(1e9),
+        theta_beta_stick = Var::REAL.output().discrete().unit(&units::PA).nominal(1e9),
         /// bucket cap-side valve opening (1).
-        u1_bucket = Var::real(0.0).output().discrete().unit(&units::ONE).range(-1.0, 1.0),
+        u1_bucket = Var::REAL.output().discrete().unit(&units::ONE).range(-1.0, 1.0),
         /// bucket rod-side valve opening (1).
-        u2_bucket = Var::real(0.0).output().discrete().unit(&units::ONE).range(-1.0, 1.0),
+        u2_bucket = Var::REAL.output().discrete().unit(&units::ONE).range(-1.0, 1.0),
         /// bucket joint error e1 = q - x_d at the last sample (rad).
-        e1_bucket = Var::real(0.0).output().discrete().unit(&units::RAD).nominal(0.01),
+        e1_bucket = Var::REAL.output().discrete().unit(&units::RAD).nominal(0.01),
         /// bucket rate error e2 = q_dot - alpha1 at the last sample (rad/s).
-        e2_bucket = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
+        e2_bucket = Var::REAL.output().discrete().unit(&units::RAD_PER_S).nominal(0.01),
         /// bucket force error e3 = (x3 - alpha2)/A1 at the last sample, a cap-side pressure (Pa).
-        e3_bucket = Var::real(0.0).output().discrete().unit(&units::PA).nominal(1e6),
+        e3_bucket = Var::REAL.output().discrete().unit(&units::PA).nominal(1e6),
         /// bucket boundary F1(t) at the end of the step (rad).
-        bound1_bucket = Var::real(0.0).output().unit(&units::RAD).nominal(0.01),
+        bound1_bucket = Var::REAL.output().unit(&units::RAD).nominal(0.01),
         /// bucket boundary F2(t) at the end of the step (rad/s).
-        bound2_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        bound2_bucket = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// bucket boundary F3(t) at the end of the step, a cap-side pressure (Pa).
-        bound3_bucket = Var::real(0.0).output().unit(&units::PA).nominal(1e6),
+        bound3_bucket = Var::REAL.output().unit(&units::PA).nominal(1e6),
         /// bucket reference angle extrapolated to the end of the step (rad).
-        q_d_bucket = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_d_bucket = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// bucket lower barrier q_d - F1 at the end of the step (rad).
-        q_lo_bucket = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_lo_bucket = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// bucket upper barrier q_d + F1 at the end of the step (rad).
-        q_hi_bucket = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_hi_bucket = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// bucket network estimate f1_hat (unknown joint acceleration, rad/s2).
-        nn1_bucket = Var::real(0.0).output().discrete().unit(&units::RAD_PER_S2).nominal(1.0),
+        nn1_bucket = Var::REAL.output().discrete().unit(&units::RAD_PER_S2).nominal(1.0),
         /// bucket network estimate f2_hat (unknown force rate over A1, Pa/s).
-        nn2_bucket = Var::real(0.0).output().discrete().unit(&units::PA_PER_S).nominal(1e6),
+        nn2_bucket = Var::REAL.output().discrete().unit(&units::PA_PER_S).nominal(1e6),
         /// bucket flow-controlled chamber: 1 cap side (compression), 2 rod side (tension).
-        active_bucket = Var::integer(1).output().discrete(),
+        active_bucket = Var::INTEGER.output().discrete(),
         /// bucket estimate theta_beta of the return-pressure loop (Pa).
-        theta_beta_bucket = Var::real(1e9).output().discrete().unit(&units::PA).nominal(1e9),
+        theta_beta_bucket = Var::REAL.output().discrete().unit(&units::PA).nominal(1e9),
         /// boom: measured pressure of the chamber the return-pressure loop holds (Pa).
-        p_held_boom = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
+        p_held_boom = Var::REAL.output().discrete().unit(&units::PA).nominal(1e6),
         /// stick: measured pressure of the held chamber (Pa).
-        p_held_stick = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
+        p_held_stick = Var::REAL.output().discrete().unit(&units::PA).nominal(1e6),
         /// bucket: measured pressure of the held chamber (Pa).
-        p_held_bucket = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
+        p_held_bucket = Var::REAL.output().discrete().unit(&units::PA).nominal(1e6),
         /// The held chambers' set point P_bd, the parameter p_back as a signal (Pa).
-        p_back_ref = Var::real(2e6).output().discrete().unit(&units::PA).nominal(1e6),
+        p_back_ref = Var::REAL.output().discrete().unit(&units::PA).nominal(1e6),
 
         // ----- locals --------------------------------------------------------------------
         /// Errors at or beyond their bound at the last sample: bit 3i + k for e_(k+1) of
         /// joint i (0 = all inside).
-        barrier_flags = Var::integer(0).local().discrete(),
+        barrier_flags = Var::INTEGER.local().discrete(),
         /// Valve openings clamped at the last sample: bit 2i (cap side), 2i + 1 (rod side).
-        saturated = Var::integer(0).local().discrete(),
+        saturated = Var::INTEGER.local().discrete(),
 
         // ----- parameters: TSBLF gains (Sec. V) -------------------------------------------
         /// k_i1 of eqs. (27), (31), (40) (1/s).

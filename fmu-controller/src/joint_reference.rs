@@ -22,29 +22,29 @@ variables! {
     /// Variables of the joint-reference generator.
     pub enum V {
         /// Boom reference angle (rad).
-        x_d_boom = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        x_d_boom = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Boom reference rate (rad/s).
-        x_d_dot_boom = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        x_d_dot_boom = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Boom reference acceleration (rad/s2).
-        x_d_ddot_boom = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        x_d_ddot_boom = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Boom reference jerk (rad/s3).
-        x_d_dddot_boom = Var::real(0.0).output().unit(&units::RAD_PER_S3).nominal(1.0),
+        x_d_dddot_boom = Var::REAL.output().unit(&units::RAD_PER_S3).nominal(1.0),
         /// Stick reference angle (rad).
-        x_d_stick = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        x_d_stick = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Stick reference rate (rad/s).
-        x_d_dot_stick = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        x_d_dot_stick = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Stick reference acceleration (rad/s2).
-        x_d_ddot_stick = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        x_d_ddot_stick = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Stick reference jerk (rad/s3).
-        x_d_dddot_stick = Var::real(0.0).output().unit(&units::RAD_PER_S3).nominal(1.0),
+        x_d_dddot_stick = Var::REAL.output().unit(&units::RAD_PER_S3).nominal(1.0),
         /// Bucket reference angle (rad).
-        x_d_bucket = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        x_d_bucket = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Bucket reference rate (rad/s).
-        x_d_dot_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        x_d_dot_bucket = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Bucket reference acceleration (rad/s2).
-        x_d_ddot_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        x_d_ddot_bucket = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Bucket reference jerk (rad/s3).
-        x_d_dddot_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S3).nominal(1.0),
+        x_d_dddot_bucket = Var::REAL.output().unit(&units::RAD_PER_S3).nominal(1.0),
 
         /// CSV file of the motion, relative to the FMU's resources folder (trench_issa.csv,
         /// trench_ssa.csv are shipped) or absolute; angles in rad.

@@ -66,37 +66,37 @@ macro_rules! manip001_variables {
 
                 // ----- outputs (shared interface) --------------------------------------------
                 /// Boom valve command u1 (V) for the step from the current communication point.
-                u1 = ::fmu_core::Var::real(0.0)
+                u1 = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::V)
                     .range(-10.0, 10.0),
                 /// Arm valve command u2 (V).
-                u2 = ::fmu_core::Var::real(0.0)
+                u2 = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::V)
                     .range(-10.0, 10.0),
                 /// Boom tracking error e1 = q1 - q1_d (rad) at the last sample.
-                e1 = ::fmu_core::Var::real(0.0)
+                e1 = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::RAD)
                     .nominal(0.01),
                 /// Arm tracking error e2 = q2 - q2_d (rad) at the last sample.
-                e2 = ::fmu_core::Var::real(0.0)
+                e2 = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::RAD)
                     .nominal(0.01),
                 /// Boom reference of the last sample (rad), for the scenarios' axes.
-                q1_ref = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q1_ref = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
                 /// Boom measurement of the last sample (rad).
-                q1_meas = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q1_meas = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
                 /// Arm reference of the last sample (rad).
-                q2_ref = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q2_ref = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
                 /// Arm measurement of the last sample (rad).
-                q2_meas = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q2_meas = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
 
                 $($body)*
             }

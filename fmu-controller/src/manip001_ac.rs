@@ -69,13 +69,13 @@ ppc_variables! {
     pub enum V {
         // ----- outputs -----------------------------------------------------------------------
         /// Boom compensation F_D1 (V), eq. (30) (Fig. 11).
-        fd1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::V),
+        fd1 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::V),
         /// Arm compensation F_D2 (V).
-        fd2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::V),
+        fd2 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::V),
         /// Critic's Q-value of the last sample, eq. (41).
-        q_hat = ::fmu_core::Var::real(0.0).output().discrete(),
+        q_hat = ::fmu_core::Var::REAL.output().discrete(),
         /// Stage cost delta of the last sample, eq. (31).
-        stage_cost = ::fmu_core::Var::real(0.0).output().discrete(),
+        stage_cost = ::fmu_core::Var::REAL.output().discrete(),
 
         // ----- parameters --------------------------------------------------------------------
         /// Offline weights (format manip001_ac/1), relative to the FMU's resources (or absolute).

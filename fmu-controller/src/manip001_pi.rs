@@ -40,9 +40,9 @@ manip001_variables! {
     /// Variables of the seed-001 PI (after the shared interface).
     pub enum V {
         /// Integral part of the boom command (V).
-        u_i1 = Var::real(0.0).local().discrete().unit(&units::V),
+        u_i1 = Var::REAL.local().discrete().unit(&units::V),
         /// Integral part of the arm command (V).
-        u_i2 = Var::real(0.0).local().discrete().unit(&units::V),
+        u_i2 = Var::REAL.local().discrete().unit(&units::V),
         /// Boom proportional gain k_P,1 (V/rad), Sec. 5.
         kp1 = Var::real(55.0).tunable().unit(&V_PER_RAD).range(0.0, 1e6),
         /// Arm proportional gain k_P,2 (V/rad), Sec. 5.

@@ -106,37 +106,37 @@ macro_rules! ppc_variables {
             pub enum $name {
                 // ----- outputs: bounds, errors, estimates -------------------------------------------
                 /// Bound k_a1(t) of the angle errors |e| (rad).
-                k_a1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD).nominal(0.01),
+                k_a1 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::RAD).nominal(0.01),
                 /// Bound k_a2(t) of the rate errors |z2| (rad/s).
-                k_a2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
+                k_a2 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
                 /// Bound k_a3(t) of the force errors |z3| (N).
-                k_a3 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
+                k_a3 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
                 /// Boom rate error z2 = q1_dot - alpha1 (rad/s).
-                z2_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
+                z2_1 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
                 /// Arm rate error z2 (rad/s).
-                z2_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
+                z2_2 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::RAD_PER_S).nominal(0.01),
                 /// Boom force error z3 = x3 - alpha2 (N).
-                z3_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
+                z3_1 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
                 /// Arm force error z3 (N).
-                z3_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
+                z3_2 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::N).nominal(1e3),
                 /// Network part of f1_hat, boom (rad/s2): the unmodelled-error estimate of Fig. 12.
-                f1_hat_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S2),
+                f1_hat_1 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::RAD_PER_S2),
                 /// Network part of f1_hat, arm (rad/s2).
-                f1_hat_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::RAD_PER_S2),
+                f1_hat_2 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::RAD_PER_S2),
                 /// Network part of f2_hat, boom (N/s).
-                f2_hat_1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&$crate::manip001_ppc::N_PER_S).nominal(1e4),
+                f2_hat_1 = ::fmu_core::Var::REAL.output().discrete().unit(&$crate::manip001_ppc::N_PER_S).nominal(1e4),
                 /// Network part of f2_hat, arm (N/s).
-                f2_hat_2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&$crate::manip001_ppc::N_PER_S).nominal(1e4),
+                f2_hat_2 = ::fmu_core::Var::REAL.output().discrete().unit(&$crate::manip001_ppc::N_PER_S).nominal(1e4),
                 /// Lower edge q1_d - k_a1 of the boom's prescribed band (rad), for the scenarios' axes.
-                q1_lower = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q1_lower = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
                 /// Upper edge q1_d + k_a1 of the boom's band (rad).
-                q1_upper = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q1_upper = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
                 /// Lower edge q2_d - k_a1 of the arm's band (rad).
-                q2_lower = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q2_lower = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
                 /// Upper edge q2_d + k_a1 of the arm's band (rad).
-                q2_upper = ::fmu_core::Var::real(0.0).local().discrete().unit(&::fmu_core::units::RAD),
+                q2_upper = ::fmu_core::Var::REAL.local().discrete().unit(&::fmu_core::units::RAD),
                 /// Samples so far with an error at or beyond its bound (any joint, z1).
-                violations = ::fmu_core::Var::integer(0).output().discrete(),
+                violations = ::fmu_core::Var::INTEGER.output().discrete(),
 
                 // ----- inputs: an external compensation (C3's F_D from outside) ---------------------
                 /// Boom compensation (V) added to the command before saturation, as eq. (30) adds C3's F_D; 0 = C2.

@@ -17,7 +17,7 @@ variables! {
     /// Variables of the oil-temperature source.
     pub enum V {
         /// Oil temperature T (K, display degC).
-        temperature = Var::real(0.0).output().unit(&units::K).nominal(300.0),
+        temperature = Var::REAL.output().unit(&units::K).nominal(300.0),
         // 30 °C: the reference temperature of the seed-004 plant.
         /// Mean temperature (K).
         value = Var::real(303.15).parameter().unit(&units::K).range(173.15, 573.15),

@@ -28,11 +28,11 @@ variables! {
         /// Load pressure P_L of a symmetric ram (Pa).
         p_load_in = Var::real(0.0).input().unit(&units::PA),
         /// Load pressure seen by a symmetric-ram controller, p1 − area_ratio · p2 (Pa).
-        p_load = Var::real(0.0).output().unit(&units::PA),
+        p_load = Var::REAL.output().unit(&units::PA),
         /// Chamber A pressure of the symmetric ram, p_t + (p_s − p_t + p_load_in)/2 (Pa).
-        pa = Var::real(0.0).output().unit(&units::PA),
+        pa = Var::REAL.output().unit(&units::PA),
         /// Chamber B pressure of the symmetric ram, p_t + (p_s − p_t − p_load_in)/2 (Pa).
-        pb = Var::real(0.0).output().unit(&units::PA),
+        pb = Var::REAL.output().unit(&units::PA),
         /// Area ratio A2/A1 of the differential cylinder (1); 1 = symmetric.
         area_ratio = Var::real(1.0).parameter().unit(&units::ONE).range(0.0, 10.0),
         /// Supply pressure of the symmetric ram's valve (Pa).

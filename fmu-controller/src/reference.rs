@@ -51,13 +51,13 @@ variables! {
     pub enum V {
         // ----- outputs -------------------------------------------------------------------
         /// Reference r (m; the unit of the consumer's position input).
-        r = Var::real(0.0).output().unit(&units::M).nominal(0.01),
+        r = Var::REAL.output().unit(&units::M).nominal(0.01),
         /// First derivative dr/dt (m/s).
-        r_dot = Var::real(0.0).output().unit(&units::M_PER_S).nominal(0.1),
+        r_dot = Var::REAL.output().unit(&units::M_PER_S).nominal(0.1),
         /// Second derivative (m/s2).
-        r_ddot = Var::real(0.0).output().unit(&units::M_PER_S2),
+        r_ddot = Var::REAL.output().unit(&units::M_PER_S2),
         /// Third derivative (m/s3).
-        r_dddot = Var::real(0.0).output().unit(&units::M_PER_S3),
+        r_dddot = Var::REAL.output().unit(&units::M_PER_S3),
 
         // ----- parameters: all modes -----------------------------------------------------
         /// Signal mode: 0 = sum of sines, 1 = smooth point-to-point, 2 = table from a CSV file.

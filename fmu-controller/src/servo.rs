@@ -138,13 +138,13 @@ macro_rules! servo_variables {
                 /// Valve command u (V), saturated to [u_min, u_max]; the command for the
                 /// communication step that starts at the current communication point (see the
                 /// model documentation).
-                u = ::fmu_core::Var::real(0.0)
+                u = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::V)
                     .range(-$crate::servo::U_RATED, $crate::servo::U_RATED),
                 /// Tracking error e = y - x_d (m) at the last communication point.
-                e = ::fmu_core::Var::real(0.0)
+                e = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::M)

@@ -82,11 +82,11 @@ backstep_variables! {
     pub enum V {
         // ----- outputs -------------------------------------------------------------------
         /// Estimate of theta1 = da0, the correction of the nominal a0 (1/s3).
-        theta_hat1 = Var::real(0.0).output().discrete().unit(&PER_S3),
+        theta_hat1 = Var::REAL.output().discrete().unit(&PER_S3),
         /// Estimate of theta2 = da1, the correction of the nominal a1 (1/s2).
-        theta_hat2 = Var::real(0.0).output().discrete().unit(&units::PER_S2),
+        theta_hat2 = Var::REAL.output().discrete().unit(&units::PER_S2),
         /// Estimate of theta3 = da2, the correction of the nominal a2 (1/s).
-        theta_hat3 = Var::real(0.0).output().discrete().unit(&units::PER_S),
+        theta_hat3 = Var::REAL.output().discrete().unit(&units::PER_S),
 
         // ----- parameters: gains (Sec. 4) ------------------------------------------------
         /// Gain k03 of alpha1 = x_d_dot - k03 e1 (1/s).

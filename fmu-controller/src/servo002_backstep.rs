@@ -827,7 +827,7 @@ macro_rules! backstep_variables {
                 /// First error z1 = y - x_d (m) of the last sample's law, which is evaluated on the
                 /// state predicted for the middle of the hold interval (as are z2, z3, alpha1,
                 /// alpha2).
-                z1 = ::fmu_core::Var::real(0.0)
+                z1 = ::fmu_core::Var::REAL
                     .output()
                     .discrete()
                     .unit(&::fmu_core::units::M)
@@ -835,27 +835,27 @@ macro_rules! backstep_variables {
 
                 // ----- locals (values of the last sample) ------------------------------------
                 /// Second error z2 = y_dot - alpha1 (m/s).
-                z2 = ::fmu_core::Var::real(0.0)
+                z2 = ::fmu_core::Var::REAL
                     .local()
                     .discrete()
                     .unit(&::fmu_core::units::M_PER_S),
                 /// Third error z3 = p_load - alpha2 (Pa).
-                z3 = ::fmu_core::Var::real(0.0)
+                z3 = ::fmu_core::Var::REAL
                     .local()
                     .discrete()
                     .unit(&::fmu_core::units::PA),
                 /// Virtual control alpha1, the velocity step 1 asks for (m/s).
-                alpha1 = ::fmu_core::Var::real(0.0)
+                alpha1 = ::fmu_core::Var::REAL
                     .local()
                     .discrete()
                     .unit(&::fmu_core::units::M_PER_S),
                 /// Virtual control alpha2, the load pressure step 2 asks for (Pa).
-                alpha2 = ::fmu_core::Var::real(0.0)
+                alpha2 = ::fmu_core::Var::REAL
                     .local()
                     .discrete()
                     .unit(&::fmu_core::units::PA),
                 /// Command before saturation (V).
-                u_unsat = ::fmu_core::Var::real(0.0)
+                u_unsat = ::fmu_core::Var::REAL
                     .local()
                     .discrete()
                     .unit(&::fmu_core::units::V),

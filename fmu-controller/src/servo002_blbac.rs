@@ -127,24 +127,24 @@ backstep_variables! {
         // ----- outputs -------------------------------------------------------------------
         /// Lower position constraint k_c^l(t) = kcl_a + kcl_b sin(kc_omega t) at the end of
         /// the last step (m).
-        kcl = Var::real(0.0).output().unit(&units::M).nominal(0.01),
+        kcl = Var::REAL.output().unit(&units::M).nominal(0.01),
         /// Upper position constraint k_c^u(t) = kcu_a + kcu_b sin(kc_omega t) at the end of
         /// the last step (m).
-        kcu = Var::real(0.0).output().unit(&units::M).nominal(0.01),
+        kcu = Var::REAL.output().unit(&units::M).nominal(0.01),
         /// Barrier value W1 = log(1/(1 - (z1/k)^2p))/2p of eq. (17) at the last sample (1);
         /// grows without bound as z1 nears a constraint.
-        barrier = Var::real(0.0).output().discrete().unit(&units::ONE),
+        barrier = Var::REAL.output().discrete().unit(&units::ONE),
         /// Estimate of theta1 = dK/m, the spring stiffness beyond the nominal per unit mass
         /// (1/s2).
-        theta_hat1 = Var::real(0.0).output().discrete().unit(&units::PER_S2),
+        theta_hat1 = Var::REAL.output().discrete().unit(&units::PER_S2),
         /// Estimate of theta2 = dB/m, the viscous friction beyond the nominal per unit mass
         /// (1/s).
-        theta_hat2 = Var::real(0.0).output().discrete().unit(&units::PER_S),
+        theta_hat2 = Var::REAL.output().discrete().unit(&units::PER_S),
 
         // ----- locals --------------------------------------------------------------------
         /// Barriers left at the last sample: bit 0 z1 (or the reference outside the
         /// constraint), bit 1 z2, bit 2 z3; 0 = all inside.
-        barrier_flags = Var::integer(0).local().discrete(),
+        barrier_flags = Var::INTEGER.local().discrete(),
 
         // ----- parameters: gains (Sec. 4) ------------------------------------------------
         /// Step-1 gain k1 (1/s).

@@ -61,15 +61,15 @@ servo_variables! {
     pub enum V {
         // ----- locals (values of the last sample) ----------------------------------------
         /// Proportional part -kp*e (V).
-        u_p = Var::real(0.0).local().discrete().unit(&units::V),
+        u_p = Var::REAL.local().discrete().unit(&units::V),
         /// Integral part, the integrator state -sum(ki*e*dt) (V).
-        u_i = Var::real(0.0).local().discrete().unit(&units::V),
+        u_i = Var::REAL.local().discrete().unit(&units::V),
         /// Derivative part -kd*e_rate (V).
-        u_d = Var::real(0.0).local().discrete().unit(&units::V),
+        u_d = Var::REAL.local().discrete().unit(&units::V),
         /// Command before saturation u_p + u_i + u_d (V).
-        u_unsat = Var::real(0.0).local().discrete().unit(&units::V),
+        u_unsat = Var::REAL.local().discrete().unit(&units::V),
         /// Error rate used by the derivative part, after the tau_d filter (m/s).
-        e_rate = Var::real(0.0).local().discrete().unit(&units::M_PER_S),
+        e_rate = Var::REAL.local().discrete().unit(&units::M_PER_S),
 
         // ----- parameters ----------------------------------------------------------------
         // Paper: k_p = 2 (V/mm) = 2000 V/m.

@@ -214,6 +214,7 @@ pub mod xml {
     pub struct Element(El);
 
     impl Element {
+        /// An empty element named `name`.
         pub fn new(name: &'static str) -> Element {
             Element(El::new(name))
         }
@@ -225,9 +226,11 @@ pub mod xml {
         pub fn real_attr(self, key: &'static str, value: f64) -> Element {
             Element(self.0.attr(key, super::xs_double(value)))
         }
+        /// Appends one child element.
         pub fn child(self, child: Element) -> Element {
             Element(self.0.child(child.0))
         }
+        /// Appends the child elements in order.
         pub fn children(self, children: impl IntoIterator<Item = Element>) -> Element {
             let mut el = self.0;
             el.children.extend(children.into_iter().map(|c| c.0));
@@ -926,13 +929,13 @@ mod tests {
             /// Command.
             u = Var::real(0.0).input().unit(&units::V).range(-10.0, 10.0),
             /// Position.
-            y = Var::real(0.0).output().unit(&units::M),
+            y = Var::REAL.output().unit(&units::M),
             /// Sampled output.
-            ys = Var::real(0.0).output().discrete().unit(&units::M),
+            ys = Var::REAL.output().discrete().unit(&units::M),
             /// Area, from the diameter.
-            area = Var::real(0.0).calculated_parameter().unit(&units::M2),
+            area = Var::REAL.calculated_parameter().unit(&units::M2),
             /// Pressure.
-            p = Var::real(0.0).local().unit(&units::PA),
+            p = Var::REAL.local().unit(&units::PA),
             /// Temperature.
             temp = Var::real(300.0).input().unit(&units::K),
         }
@@ -1269,10 +1272,10 @@ mod tests {
                 ..Var::boolean(false).input().named("b", "")
             },
             Var::real(5.0).parameter().range(0.0, 1.0).named("c", ""),
-            Var::real(0.0).output().named("1x", ""),
+            Var::REAL.output().named("1x", ""),
             Var {
                 start: Some(Start::Real(1.0)),
-                ..Var::real(0.0).output().named("d", "")
+                ..Var::REAL.output().named("d", "")
             },
             Var {
                 start: None,

@@ -10,7 +10,7 @@
 //!         /// Mass of the load.
 //!         m = Var::real(200.0).parameter().unit(&units::KG).range(1.0, 1e5),
 //!         /// Position of the load.
-//!         y = Var::real(0.0).output().unit(&units::M),
+//!         y = Var::REAL.output().unit(&units::M),
 //!     }
 //! }
 //! assert_eq!(<V as fmu_core::VariableSet>::DECLS[1].name, "y");
@@ -23,65 +23,99 @@ use crate::units::Unit;
 use serde::{Deserialize, Serialize};
 use std::marker::PhantomData;
 
+/// FMI 2.0 `causality`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
+    /// Set by the master, not computed by the model.
     Parameter,
+    /// Computed from parameters at initialisation.
     CalculatedParameter,
+    /// Set by the master at communication points.
     Input,
+    /// Computed by the model, for the master.
     Output,
+    /// Computed by the model, readable for diagnosis.
     Local,
+    /// The independent variable (time); not used by these models.
     Independent,
 }
 
+/// FMI 2.0 `variability`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
+    /// Never changes.
     Constant,
+    /// Fixed after initialisation.
     Fixed,
+    /// Changes only when the master sets it between steps.
     Tunable,
+    /// Changes only at communication points.
     Discrete,
+    /// May change at any time.
     Continuous,
 }
 
+/// FMI 2.0 `initial`: how the value at initialisation is found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Initial {
+    /// The start value is the initial value.
     Exact,
+    /// The start value is a guess the model may change.
     Approx,
+    /// The model computes it; there is no start value.
     Calculated,
 }
 
 /// The FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
+    /// `fmi2Real` (f64).
     Real,
+    /// `fmi2Integer` (i32).
     Integer,
+    /// `fmi2Boolean`.
     Boolean,
+    /// `fmi2String` (UTF-8 here).
     String,
 }
 
 /// A start value, typed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Start {
+    /// Of a Real variable.
     Real(f64),
+    /// Of an Integer variable.
     Integer(i32),
+    /// Of a Boolean variable.
     Boolean(bool),
+    /// Of a String variable.
     String(&'static str),
 }
 
 /// One variable's declaration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Var {
+    /// The variable's name (the identifier in [`variables!`](crate::variables)).
     pub name: &'static str,
+    /// Its description (the doc comment in [`variables!`](crate::variables)).
     pub description: &'static str,
+    /// Its base type.
     pub kind: Kind,
+    /// FMI 2.0 causality.
     pub causality: Causality,
+    /// FMI 2.0 variability.
     pub variability: Variability,
     /// `None` means the attribute is omitted (the standard's default applies).
     pub initial: Option<Initial>,
     /// The start value; `None` for calculated variables, which have no start attribute.
     pub start: Option<Start>,
+    /// Its unit (Real variables).
     pub unit: Option<&'static Unit>,
+    /// Smallest valid value; a set below it is refused.
     pub min: Option<f64>,
+    /// Largest valid value; a set above it is refused.
     pub max: Option<f64>,
+    /// Nominal magnitude, for hosts that scale.
     pub nominal: Option<f64>,
 }
 
@@ -105,21 +139,65 @@ impl Var {
             nominal: None,
         }
     }
+    /// A Real variable without a start value, for outputs, locals and calculated parameters:
+    /// FMI 2.0 gives a calculated variable (`initial="calculated"`) no start attribute.
+    pub const REAL: Var = Var::unset(Kind::Real);
+    /// An Integer variable without a start value (see [`Var::REAL`]).
+    pub const INTEGER: Var = Var::unset(Kind::Integer);
+    /// A Boolean variable without a start value (see [`Var::REAL`]).
+    pub const BOOLEAN: Var = Var::unset(Kind::Boolean);
+    /// A String variable without a start value (see [`Var::REAL`]).
+    pub const STRING: Var = Var::unset(Kind::String);
+
+    const fn unset(kind: Kind) -> Var {
+        Var {
+            start: None,
+            ..Var::new(kind, Start::Integer(0))
+        }
+    }
+
+    /// Refuses a start value where FMI 2.0 allows none. The builders are `const`, and the
+    /// declarations of [`variables!`](crate::variables) are a constant, so a violation is a
+    /// compile-time error in the model's declaration.
+    const fn no_start(self) {
+        if self.start.is_some() {
+            panic!(
+                "a calculated variable (output, local or calculated parameter) has no start \
+                 value in FMI 2.0: declare it from Var::REAL, Var::INTEGER, Var::BOOLEAN or \
+                 Var::STRING, not Var::real(x)"
+            );
+        }
+    }
+
+    /// Requires the start value that FMI 2.0 requires of parameters and inputs.
+    const fn needs_start(self) {
+        if self.start.is_none() {
+            panic!(
+                "a parameter or input needs a start value: declare it from Var::real(x), \
+                 Var::integer(n), Var::boolean(b) or Var::string(s)"
+            );
+        }
+    }
+
     /// A Real variable with the given start value (a local until a causality is chosen).
     pub const fn real(start: f64) -> Var {
         Var::new(Kind::Real, Start::Real(start))
     }
+    /// An Integer variable with the given start value.
     pub const fn integer(start: i32) -> Var {
         Var::new(Kind::Integer, Start::Integer(start))
     }
+    /// A Boolean variable with the given start value.
     pub const fn boolean(start: bool) -> Var {
         Var::new(Kind::Boolean, Start::Boolean(start))
     }
+    /// A String variable with the given start value.
     pub const fn string(start: &'static str) -> Var {
         Var::new(Kind::String, Start::String(start))
     }
     /// A fixed parameter: set before initialisation ends, never after.
     pub const fn parameter(self) -> Var {
+        self.needs_start();
         Var {
             causality: Causality::Parameter,
             variability: Variability::Fixed,
@@ -129,6 +207,7 @@ impl Var {
     }
     /// A tunable parameter: may also be set between communication steps.
     pub const fn tunable(self) -> Var {
+        self.needs_start();
         Var {
             causality: Causality::Parameter,
             variability: Variability::Tunable,
@@ -138,14 +217,17 @@ impl Var {
     }
     /// An input; its start value is used until the master sets it.
     pub const fn input(self) -> Var {
+        self.needs_start();
         Var {
             causality: Causality::Input,
             initial: None,
             ..self
         }
     }
-    /// An output, calculated by the model (no start value).
+    /// An output, calculated by the model: declared without a start value
+    /// (`Var::REAL.output()`); a start is refused.
     pub const fn output(self) -> Var {
+        self.no_start();
         Var {
             causality: Causality::Output,
             initial: Some(Initial::Calculated),
@@ -153,8 +235,10 @@ impl Var {
             ..self
         }
     }
-    /// A local variable calculated by the model, readable for diagnosis.
+    /// A local variable calculated by the model, readable for diagnosis: declared without a
+    /// start value (`Var::REAL.local()`); a start is refused.
     pub const fn local(self) -> Var {
+        self.no_start();
         Var {
             causality: Causality::Local,
             initial: Some(Initial::Calculated),
@@ -162,8 +246,10 @@ impl Var {
             ..self
         }
     }
-    /// A parameter calculated from other parameters at initialisation.
+    /// A parameter calculated from other parameters at initialisation: declared without a
+    /// start value (`Var::REAL.calculated_parameter()`); a start is refused.
     pub const fn calculated_parameter(self) -> Var {
+        self.no_start();
         Var {
             causality: Causality::CalculatedParameter,
             variability: Variability::Fixed,
@@ -179,18 +265,21 @@ impl Var {
             ..self
         }
     }
+    /// The unit of a Real variable.
     pub const fn unit(self, unit: &'static Unit) -> Var {
         Var {
             unit: Some(unit),
             ..self
         }
     }
+    /// The smallest valid value.
     pub const fn min(self, min: f64) -> Var {
         Var {
             min: Some(min),
             ..self
         }
     }
+    /// The largest valid value.
     pub const fn max(self, max: f64) -> Var {
         Var {
             max: Some(max),
@@ -205,6 +294,7 @@ impl Var {
             ..self
         }
     }
+    /// The nominal magnitude.
     pub const fn nominal(self, nominal: f64) -> Var {
         Var {
             nominal: Some(nominal),
@@ -347,9 +437,13 @@ macro_rules! variables {
 /// One stored value.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Value {
+    /// A Real value.
     Real(f64),
+    /// An Integer value.
     Integer(i32),
+    /// A Boolean value.
     Boolean(bool),
+    /// A String value.
     String(String),
 }
 
@@ -416,36 +510,43 @@ impl<V: VariableSet> Values<V> {
             _ => f64::NAN,
         }
     }
+    /// Writes a Real variable (ignored for a variable of another kind).
     pub fn set_real(&mut self, v: V, x: f64) {
         if let Value::Real(slot) = &mut self.data[v.index()] {
             *slot = x;
         }
     }
+    /// An Integer variable's value (0 for a variable of another kind).
     pub fn integer(&self, v: V) -> i32 {
         match &self.data[v.index()] {
             Value::Integer(x) => *x,
             _ => 0,
         }
     }
+    /// Writes an Integer variable (ignored for a variable of another kind).
     pub fn set_integer(&mut self, v: V, x: i32) {
         if let Value::Integer(slot) = &mut self.data[v.index()] {
             *slot = x;
         }
     }
+    /// A Boolean variable's value (false for a variable of another kind).
     pub fn boolean(&self, v: V) -> bool {
         matches!(&self.data[v.index()], Value::Boolean(true))
     }
+    /// Writes a Boolean variable (ignored for a variable of another kind).
     pub fn set_boolean(&mut self, v: V, x: bool) {
         if let Value::Boolean(slot) = &mut self.data[v.index()] {
             *slot = x;
         }
     }
+    /// A String variable's value ("" for a variable of another kind).
     pub fn string(&self, v: V) -> &str {
         match &self.data[v.index()] {
             Value::String(x) => x,
             _ => "",
         }
     }
+    /// Writes a String variable (ignored for a variable of another kind).
     pub fn set_string(&mut self, v: V, x: &str) {
         if let Value::String(slot) = &mut self.data[v.index()] {
             x.clone_into(slot);
@@ -496,4 +597,56 @@ pub fn guid(identifier: &str, decls: &[Var]) -> String {
         &hex[16..20],
         &hex[20..32]
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::hint::black_box;
+
+    /// FMI 2.0 gives calculated variables no start: the builder refuses one (a compile-time
+    /// error in a `variables!` declaration, a panic when built at run time as here).
+    #[test]
+    #[should_panic(expected = "has no start value in FMI 2.0")]
+    fn an_output_with_a_start_is_refused() {
+        let _ = black_box(Var::real(7e8)).output();
+    }
+
+    #[test]
+    #[should_panic(expected = "has no start value in FMI 2.0")]
+    fn a_local_with_a_start_is_refused() {
+        let _ = black_box(Var::integer(3)).local();
+    }
+
+    #[test]
+    #[should_panic(expected = "has no start value in FMI 2.0")]
+    fn a_calculated_parameter_with_a_start_is_refused() {
+        let _ = black_box(Var::real(1.0)).calculated_parameter();
+    }
+
+    #[test]
+    #[should_panic(expected = "needs a start value")]
+    fn a_parameter_without_a_start_is_refused() {
+        let _ = black_box(Var::REAL).parameter();
+    }
+
+    #[test]
+    #[should_panic(expected = "needs a start value")]
+    fn an_input_without_a_start_is_refused() {
+        let _ = black_box(Var::BOOLEAN).input();
+    }
+
+    #[test]
+    fn what_fmi_allows_is_built() {
+        let y = Var::REAL.output();
+        assert_eq!((y.start, y.initial), (None, Some(Initial::Calculated)));
+        let n = Var::INTEGER.local().discrete();
+        assert_eq!((n.kind, n.start), (Kind::Integer, None));
+        let s = Var::STRING.output();
+        assert_eq!((s.kind, s.start), (Kind::String, None));
+        let p = Var::real(2.0).tunable();
+        assert_eq!(p.start, Some(Start::Real(2.0)));
+        let u = Var::boolean(true).input();
+        assert_eq!(u.start, Some(Start::Boolean(true)));
+    }
 }

@@ -24,9 +24,9 @@ variables! {
         /// Command.
         u = Var::real(0.0).input().unit(&units::V),
         /// Position.
-        y = Var::real(0.0).output().unit(&units::M),
+        y = Var::REAL.output().unit(&units::M),
         /// Velocity.
-        y_dot = Var::real(0.0).output().unit(&units::M_PER_S),
+        y_dot = Var::REAL.output().unit(&units::M_PER_S),
     }
 }
 
@@ -45,9 +45,9 @@ variables! {
         /// Measured position.
         y = Var::real(0.0).input().unit(&units::M),
         /// Command.
-        u = Var::real(0.0).output().unit(&units::V),
+        u = Var::REAL.output().unit(&units::V),
         /// Gain, derived.
-        k_eff = Var::real(0.0).calculated_parameter().unit(&units::ONE),
+        k_eff = Var::REAL.calculated_parameter().unit(&units::ONE),
     }
 }
 
@@ -58,7 +58,7 @@ variables! {
         /// Amplitude.
         amplitude = Var::real(1.0).parameter().unit(&units::M),
         /// Reference.
-        r = Var::real(0.0).output().unit(&units::M),
+        r = Var::REAL.output().unit(&units::M),
     }
 }
 

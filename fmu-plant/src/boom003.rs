@@ -67,29 +67,29 @@ variables! {
 
         // ----- outputs -------------------------------------------------------------------
         /// Boom angle theta2 from the horizontal (rad), counter-clockwise (up) positive.
-        theta = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        theta = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Boom angular rate dtheta2/dt (rad/s).
-        theta_dot = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        theta_dot = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Cap-side (head) pressure P1 (Pa).
-        p1 = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p1 = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Rod-side pressure P2 (Pa).
-        p2 = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p2 = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Valve flow into the cap side Q1 of eq. (12) (m3/s).
-        q1 = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        q1 = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Valve flow out of the rod side Q2 of eq. (13) (m3/s), positive when extending.
-        q2 = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        q2 = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Cylinder stroke y from full retraction (m).
-        y_cyl = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        y_cyl = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Hydraulic force P1 A1 - P2 A2 (N).
-        f_cyl = Var::real(0.0).output().unit(&units::N).nominal(1e5),
+        f_cyl = Var::REAL.output().unit(&units::N).nominal(1e5),
         /// Load-sensing pump pressure (Pa).
-        p_pump = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p_pump = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Spool position x_v after the pilot stage (1).
-        x_v = Var::real(0.0).output().unit(&units::ONE),
+        x_v = Var::REAL.output().unit(&units::ONE),
         /// Boom-joint inertia with the payload, D_c + m_L l_e^2 (kg.m2).
-        inertia = Var::real(0.0).output().unit(&units::KG_M2).nominal(1e4),
+        inertia = Var::REAL.output().unit(&units::KG_M2).nominal(1e4),
         /// Gravity torque with the payload, G_c + m_L g l_g (N.m).
-        gravity_torque = Var::real(0.0).output().unit(&units::N_M).nominal(1e4),
+        gravity_torque = Var::REAL.output().unit(&units::N_M).nominal(1e4),
 
         // ----- parameters: payload -------------------------------------------------------
         // Eq. (4)'s unknown load in the bucket. 0 by default; the scenarios set one the

@@ -128,33 +128,33 @@ variables! {
 
         // ----- outputs -------------------------------------------------------------------
         /// Piston position y from mid-stroke (m), +y = extending.
-        y = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        y = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Piston velocity dy/dt (m/s).
-        y_dot = Var::real(0.0).output().unit(&units::M_PER_S).nominal(0.1),
+        y_dot = Var::REAL.output().unit(&units::M_PER_S).nominal(0.1),
         /// Pressure p1 of chamber 1, the cap side (Pa).
-        p1 = Var::real(0.0).output().unit(&units::PA).nominal(1e6),
+        p1 = Var::REAL.output().unit(&units::PA).nominal(1e6),
         /// Pressure p2 of chamber 2, the rod side (Pa).
-        p2 = Var::real(0.0).output().unit(&units::PA).nominal(1e6),
+        p2 = Var::REAL.output().unit(&units::PA).nominal(1e6),
         /// Hydraulic force F_H = p1 A1 - p2 A2 (N).
-        f_h = Var::real(0.0).output().unit(&units::N).nominal(1e3),
+        f_h = Var::REAL.output().unit(&units::N).nominal(1e3),
         /// Valve flow Q1 into chamber 1 (m3/s), eq. (5).
-        q1 = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        q1 = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Valve flow Q2 out of chamber 2 (m3/s), eq. (5).
-        q2 = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        q2 = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Measured oil temperature (K): the tank sensor S4, equal to the input t_oil.
-        temperature = Var::real(0.0).output().unit(&units::K).nominal(300.0),
+        temperature = Var::REAL.output().unit(&units::K).nominal(300.0),
 
         // ----- locals: the temperature-dependent parameters in force ------------------------
         /// Spool position in volts of command x_v (V); equals u with the static valve.
-        x_valve = Var::real(0.0).local().unit(&units::V),
+        x_valve = Var::REAL.local().unit(&units::V),
         /// Bulk modulus at the current oil temperature (Pa).
-        beta_eff = Var::real(0.0).local().unit(&units::PA),
+        beta_eff = Var::REAL.local().unit(&units::PA),
         /// Viscous friction coefficient at the current oil temperature (N.s/m).
-        b_eff = Var::real(0.0).local().unit(&units::N_S_PER_M),
+        b_eff = Var::REAL.local().unit(&units::N_S_PER_M),
         /// Valve gain K_v1 at the current oil temperature (m3/(s.V.Pa0.5)).
-        k_v1_eff = Var::real(0.0).local().unit(&units::ORIFICE_GAIN_PER_V),
+        k_v1_eff = Var::REAL.local().unit(&units::ORIFICE_GAIN_PER_V),
         /// Kinematic viscosity of the oil at the current temperature (m2/s).
-        nu_oil = Var::real(0.0).local().unit(&M2_PER_S),
+        nu_oil = Var::REAL.local().unit(&M2_PER_S),
 
         // ----- parameters: Table 1 (at t_ref) ------------------------------------------------
         // Table 1: M = 14.54 kg (direct measurement).

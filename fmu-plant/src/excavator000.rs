@@ -151,151 +151,151 @@ variables! {
 
         // ----- outputs per joint ---------------------------------------------------------
         /// Boom angle q1 from the horizontal (rad), counter-clockwise positive.
-        q_boom = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_boom = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Stick angle q2 relative to the boom (rad).
-        q_stick = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_stick = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Bucket angle q3 relative to the stick (rad).
-        q_bucket = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        q_bucket = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Boom angular velocity dq1/dt (rad/s).
-        q_dot_boom = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        q_dot_boom = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Stick angular velocity dq2/dt (rad/s).
-        q_dot_stick = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        q_dot_stick = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Bucket angular velocity dq3/dt (rad/s).
-        q_dot_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        q_dot_bucket = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Boom cylinder cap-side (rodless) pressure P11 (Pa).
-        p1_boom = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p1_boom = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Boom cylinder rod-side pressure P12 (Pa).
-        p2_boom = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p2_boom = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Stick cylinder cap-side pressure P21 (Pa).
-        p1_stick = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p1_stick = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Stick cylinder rod-side pressure P22 (Pa).
-        p2_stick = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p2_stick = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Bucket cylinder cap-side pressure P31 (Pa).
-        p1_bucket = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p1_bucket = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Bucket cylinder rod-side pressure P32 (Pa).
-        p2_bucket = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p2_bucket = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Boom cylinder stroke x1ha from full retraction (m).
-        x_boom = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        x_boom = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Stick cylinder stroke x2ha from full retraction (m).
-        x_stick = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        x_stick = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Bucket cylinder stroke x3ha from full retraction (m).
-        x_bucket = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        x_bucket = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Boom cylinder velocity dx1ha/dt (m/s).
-        x_dot_boom = Var::real(0.0).output().unit(&units::M_PER_S).nominal(0.1),
+        x_dot_boom = Var::REAL.output().unit(&units::M_PER_S).nominal(0.1),
         /// Stick cylinder velocity dx2ha/dt (m/s).
-        x_dot_stick = Var::real(0.0).output().unit(&units::M_PER_S).nominal(0.1),
+        x_dot_stick = Var::REAL.output().unit(&units::M_PER_S).nominal(0.1),
         /// Bucket cylinder velocity dx3ha/dt (m/s).
-        x_dot_bucket = Var::real(0.0).output().unit(&units::M_PER_S).nominal(0.1),
+        x_dot_bucket = Var::REAL.output().unit(&units::M_PER_S).nominal(0.1),
         /// Boom entry of J_ha = dx_ha/dq, dx1ha/dq1 (m/rad).
-        jac_boom = Var::real(0.0).output().unit(&M_PER_RAD).nominal(0.5),
+        jac_boom = Var::REAL.output().unit(&M_PER_RAD).nominal(0.5),
         /// Stick entry of J_ha, dx2ha/dq2 (m/rad).
-        jac_stick = Var::real(0.0).output().unit(&M_PER_RAD).nominal(0.5),
+        jac_stick = Var::REAL.output().unit(&M_PER_RAD).nominal(0.5),
         /// Bucket entry of J_ha, dx3ha/dq3 (m/rad).
-        jac_bucket = Var::real(0.0).output().unit(&M_PER_RAD).nominal(0.5),
+        jac_bucket = Var::REAL.output().unit(&M_PER_RAD).nominal(0.5),
         /// Boom cylinder hydraulic force x3 = P11 A11 - P12 A12 (N).
-        f_boom = Var::real(0.0).output().unit(&units::N).nominal(1e5),
+        f_boom = Var::REAL.output().unit(&units::N).nominal(1e5),
         /// Stick cylinder hydraulic force P21 A21 - P22 A22 (N).
-        f_stick = Var::real(0.0).output().unit(&units::N).nominal(1e5),
+        f_stick = Var::REAL.output().unit(&units::N).nominal(1e5),
         /// Bucket cylinder hydraulic force P31 A31 - P32 A32 (N).
-        f_bucket = Var::real(0.0).output().unit(&units::N).nominal(1e4),
+        f_bucket = Var::REAL.output().unit(&units::N).nominal(1e4),
         /// Hydraulic torque on the boom joint, (J_ha^T (P1 A1 - P2 A2))_1 (N.m).
-        tau_boom = Var::real(0.0).output().unit(&units::N_M).nominal(1e5),
+        tau_boom = Var::REAL.output().unit(&units::N_M).nominal(1e5),
         /// Hydraulic torque on the stick joint (N.m).
-        tau_stick = Var::real(0.0).output().unit(&units::N_M).nominal(1e4),
+        tau_stick = Var::REAL.output().unit(&units::N_M).nominal(1e4),
         /// Hydraulic torque on the bucket joint (N.m).
-        tau_bucket = Var::real(0.0).output().unit(&units::N_M).nominal(1e3),
+        tau_bucket = Var::REAL.output().unit(&units::N_M).nominal(1e3),
         /// Valve flow into the boom cap side Q11 (m3/s).
-        flow1_boom = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        flow1_boom = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Valve flow into the boom rod side, -Q12 (m3/s).
-        flow2_boom = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        flow2_boom = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Valve flow into the stick cap side Q21 (m3/s).
-        flow1_stick = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        flow1_stick = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Valve flow into the stick rod side, -Q22 (m3/s).
-        flow2_stick = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        flow2_stick = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Valve flow into the bucket cap side Q31 (m3/s).
-        flow1_bucket = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        flow1_bucket = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Valve flow into the bucket rod side, -Q32 (m3/s).
-        flow2_bucket = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        flow2_bucket = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// True unmodelled joint torque N2 of eq. (3)/(56) on the boom (N.m).
-        n2_boom = Var::real(0.0).output().unit(&units::N_M).nominal(1e4),
+        n2_boom = Var::REAL.output().unit(&units::N_M).nominal(1e4),
         /// True unmodelled joint torque N2 on the stick (N.m).
-        n2_stick = Var::real(0.0).output().unit(&units::N_M).nominal(1e3),
+        n2_stick = Var::REAL.output().unit(&units::N_M).nominal(1e3),
         /// True unmodelled joint torque N2 on the bucket (N.m).
-        n2_bucket = Var::real(0.0).output().unit(&units::N_M).nominal(1e2),
+        n2_bucket = Var::REAL.output().unit(&units::N_M).nominal(1e2),
         /// Disturbance torque d11 of eq. (57) on the boom (N.m).
-        d1_boom = Var::real(0.0).output().unit(&units::N_M).nominal(1e4),
+        d1_boom = Var::REAL.output().unit(&units::N_M).nominal(1e4),
         /// Disturbance torque d12 on the stick (N.m).
-        d1_stick = Var::real(0.0).output().unit(&units::N_M).nominal(1e3),
+        d1_stick = Var::REAL.output().unit(&units::N_M).nominal(1e3),
         /// Disturbance torque d13 on the bucket (N.m).
-        d1_bucket = Var::real(0.0).output().unit(&units::N_M).nominal(1e2),
+        d1_bucket = Var::REAL.output().unit(&units::N_M).nominal(1e2),
         /// Unmodelled flow D11 of eqs. (2)/(56), boom cap side (m3/s).
-        dq1_boom = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        dq1_boom = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Unmodelled flow D12, boom rod side (m3/s).
-        dq2_boom = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        dq2_boom = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Unmodelled flow D21, stick cap side (m3/s).
-        dq1_stick = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        dq1_stick = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Unmodelled flow D22, stick rod side (m3/s).
-        dq2_stick = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        dq2_stick = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Unmodelled flow D31, bucket cap side (m3/s).
-        dq1_bucket = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        dq1_bucket = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Unmodelled flow D32, bucket rod side (m3/s).
-        dq2_bucket = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        dq2_bucket = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Force-rate disturbance d21 = A11 Delta11 - A12 Delta12 of eq. (57), boom (N/s).
-        d2_boom = Var::real(0.0).output().unit(&N_PER_S).nominal(1e5),
+        d2_boom = Var::REAL.output().unit(&N_PER_S).nominal(1e5),
         /// Force-rate disturbance d22, stick (N/s).
-        d2_stick = Var::real(0.0).output().unit(&N_PER_S).nominal(1e4),
+        d2_stick = Var::REAL.output().unit(&N_PER_S).nominal(1e4),
         /// Force-rate disturbance d23, bucket (N/s).
-        d2_bucket = Var::real(0.0).output().unit(&N_PER_S).nominal(1e4),
+        d2_bucket = Var::REAL.output().unit(&N_PER_S).nominal(1e4),
         /// All unmodelled terms of dx3/dt for the boom cylinder,
         /// -beta_e (A1 D1/V1 + A2 D2/V2) + d2 (N/s).
-        dx3_unmod_boom = Var::real(0.0).output().unit(&N_PER_S).nominal(1e5),
+        dx3_unmod_boom = Var::REAL.output().unit(&N_PER_S).nominal(1e5),
         /// All unmodelled terms of dx3/dt for the stick cylinder (N/s).
-        dx3_unmod_stick = Var::real(0.0).output().unit(&N_PER_S).nominal(1e4),
+        dx3_unmod_stick = Var::REAL.output().unit(&N_PER_S).nominal(1e4),
         /// All unmodelled terms of dx3/dt for the bucket cylinder (N/s).
-        dx3_unmod_bucket = Var::real(0.0).output().unit(&N_PER_S).nominal(1e4),
+        dx3_unmod_bucket = Var::REAL.output().unit(&N_PER_S).nominal(1e4),
         // What the seed-000 controllers' networks estimate, in their units (Figs. 13-14): the
         // joint acceleration the nominal model does not know, M^-1 (N2 + d1), and the force
         // rate it does not know per cap area, dx3_unmod / A1.
         /// Unmodelled joint acceleration of the boom, (M^-1 (N2 + d1))_1 (rad/s2).
-        qdd_unmod_boom = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        qdd_unmod_boom = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Unmodelled joint acceleration of the stick (rad/s2).
-        qdd_unmod_stick = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        qdd_unmod_stick = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Unmodelled joint acceleration of the bucket (rad/s2).
-        qdd_unmod_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        qdd_unmod_bucket = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Unmodelled force rate of the boom cylinder per cap area, dx3_unmod / A1 (Pa/s).
-        dp_unmod_boom = Var::real(0.0).output().unit(&units::PA_PER_S).nominal(1e6),
+        dp_unmod_boom = Var::REAL.output().unit(&units::PA_PER_S).nominal(1e6),
         /// Unmodelled force rate of the stick cylinder per cap area (Pa/s).
-        dp_unmod_stick = Var::real(0.0).output().unit(&units::PA_PER_S).nominal(1e6),
+        dp_unmod_stick = Var::REAL.output().unit(&units::PA_PER_S).nominal(1e6),
         /// Unmodelled force rate of the bucket cylinder per cap area (Pa/s).
-        dp_unmod_bucket = Var::real(0.0).output().unit(&units::PA_PER_S).nominal(1e6),
+        dp_unmod_bucket = Var::REAL.output().unit(&units::PA_PER_S).nominal(1e6),
 
         // ----- outputs of the whole machine -------------------------------------------------
         /// Bucket-tip position x, forward from the boom foot (m).
-        tip_x = Var::real(0.0).output().unit(&units::M).nominal(5.0),
+        tip_x = Var::REAL.output().unit(&units::M).nominal(5.0),
         /// Bucket-tip position z, up from the boom foot (m).
-        tip_z = Var::real(0.0).output().unit(&units::M).nominal(1.0),
+        tip_z = Var::REAL.output().unit(&units::M).nominal(1.0),
         /// Flow delivered by the supply (pump) into the valves (m3/s).
-        q_supply = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-3),
+        q_supply = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-3),
         /// Energy delivered by the pump since the start, integral of p_supply * q_supply (J).
-        e_pump = Var::real(0.0).output().unit(&JOULE).nominal(1e5),
+        e_pump = Var::REAL.output().unit(&JOULE).nominal(1e5),
 
         // ----- locals ------------------------------------------------------------------------
         /// Mechanical energy of the arm T + V, V zero at the boom-foot height (J).
-        e_mech = Var::real(0.0).local().unit(&JOULE),
+        e_mech = Var::REAL.local().unit(&JOULE),
         /// Boom cap-side valve opening after the valve lag (1).
-        s1_boom = Var::real(0.0).local().unit(&units::ONE),
+        s1_boom = Var::REAL.local().unit(&units::ONE),
         /// Boom rod-side valve opening after the valve lag (1).
-        s2_boom = Var::real(0.0).local().unit(&units::ONE),
+        s2_boom = Var::REAL.local().unit(&units::ONE),
         /// Stick cap-side valve opening after the valve lag (1).
-        s1_stick = Var::real(0.0).local().unit(&units::ONE),
+        s1_stick = Var::REAL.local().unit(&units::ONE),
         /// Stick rod-side valve opening after the valve lag (1).
-        s2_stick = Var::real(0.0).local().unit(&units::ONE),
+        s2_stick = Var::REAL.local().unit(&units::ONE),
         /// Bucket cap-side valve opening after the valve lag (1).
-        s1_bucket = Var::real(0.0).local().unit(&units::ONE),
+        s1_bucket = Var::REAL.local().unit(&units::ONE),
         /// Bucket rod-side valve opening after the valve lag (1).
-        s2_bucket = Var::real(0.0).local().unit(&units::ONE),
+        s2_bucket = Var::REAL.local().unit(&units::ONE),
         /// RK4 sub-steps taken in the last communication step (4 right-hand sides each).
-        n_substeps = Var::integer(0).local(),
+        n_substeps = Var::INTEGER.local(),
 
         // ----- parameters: links (Table 1) ---------------------------------------------------
         // Table 1: L1 = 4.240 m, L2 = 3.090 m, L3 = 1.340 m. Kept (the lengths of the dynamics;

@@ -92,47 +92,47 @@ variables! {
 
         // ----- outputs: measurements (noisy when noise_on) ---------------------------------
         /// Boom angle q1 from the horizontal (rad), from the cylinder sensor.
-        q1 = Var::real(0.0).output().unit(&units::RAD),
+        q1 = Var::REAL.output().unit(&units::RAD),
         /// Arm angle q2 relative to the boom (rad), from the cylinder sensor.
-        q2 = Var::real(0.0).output().unit(&units::RAD),
+        q2 = Var::REAL.output().unit(&units::RAD),
         /// Boom angular rate (rad/s).
-        q1_dot = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        q1_dot = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Arm angular rate (rad/s).
-        q2_dot = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        q2_dot = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Boom cylinder cap-side pressure P11 (Pa).
-        p11 = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p11 = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Boom cylinder rod-side pressure P12 (Pa).
-        p12 = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p12 = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Arm cylinder cap-side pressure P21 (Pa).
-        p21 = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p21 = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Arm cylinder rod-side pressure P22 (Pa).
-        p22 = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p22 = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Boom cylinder stroke x_ha1 from full retraction (m), as the sensor reads it.
-        x_ha1 = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        x_ha1 = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Arm cylinder stroke x_ha2 from full retraction (m), as the sensor reads it.
-        x_ha2 = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        x_ha2 = Var::REAL.output().unit(&units::M).nominal(0.1),
 
         // ----- outputs: true values ----------------------------------------------------------
         /// True boom angle (rad), without sensor noise.
-        q1_true = Var::real(0.0).output().unit(&units::RAD),
+        q1_true = Var::REAL.output().unit(&units::RAD),
         /// True arm angle (rad), without sensor noise.
-        q2_true = Var::real(0.0).output().unit(&units::RAD),
+        q2_true = Var::REAL.output().unit(&units::RAD),
         /// Boom cylinder force x3 = A11 P11 - A12 P12 (N), true pressures.
-        f1 = Var::real(0.0).output().unit(&units::N).nominal(1e4),
+        f1 = Var::REAL.output().unit(&units::N).nominal(1e4),
         /// Arm cylinder force x3 = A21 P21 - A22 P22 (N), true pressures.
-        f2 = Var::real(0.0).output().unit(&units::N).nominal(1e4),
+        f2 = Var::REAL.output().unit(&units::N).nominal(1e4),
         /// Boom cylinder lever J_ha1 = dx_ha1/dq1 (m/rad).
-        j_ha1 = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        j_ha1 = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Arm cylinder lever J_ha2 = dx_ha2/dq2 (m/rad).
-        j_ha2 = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        j_ha2 = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Disturbance torque on the boom joint, internal plus input (N.m).
-        tau_dist1 = Var::real(0.0).output().unit(&units::N_M).nominal(100.0),
+        tau_dist1 = Var::REAL.output().unit(&units::N_M).nominal(100.0),
         /// Disturbance torque on the arm joint, internal plus input (N.m).
-        tau_dist2 = Var::real(0.0).output().unit(&units::N_M).nominal(100.0),
+        tau_dist2 = Var::REAL.output().unit(&units::N_M).nominal(100.0),
         /// Bucket tip x, forward from the boom foot (m).
-        tip_x = Var::real(0.0).output().unit(&units::M),
+        tip_x = Var::REAL.output().unit(&units::M),
         /// Bucket tip z, up from the boom foot (m).
-        tip_z = Var::real(0.0).output().unit(&units::M),
+        tip_z = Var::REAL.output().unit(&units::M),
 
         // ----- parameters: links (Table 1) -----------------------------------------------
         /// Boom length L1 (m), Table 1.

@@ -57,19 +57,19 @@ variables! {
 
         // ----- outputs -------------------------------------------------------------------
         /// Load position y (m), x1 of eq. (6).
-        y = Var::real(0.0).output().unit(&units::M).nominal(0.01),
+        y = Var::REAL.output().unit(&units::M).nominal(0.01),
         /// Load velocity dy/dt (m/s), x2 of eq. (6).
-        y_dot = Var::real(0.0).output().unit(&units::M_PER_S).nominal(0.1),
+        y_dot = Var::REAL.output().unit(&units::M_PER_S).nominal(0.1),
         /// Load pressure P_L = P1 - P2 (Pa), x3 of eq. (6).
-        p_load = Var::real(0.0).output().unit(&units::PA).nominal(1e7),
+        p_load = Var::REAL.output().unit(&units::PA).nominal(1e7),
         /// Load flow Q_L of eq. (5) through the valve (m3/s).
-        q_load = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        q_load = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Hydraulic force A*P_L on the load (N).
-        force = Var::real(0.0).output().unit(&units::N).nominal(1e3),
+        force = Var::REAL.output().unit(&units::N).nominal(1e3),
 
         // ----- locals --------------------------------------------------------------------
         /// Valve spool position in volts of command, u_v (V): equals u when tau_valve = 0.
-        u_valve = Var::real(0.0).local().unit(&units::V),
+        u_valve = Var::REAL.local().unit(&units::V),
 
         // ----- parameters ----------------------------------------------------------------
         // Table 1: m = 200 kg. Kept.

@@ -44,7 +44,7 @@ variables! {
         /// Initial output y0 (fixed); |y0| <= 10 tau.
         y0 = Var::real(0.0).parameter().unit(&units::ONE).range(-100.0, 100.0),
         /// Output y.
-        y = Var::real(0.0).output().unit(&units::ONE),
+        y = Var::REAL.output().unit(&units::ONE),
         /// Number of sub-steps per communication step (tunable).
         substeps = Var::integer(4).tunable().range(1.0, 1000.0),
         /// Hold: while true, y is frozen.
@@ -52,13 +52,13 @@ variables! {
         /// A label, copied into tag.
         label = Var::string("toy").parameter(),
         /// Communication steps taken.
-        steps = Var::integer(0).output(),
+        steps = Var::INTEGER.output(),
         /// Whether the resources folder exists.
-        resources_found = Var::boolean(false).output(),
+        resources_found = Var::BOOLEAN.output(),
         /// Contents of resources/toy.txt ("" without).
-        resource_text = Var::string("").output(),
+        resource_text = Var::STRING.output(),
         /// "label:steps".
-        tag = Var::string("").output(),
+        tag = Var::STRING.output(),
     }
 }
 
@@ -215,7 +215,7 @@ variables! {
         /// Input u.
         u = Var::real(0.0).input(),
         /// Output y.
-        y = Var::real(0.0).output(),
+        y = Var::REAL.output(),
     }
 }
 

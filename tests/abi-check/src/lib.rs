@@ -16,7 +16,7 @@ variables! {
         /// Gain k.
         k = Var::real(2.0).tunable().range(-10.0, 10.0),
         /// Output y = k u.
-        y = Var::real(0.0).output(),
+        y = Var::REAL.output(),
     }
 }
 
