@@ -16,18 +16,31 @@ use std::os::raw::{c_char, c_int, c_uint, c_void};
 #[cfg(not(feature = "abi-check"))]
 mod own {
     use super::*;
+    /// The instance handle the host passes to every function.
     pub type fmi2Component = *mut c_void;
+    /// The host's pointer passed back to its callbacks.
     pub type fmi2ComponentEnvironment = *mut c_void;
+    /// A saved FMU state handle.
     pub type fmi2FMUstate = *mut c_void;
+    /// A variable's value reference.
     pub type fmi2ValueReference = c_uint;
+    /// A Real value.
     pub type fmi2Real = f64;
+    /// An Integer value.
     pub type fmi2Integer = c_int;
+    /// A Boolean value (`fmi2True` / `fmi2False`).
     pub type fmi2Boolean = c_int;
+    /// A character of an `fmi2String`.
     pub type fmi2Char = c_char;
+    /// A NUL-terminated string.
     pub type fmi2String = *const fmi2Char;
+    /// A byte of a serialised FMU state.
     pub type fmi2Byte = c_char;
+    /// The status every function returns (`fmi2OK` ... `fmi2Pending`).
     pub type fmi2Status = c_uint;
+    /// The interface type requested at instantiation.
     pub type fmi2Type = c_uint;
+    /// What `fmi2Get*Status` asks for.
     pub type fmi2StatusKind = c_uint;
 
     /// `fmi2CallbackLogger`: variadic in C. The layer formats messages itself and passes them as
@@ -42,20 +55,29 @@ mod own {
             ...
         ),
     >;
+    /// `allocateMemory` of the callbacks (never called by this layer).
     pub type fmi2CallbackAllocateMemory =
         Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
+    /// `freeMemory` of the callbacks (never called by this layer).
     pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
+    /// `stepFinished` of the callbacks (never called: steps are synchronous).
     pub type fmi2StepFinished = Option<
         unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status),
     >;
 
+    /// The callbacks the host passes to `fmi2Instantiate`.
     #[repr(C)]
     #[derive(Debug, Clone, Copy)]
     pub struct fmi2CallbackFunctions {
+        /// The logger; required (instantiation fails without it).
         pub logger: fmi2CallbackLogger,
+        /// Memory allocation; not used.
         pub allocateMemory: fmi2CallbackAllocateMemory,
+        /// Memory release; not used.
         pub freeMemory: fmi2CallbackFreeMemory,
+        /// Asynchronous step completion; not used.
         pub stepFinished: fmi2StepFinished,
+        /// Passed back to the logger.
         pub componentEnvironment: fmi2ComponentEnvironment,
     }
 
@@ -67,7 +89,10 @@ mod own {
 #[macro_export]
 macro_rules! __fmi2_function_types {
     ($( $name:ident / $ty:ident ( $($arg:ident : $argty:ty),* ) -> $ret:ty => $imp:ident; )*) => {
-        $( pub type $ty = Option<unsafe extern "C" fn($($arg: $argty),*) -> $ret>; )*
+        $(
+            #[doc = concat!("The `", stringify!($ty), "` typedef of the FMI 2.0 headers.")]
+            pub type $ty = Option<unsafe extern "C" fn($($arg: $argty),*) -> $ret>;
+        )*
     };
 }
 
@@ -104,19 +129,33 @@ pub use fmi_sys::fmi2::{
     fmi2SetStringTYPE, fmi2SetupExperimentTYPE, fmi2TerminateTYPE,
 };
 
+/// `fmi2Status`: the call succeeded.
 pub const fmi2OK: fmi2Status = 0;
+/// `fmi2Status`: succeeded, with something to note in the log.
 pub const fmi2Warning: fmi2Status = 1;
+/// `fmi2Status`: the step was not taken; the instance is intact.
 pub const fmi2Discard: fmi2Status = 2;
+/// `fmi2Status`: the call failed; see the log.
 pub const fmi2Error: fmi2Status = 3;
+/// `fmi2Status`: the instance is unusable (only freeing is allowed).
 pub const fmi2Fatal: fmi2Status = 4;
+/// `fmi2Status`: an asynchronous step runs (never returned here).
 pub const fmi2Pending: fmi2Status = 5;
+/// `fmi2Type`: model exchange (not provided by these FMUs).
 pub const fmi2ModelExchange: fmi2Type = 0;
+/// `fmi2Type`: co-simulation.
 pub const fmi2CoSimulation: fmi2Type = 1;
+/// `fmi2StatusKind`: the status of the last `fmi2DoStep`.
 pub const fmi2DoStepStatus: fmi2StatusKind = 0;
+/// `fmi2StatusKind`: the text of a pending step (not provided).
 pub const fmi2PendingStatus: fmi2StatusKind = 1;
+/// `fmi2StatusKind`: the end time of the last successful step.
 pub const fmi2LastSuccessfulTime: fmi2StatusKind = 2;
+/// `fmi2StatusKind`: whether the model asks to end the simulation.
 pub const fmi2Terminated: fmi2StatusKind = 3;
+/// `fmi2Boolean` true.
 pub const fmi2True: fmi2Boolean = 1;
+/// `fmi2Boolean` false.
 pub const fmi2False: fmi2Boolean = 0;
 
 /// The 34 functions of the FMI 2.0 common (25) and co-simulation (9) API, once: name, header

@@ -8,6 +8,8 @@
 //! The FMI plumbing (state machine, logging, value checks, state serialisation, panic
 //! containment) lives here once; no model file repeats any of it.
 
+#![warn(missing_docs)]
+
 pub mod describe;
 pub mod ffi;
 pub mod instance;

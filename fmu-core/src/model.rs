@@ -11,6 +11,7 @@ pub struct ModelInfo {
     pub identifier: &'static str,
     /// Human-readable `modelName`.
     pub name: &'static str,
+    /// `description` of `modelDescription.xml`.
     pub description: &'static str,
     /// Which seed paper the model comes from ("002", ...), or "" for utilities.
     pub seed: &'static str,
@@ -24,10 +25,15 @@ pub struct ModelInfo {
 }
 
 #[derive(Debug, Clone, Copy)]
+/// `DefaultExperiment` of `modelDescription.xml`.
 pub struct DefaultExperiment {
+    /// `startTime` (s).
     pub start_time: f64,
+    /// `stopTime` (s).
     pub stop_time: f64,
+    /// `stepSize`: the communication step the model is meant for (s).
     pub step_size: f64,
+    /// `tolerance` (0: omitted).
     pub tolerance: f64,
 }
 
@@ -88,7 +94,9 @@ impl StepError {
 /// serialised for `fmi2SerializeFMUstate`, so everything that affects the future (integrator
 /// states, adaptive estimates, filter memories, sample counters) must be a field.
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    /// The variables, declared once with [`variables!`](crate::variables).
     type Var: VariableSet;
+    /// The static facts of `modelDescription.xml`.
     const INFO: ModelInfo;
 
     /// Builds the model at `fmi2Instantiate` (and `fmi2Reset`) from the start values. Files in

@@ -19,7 +19,9 @@
 use serde::{de::DeserializeOwned, Serialize};
 use sha2::{Digest, Sha256};
 
+/// First bytes of every serialised FMU state.
 pub const MAGIC: &[u8; 8] = b"HXFMUST\0";
+/// Version of the serialised state's header layout.
 pub const FORMAT_VERSION: u16 = 1;
 const HEADER: usize = 8 + 2 + 2 + 8 + 8;
 const TRAILER: usize = 8;

@@ -6,8 +6,11 @@ use crate::{Ctx, Model, Values};
 
 /// One instance of `M` with its variable values, the events it logged and its time.
 pub struct Run<M: Model> {
+    /// The model.
     pub model: M,
+    /// Its variable values (set parameters and inputs here).
     pub values: Values<M::Var>,
+    /// The event messages it reported.
     pub events: Vec<String>,
     /// The time the next [`Run::step`] starts at (s).
     pub t: f64,

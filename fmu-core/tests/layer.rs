@@ -310,7 +310,8 @@ impl Fmu {
     // --- the FMI calls ---------------------------------------------------------------------
 
     fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
-        // SAFETY (all methods): `self.c` is a live instance of this library.
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe {
             fmi2SetupExperiment(
                 self.c,
@@ -323,18 +324,28 @@ impl Fmu {
         }
     }
     fn enter_init(&self) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2EnterInitializationMode(self.c) }
     }
     fn exit_init(&self) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2ExitInitializationMode(self.c) }
     }
     fn terminate(&self) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2Terminate(self.c) }
     }
     fn reset(&self) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2Reset(self.c) }
     }
     fn step(&self, t: f64, h: f64) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2DoStep(self.c, t, h, fmi2True) }
     }
     /// setup(0) + enter + exit, all OK.
@@ -347,6 +358,8 @@ impl Fmu {
     fn set_reals(&self, pairs: &[(V, f64)]) -> fmi2Status {
         let vrs: Vec<_> = pairs.iter().map(|p| vr(p.0)).collect();
         let vals: Vec<_> = pairs.iter().map(|p| p.1).collect();
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
     }
     fn set_real(&self, v: V, x: f64) -> fmi2Status {
@@ -355,6 +368,8 @@ impl Fmu {
     fn get_reals(&self, vs: &[V]) -> (fmi2Status, Vec<f64>) {
         let vrs: Vec<_> = vs.iter().map(|&v| vr(v)).collect();
         let mut out = vec![f64::NAN; vs.len()];
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         (st, out)
     }
@@ -364,19 +379,27 @@ impl Fmu {
         x[0]
     }
     fn set_integer(&self, v: V, x: i32) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2SetInteger(self.c, &vr(v), 1, &x) }
     }
     fn integer(&self, v: V) -> i32 {
         let mut x = -12345;
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2GetInteger(self.c, &vr(v), 1, &mut x) };
         assert_eq!(st, fmi2OK, "fmi2GetInteger({v:?}): {:#?}", self.log());
         x
     }
     fn set_boolean(&self, v: V, x: fmi2Boolean) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2SetBoolean(self.c, &vr(v), 1, &x) }
     }
     fn boolean(&self, v: V) -> fmi2Boolean {
         let mut x = -1;
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2GetBoolean(self.c, &vr(v), 1, &mut x) };
         assert_eq!(st, fmi2OK, "fmi2GetBoolean({v:?}): {:#?}", self.log());
         x
@@ -384,11 +407,15 @@ impl Fmu {
     fn set_string(&self, v: V, s: &str) -> fmi2Status {
         let s = cs(s);
         let p = s.as_ptr();
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2SetString(self.c, &vr(v), 1, &p) }
     }
     fn strings(&self, vs: &[V]) -> Vec<String> {
         let vrs: Vec<_> = vs.iter().map(|&v| vr(v)).collect();
         let mut out = vec![ptr::null::<c_char>(); vs.len()];
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2GetString(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         assert_eq!(st, fmi2OK, "fmi2GetString({vs:?}): {:#?}", self.log());
         // SAFETY: valid until the next fmi2GetString on this instance; copied right away.
@@ -401,6 +428,8 @@ impl Fmu {
     }
     fn last_successful_time(&self) -> (fmi2Status, f64) {
         let mut t = f64::NAN;
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) };
         (st, t)
     }
@@ -412,28 +441,40 @@ impl Fmu {
         } else {
             ptrs.as_ptr()
         };
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2SetDebugLogging(self.c, on as fmi2Boolean, ptrs.len(), p) }
     }
 
     fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = ptr::null_mut();
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2GetFMUstate(self.c, &mut s) };
         assert_eq!(st, fmi2OK, "fmi2GetFMUstate: {:#?}", self.log());
         assert!(!s.is_null());
         s
     }
     fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2SetFMUstate(self.c, s) }
     }
     fn free_state(&self, s: &mut fmi2FMUstate) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2FreeFMUstate(self.c, s) }
     }
     fn state_size(&self, s: fmi2FMUstate) -> (fmi2Status, usize) {
         let mut n = usize::MAX;
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) };
         (st, n)
     }
     fn serialize_into(&self, s: fmi2FMUstate, buf: &mut [u8]) -> fmi2Status {
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast(), buf.len()) }
     }
     fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
@@ -455,6 +496,8 @@ impl Fmu {
         } else {
             bytes.as_ptr().cast()
         };
+        // SAFETY: `self.c` is a live instance (freed only on drop); every pointer points to a local
+        // of the announced length.
         let st = unsafe { fmi2DeSerializeFMUstate(self.c, p, bytes.len(), &mut s) };
         (st, s)
     }
@@ -805,10 +848,14 @@ fn illegal_call_sequences_are_refused_and_change_nothing() {
     f.expect_illegal(f.get_reals(&[V::y]).0, "fmi2GetReal");
     let mut st = fmi2OK;
     f.expect_illegal(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetStatus(f.c, fmi2DoStepStatus, &mut st) },
         "fmi2GetStatus",
     );
     f.expect_illegal(f.last_successful_time().0, "fmi2GetRealStatus");
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     f.expect_illegal(unsafe { fmi2CancelStep(f.c) }, "fmi2CancelStep");
     assert_eq!(f.setup(0.0, None), fmi2OK);
     assert_eq!(f.enter_init(), fmi2OK);
@@ -828,6 +875,8 @@ fn illegal_call_sequences_are_refused_and_change_nothing() {
     f.expect_illegal(f.enter_init(), "fmi2EnterInitializationMode");
     f.expect_illegal(f.exit_init(), "fmi2ExitInitializationMode");
     f.expect_illegal(f.setup(0.0, None), "fmi2SetupExperiment");
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     f.expect_illegal(unsafe { fmi2CancelStep(f.c) }, "fmi2CancelStep");
     // Fixed parameters and calculated variables cannot be set after initialisation.
     for e in [
@@ -940,6 +989,8 @@ fn null_and_foreign_components_are_refused() {
         )
     };
     assert!(!other.is_null());
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     unsafe {
         assert_eq!(
             instance::setup_experiment::<Other>(other, 0, 0.0, 0.0, 0, 0.0),
@@ -1017,6 +1068,8 @@ fn do_step_arguments_are_checked() {
         &["fmi2SetupExperiment", "stop time"],
     );
     h.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SetupExperiment(h.c, 1, -1.0, 0.0, 0, 0.0) },
         fmi2Error,
         &["tolerance"],
@@ -1070,6 +1123,8 @@ fn discard_error_and_non_finite_results() {
     // Status queries after a discard.
     let mut st = fmi2OK;
     assert_eq!(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetStatus(f.c, fmi2DoStepStatus, &mut st) },
         fmi2OK
     );
@@ -1081,22 +1136,30 @@ fn discard_error_and_non_finite_results() {
     );
     let mut b = -1;
     assert_eq!(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b) },
         fmi2OK
     );
     assert_eq!(b, fmi2False);
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetBooleanStatus(f.c, fmi2DoStepStatus, &mut b) },
         fmi2Discard,
         &["fmi2GetBooleanStatus"],
     );
     let mut x = 0.0;
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetRealStatus(f.c, fmi2DoStepStatus, &mut x) },
         fmi2Discard,
         &["fmi2GetRealStatus"],
     );
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetStatus(f.c, fmi2PendingStatus, &mut st) },
         fmi2Discard,
         &["fmi2GetStatus"],
@@ -1206,17 +1269,23 @@ fn bad_values_are_refused_and_rolled_back() {
     );
     // NULL arrays with values announced.
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SetReal(f.c, &vr(V::u), 1, ptr::null()) },
         fmi2Error,
         &["value array is NULL"],
     );
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SetReal(f.c, ptr::null(), 1, &1.0) },
         fmi2Error,
         &["value-reference array is NULL"],
     );
     // Nothing announced, nothing needed.
     assert_eq!(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SetReal(f.c, ptr::null(), 0, ptr::null()) },
         fmi2OK
     );
@@ -1349,6 +1418,8 @@ fn fmu_state_get_set_free() {
     // fmi2GetFMUstate on an existing state updates it in place.
     let keep = s;
     let at_end = f.obs();
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2OK);
     assert_eq!(s, keep);
     drive(&f, t_end, 50, 3);
@@ -1403,6 +1474,8 @@ fn fmu_state_get_set_free() {
         );
         let mut q = p;
         f.expect(
+            // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+            // announced length, and the NULL ones are what the layer must refuse.
             unsafe { fmi2GetFMUstate(f.c, &mut q) },
             fmi2Error,
             &["fmi2GetFMUstate", "not created by this instance"],
@@ -1414,11 +1487,15 @@ fn fmu_state_get_set_free() {
         &["fmi2SetFMUstate", "NULL"],
     );
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetFMUstate(f.c, ptr::null_mut()) },
         fmi2Error,
         &["fmi2GetFMUstate", "NULL"],
     );
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2FreeFMUstate(f.c, ptr::null_mut()) },
         fmi2Error,
         &["fmi2FreeFMUstate", "NULL"],
@@ -1471,21 +1548,29 @@ fn serialized_state_into_a_fresh_instance() {
         );
     }
     a.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SerializeFMUstate(a.c, s, ptr::null_mut(), n) },
         fmi2Error,
         &["NULL"],
     );
     a.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SerializedFMUstateSize(a.c, s, ptr::null_mut()) },
         fmi2Error,
         &["NULL"],
     );
     a.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2DeSerializeFMUstate(a.c, bytes.as_ptr().cast(), n, ptr::null_mut()) },
         fmi2Error,
         &["NULL"],
     );
     a.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2DeSerializeFMUstate(a.c, ptr::null(), n, &mut ptr::null_mut()) },
         fmi2Error,
         &["NULL"],
@@ -1518,6 +1603,8 @@ fn serialized_state_into_a_fresh_instance() {
     let sink = Sink::default();
     let cb = callbacks(&sink);
     let og = cs(&describe::model_guid::<Other>());
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     let other_bytes = unsafe {
         let o = instance::instantiate::<Other>(
             c"other".as_ptr(),
@@ -1766,6 +1853,8 @@ fn a_panic_in_the_model_is_fatal_but_contained() {
     let mut size = 0;
     let mut st = fmi2OK;
     let mut s2: fmi2FMUstate = ptr::null_mut();
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     let calls: Vec<(&str, fmi2Status)> = unsafe {
         vec![
             ("fmi2DoStep", f.step(t, 0.01)),
@@ -1901,11 +1990,15 @@ fn debug_logging_categories() {
     );
     // Categories given with n > 0 but a NULL array, or a NULL name.
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SetDebugLogging(f.c, 1, 1, ptr::null()) },
         fmi2Error,
         &["categories is NULL"],
     );
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SetDebugLogging(f.c, 1, 1, &ptr::null()) },
         fmi2Error,
         &["category name is NULL"],
@@ -1964,6 +2057,8 @@ fn typed_get_and_set() {
     );
     let null: fmi2String = ptr::null();
     f.expect(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2SetString(f.c, &vr(V::label), 1, &null) },
         fmi2Error,
         &["fmi2SetString", "'label' is NULL"],
@@ -2002,6 +2097,8 @@ fn typed_get_and_set() {
     let vrs = [vr(V::steps), vr(V::substeps), vr(V::steps)];
     let mut ints = [0; 3];
     assert_eq!(
+        // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+        // announced length, and the NULL ones are what the layer must refuse.
         unsafe { fmi2GetInteger(f.c, vrs.as_ptr(), 3, ints.as_mut_ptr()) },
         fmi2OK
     );
@@ -2019,6 +2116,8 @@ fn typed_get_and_set() {
     let mut s: fmi2String = ptr::null();
     let one = c"1".as_ptr();
     let before = f.obs();
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     unsafe {
         // One call, one check: `expect` consumes the log.
         let unknown = ["unknown value reference 999"];
@@ -2114,6 +2213,8 @@ fn unsupported_functions_say_so() {
     let mut out = [0.0];
     let mut i = 0;
     let mut s: fmi2String = ptr::null();
+    // SAFETY: the component is live or NULL; each non-NULL pointer points to a local of the
+    // announced length, and the NULL ones are what the layer must refuse.
     unsafe {
         f.expect(
             fmi2GetDirectionalDerivative(
