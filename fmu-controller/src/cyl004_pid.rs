@@ -42,13 +42,13 @@ macro_rules! pid_variables {
             pub enum $name {
                 // ----- locals (values of the last sample) ------------------------------------
                 /// Feedback part K_p e + K_i int(e) + K_d de/dt, after the shifted saturation (V).
-                u_pid = Var::real(0.0).local().discrete().unit(&units::V),
+                u_pid = Var::REAL.local().discrete().unit(&units::V),
                 /// Feed-forward part x_d_dot F_f of eq. (32) (V).
-                u_ff = Var::real(0.0).local().discrete().unit(&units::V),
+                u_ff = Var::REAL.local().discrete().unit(&units::V),
                 /// Integral part K_i int(e) (V).
-                u_i = Var::real(0.0).local().discrete().unit(&units::V),
+                u_i = Var::REAL.local().discrete().unit(&units::V),
                 /// Command before saturation (V).
-                u_unsat = Var::real(0.0).local().discrete().unit(&units::V),
+                u_unsat = Var::REAL.local().discrete().unit(&units::V),
 
                 // ----- parameters --------------------------------------------------------------
                 // Paper: K_p = 420 (V/m, see the module documentation).
@@ -216,7 +216,7 @@ impl PidCore {
     ) -> Result<(), StepError> {
         StepError::check_interval(name, t, h)?;
         let inp = Cyl004Inputs::read(values);
-        if let Some(due) = self.clock.due(values.real(V::TS), t, h) {
+        if let Some(due) = self.clock.due(values.real(V::TS), t, h)? {
             let mut next = self.clone();
             let u_ff = next.load(values, &inp);
             // The wrapped PID's events name it; this module reports its own.

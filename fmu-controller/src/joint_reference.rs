@@ -11,7 +11,7 @@
 //! folder or absolute); outside the table's time range the angles are held with zero
 //! derivatives.
 
-use crate::reference::{parse_table, table_path, Signal, Table, INTERP_NATURAL_SPLINE};
+use crate::reference::{parse_table, Signal, Table, INTERP_NATURAL_SPLINE};
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
@@ -22,29 +22,29 @@ variables! {
     /// Variables of the joint-reference generator.
     pub enum V {
         /// Boom reference angle (rad).
-        x_d_boom = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        x_d_boom = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Boom reference rate (rad/s).
-        x_d_dot_boom = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        x_d_dot_boom = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Boom reference acceleration (rad/s2).
-        x_d_ddot_boom = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        x_d_ddot_boom = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Boom reference jerk (rad/s3).
-        x_d_dddot_boom = Var::real(0.0).output().unit(&units::RAD_PER_S3).nominal(1.0),
+        x_d_dddot_boom = Var::REAL.output().unit(&units::RAD_PER_S3).nominal(1.0),
         /// Stick reference angle (rad).
-        x_d_stick = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        x_d_stick = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Stick reference rate (rad/s).
-        x_d_dot_stick = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        x_d_dot_stick = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Stick reference acceleration (rad/s2).
-        x_d_ddot_stick = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        x_d_ddot_stick = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Stick reference jerk (rad/s3).
-        x_d_dddot_stick = Var::real(0.0).output().unit(&units::RAD_PER_S3).nominal(1.0),
+        x_d_dddot_stick = Var::REAL.output().unit(&units::RAD_PER_S3).nominal(1.0),
         /// Bucket reference angle (rad).
-        x_d_bucket = Var::real(0.0).output().unit(&units::RAD).nominal(1.0),
+        x_d_bucket = Var::REAL.output().unit(&units::RAD).nominal(1.0),
         /// Bucket reference rate (rad/s).
-        x_d_dot_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S).nominal(0.1),
+        x_d_dot_bucket = Var::REAL.output().unit(&units::RAD_PER_S).nominal(0.1),
         /// Bucket reference acceleration (rad/s2).
-        x_d_ddot_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S2).nominal(0.1),
+        x_d_ddot_bucket = Var::REAL.output().unit(&units::RAD_PER_S2).nominal(0.1),
         /// Bucket reference jerk (rad/s3).
-        x_d_dddot_bucket = Var::real(0.0).output().unit(&units::RAD_PER_S3).nominal(1.0),
+        x_d_dddot_bucket = Var::REAL.output().unit(&units::RAD_PER_S3).nominal(1.0),
 
         /// CSV file of the motion, relative to the FMU's resources folder (trench_issa.csv,
         /// trench_ssa.csv are shipped) or absolute; angles in rad.
@@ -96,11 +96,11 @@ pub struct JointReference {
 
 impl JointReference {
     fn load(values: &Values<V>, resources: Option<&Path>) -> Result<[Table; 3], String> {
-        let file = values.string(V::table_file);
-        let path = table_path(file, resources)?;
-        let source = format!("table_file '{file}' ({})", path.display());
-        let text =
-            std::fs::read_to_string(&path).map_err(|e| format!("cannot read {source}: {e}"))?;
+        let fmu_core::resource::ResourceText { text, source } = fmu_core::resource::read_resource(
+            "table_file",
+            values.string(V::table_file),
+            resources,
+        )?;
         let mut tables = Vec::with_capacity(3);
         for column in COLUMNS {
             let (t, y) = parse_table(&text, values.string(column), &source)?;

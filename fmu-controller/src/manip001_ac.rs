@@ -69,13 +69,13 @@ ppc_variables! {
     pub enum V {
         // ----- outputs -----------------------------------------------------------------------
         /// Boom compensation F_D1 (V), eq. (30) (Fig. 11).
-        fd1 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::V),
+        fd1 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::V),
         /// Arm compensation F_D2 (V).
-        fd2 = ::fmu_core::Var::real(0.0).output().discrete().unit(&::fmu_core::units::V),
+        fd2 = ::fmu_core::Var::REAL.output().discrete().unit(&::fmu_core::units::V),
         /// Critic's Q-value of the last sample, eq. (41).
-        q_hat = ::fmu_core::Var::real(0.0).output().discrete(),
+        q_hat = ::fmu_core::Var::REAL.output().discrete(),
         /// Stage cost delta of the last sample, eq. (31).
-        stage_cost = ::fmu_core::Var::real(0.0).output().discrete(),
+        stage_cost = ::fmu_core::Var::REAL.output().discrete(),
 
         // ----- parameters --------------------------------------------------------------------
         /// Offline weights (format manip001_ac/1), relative to the FMU's resources (or absolute).
@@ -261,10 +261,8 @@ impl WeightsFile {
 
 /// Reads and checks the weights file `file` (relative to `resources`, or absolute).
 pub fn load_weights(file: &str, resources: Option<&Path>) -> Result<WeightsFile, String> {
-    let path = fmu_core::resource::resource_file("weights_file", file, resources)?;
-    let source = format!("weights_file '{file}' ({})", path.display());
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {source}: {e}"))?;
-    WeightsFile::parse(&text, &source)
+    let r = fmu_core::resource::read_resource("weights_file", file, resources)?;
+    WeightsFile::parse(&r.text, &r.source)
 }
 
 /// Compensator parameters of one sample.
@@ -523,7 +521,7 @@ impl Model for Manip001Ac {
         let pv = ppc_values(values);
         let p = Params::read(&pv);
         let a = AcParams::read(values);
-        if let Some(due) = self.core.clock.due(p.ts, t, h) {
+        if let Some(due) = self.core.clock.due(p.ts, t, h)? {
             let inp = manip001_inputs!(values, V);
             let mut next = self.clone();
             let u_unsat = next

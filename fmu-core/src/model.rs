@@ -11,6 +11,7 @@ pub struct ModelInfo {
     pub identifier: &'static str,
     /// Human-readable `modelName`.
     pub name: &'static str,
+    /// `description` of `modelDescription.xml`.
     pub description: &'static str,
     /// Which seed paper the model comes from ("002", ...), or "" for utilities.
     pub seed: &'static str,
@@ -24,10 +25,15 @@ pub struct ModelInfo {
 }
 
 #[derive(Debug, Clone, Copy)]
+/// `DefaultExperiment` of `modelDescription.xml`.
 pub struct DefaultExperiment {
+    /// `startTime` (s).
     pub start_time: f64,
+    /// `stopTime` (s).
     pub stop_time: f64,
+    /// `stepSize`: the communication step the model is meant for (s).
     pub step_size: f64,
+    /// `tolerance` (0: omitted).
     pub tolerance: f64,
 }
 
@@ -88,7 +94,9 @@ impl StepError {
 /// serialised for `fmi2SerializeFMUstate`, so everything that affects the future (integrator
 /// states, adaptive estimates, filter memories, sample counters) must be a field.
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    /// The variables, declared once with [`variables!`](crate::variables).
     type Var: VariableSet;
+    /// The static facts of `modelDescription.xml`.
     const INFO: ModelInfo;
 
     /// Builds the model at `fmi2Instantiate` (and `fmi2Reset`) from the start values. Files in
@@ -116,8 +124,13 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         ctx: &mut Ctx<'_>,
     ) -> Result<(), StepError>;
 
-    /// Cross-variable checks after the master set values (e.g. `min_x < max_x`), before they
-    /// are accepted. The default accepts everything the declaration accepts.
+    /// Cross-variable checks (e.g. `min_x < max_x`). Before initialisation ends they run when
+    /// the model initialises (`fmi2ExitInitializationMode`, or a get in initialisation mode
+    /// after a change), so that the order in which a master sets a consistent parameter set
+    /// does not matter; a failure is an `fmi2Error` with this message and the instance stays in
+    /// initialisation mode. After initialisation they run after every set, and a set that
+    /// breaks them is refused and rolled back. The default accepts everything the declaration
+    /// accepts.
     fn validate(_values: &Values<Self::Var>) -> Result<(), String> {
         Ok(())
     }

@@ -68,6 +68,15 @@
 //!   0.49/0.27 m/s without the line losses; with the valve wide open the lines alone allow
 //!   0.127/0.081 m/s. The lines and B act as a linear damper of 19.3 kN·s/m (extending) and
 //!   14.7 kN·s/m (retracting) against the stall forces A1 p_s = 2455 N and A2 p_s = 1185 N.
+//!
+//! # Work per communication step
+//!
+//! One `fmi2DoStep` takes at most `hydraulics::MAX_SUBSTEPS` = 10^6 RK4 sub-steps (about a
+//! second of work), each of the sub-step actually taken (`max_substep`, shorter when the
+//! stiffest mode asks for it). With the default `max_substep = 2e-5 s` the largest step is
+//! therefore 20 s, or less. A longer step is refused with `fmi2Discard` and a message that
+//! names the largest step accepted at that state; the instance keeps its state at `t`, so the
+//! master can retry with shorter steps.
 
 use crate::units::{M2_PER_S, PA_S_PER_M3, PER_K};
 use fmu_core::{
@@ -119,33 +128,33 @@ variables! {
 
         // ----- outputs -------------------------------------------------------------------
         /// Piston position y from mid-stroke (m), +y = extending.
-        y = Var::real(0.0).output().unit(&units::M).nominal(0.1),
+        y = Var::REAL.output().unit(&units::M).nominal(0.1),
         /// Piston velocity dy/dt (m/s).
-        y_dot = Var::real(0.0).output().unit(&units::M_PER_S).nominal(0.1),
+        y_dot = Var::REAL.output().unit(&units::M_PER_S).nominal(0.1),
         /// Pressure p1 of chamber 1, the cap side (Pa).
-        p1 = Var::real(0.0).output().unit(&units::PA).nominal(1e6),
+        p1 = Var::REAL.output().unit(&units::PA).nominal(1e6),
         /// Pressure p2 of chamber 2, the rod side (Pa).
-        p2 = Var::real(0.0).output().unit(&units::PA).nominal(1e6),
+        p2 = Var::REAL.output().unit(&units::PA).nominal(1e6),
         /// Hydraulic force F_H = p1 A1 - p2 A2 (N).
-        f_h = Var::real(0.0).output().unit(&units::N).nominal(1e3),
+        f_h = Var::REAL.output().unit(&units::N).nominal(1e3),
         /// Valve flow Q1 into chamber 1 (m3/s), eq. (5).
-        q1 = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        q1 = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Valve flow Q2 out of chamber 2 (m3/s), eq. (5).
-        q2 = Var::real(0.0).output().unit(&units::M3_PER_S).nominal(1e-4),
+        q2 = Var::REAL.output().unit(&units::M3_PER_S).nominal(1e-4),
         /// Measured oil temperature (K): the tank sensor S4, equal to the input t_oil.
-        temperature = Var::real(0.0).output().unit(&units::K).nominal(300.0),
+        temperature = Var::REAL.output().unit(&units::K).nominal(300.0),
 
         // ----- locals: the temperature-dependent parameters in force ------------------------
         /// Spool position in volts of command x_v (V); equals u with the static valve.
-        x_valve = Var::real(0.0).local().unit(&units::V),
+        x_valve = Var::REAL.local().unit(&units::V),
         /// Bulk modulus at the current oil temperature (Pa).
-        beta_eff = Var::real(0.0).local().unit(&units::PA),
+        beta_eff = Var::REAL.local().unit(&units::PA),
         /// Viscous friction coefficient at the current oil temperature (N.s/m).
-        b_eff = Var::real(0.0).local().unit(&units::N_S_PER_M),
+        b_eff = Var::REAL.local().unit(&units::N_S_PER_M),
         /// Valve gain K_v1 at the current oil temperature (m3/(s.V.Pa0.5)).
-        k_v1_eff = Var::real(0.0).local().unit(&units::ORIFICE_GAIN_PER_V),
+        k_v1_eff = Var::REAL.local().unit(&units::ORIFICE_GAIN_PER_V),
         /// Kinematic viscosity of the oil at the current temperature (m2/s).
-        nu_oil = Var::real(0.0).local().unit(&M2_PER_S),
+        nu_oil = Var::REAL.local().unit(&M2_PER_S),
 
         // ----- parameters: Table 1 (at t_ref) ------------------------------------------------
         // Table 1: M = 14.54 kg (direct measurement).
@@ -588,7 +597,9 @@ impl Model for Cyl004 {
             (mu/mu_ref)^n_line (n = 0: coupler losses independent of viscosity, which the \
             paper's 20 C sine requires). The parameters in force are the locals beta_eff, \
             b_eff, k_v1_eff, nu_oil. Integrated with fixed-step RK4 in sub-steps of at most \
-            max_substep, inputs held over each communication step.",
+            max_substep, inputs held over each communication step. One step takes at most \
+            10^6 sub-steps (at most 20 s with the default max_substep); a longer step is \
+            discarded with a message naming the largest step accepted.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {

@@ -17,6 +17,7 @@
 //! | file `fail` in the resources | `instantiate` | `Err` |
 //! | file `panic` in the resources | `instantiate` | panics |
 //! | `abs(y0) > 10 tau` | `validate` | cross-variable check fails (for the rollback tests) |
+//! | `abs(k y0) > 150` | `validate` | cross-check on a tunable (refused at once after initialisation) |
 //!
 //! The resources folder is visible through `resources_found` (it exists) and `resource_text`
 //! (the contents of `resources/toy.txt`, read at instantiation).
@@ -43,7 +44,7 @@ variables! {
         /// Initial output y0 (fixed); |y0| <= 10 tau.
         y0 = Var::real(0.0).parameter().unit(&units::ONE).range(-100.0, 100.0),
         /// Output y.
-        y = Var::real(0.0).output().unit(&units::ONE),
+        y = Var::REAL.output().unit(&units::ONE),
         /// Number of sub-steps per communication step (tunable).
         substeps = Var::integer(4).tunable().range(1.0, 1000.0),
         /// Hold: while true, y is frozen.
@@ -51,13 +52,13 @@ variables! {
         /// A label, copied into tag.
         label = Var::string("toy").parameter(),
         /// Communication steps taken.
-        steps = Var::integer(0).output(),
+        steps = Var::INTEGER.output(),
         /// Whether the resources folder exists.
-        resources_found = Var::boolean(false).output(),
+        resources_found = Var::BOOLEAN.output(),
         /// Contents of resources/toy.txt ("" without).
-        resource_text = Var::string("").output(),
+        resource_text = Var::STRING.output(),
         /// "label:steps".
-        tag = Var::string("").output(),
+        tag = Var::STRING.output(),
     }
 }
 
@@ -111,7 +112,9 @@ impl Model for Toy {
             if dir.join("fail").exists() {
                 return Err("toy: the resources ask instantiate to fail".into());
             }
-            resource_text = std::fs::read_to_string(dir.join("toy.txt")).unwrap_or_default();
+            resource_text = fmu_core::resource::read_resource("toy.txt", "toy.txt", Some(dir))
+                .map(|r| r.text)
+                .unwrap_or_default();
         }
         ctx.event(format!(
             "toy: instantiated (resources: {})",
@@ -198,6 +201,10 @@ impl Model for Toy {
                 10.0 * tau
             ));
         }
+        let k = values.real(V::k);
+        if (k * y0).abs() > 150.0 {
+            return Err(format!("k y0 = {} exceeds 150 in magnitude", k * y0));
+        }
         Ok(())
     }
 }
@@ -208,7 +215,7 @@ variables! {
         /// Input u.
         u = Var::real(0.0).input(),
         /// Output y.
-        y = Var::real(0.0).output(),
+        y = Var::REAL.output(),
     }
 }
 
