@@ -101,8 +101,8 @@
       <Unknown index="9" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
+      <Unknown index="8" dependencies="1 2 4 5 13 14 15 16 17"/>
+      <Unknown index="9" dependencies="1 4 13 14 15 16 17"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

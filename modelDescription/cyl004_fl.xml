@@ -199,8 +199,8 @@
       <Unknown index="11" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7 8 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="11" dependencies="1 5 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -135,8 +135,8 @@
       <Unknown index="11" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
+      <Unknown index="10" dependencies="1 2 5 6 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="11" dependencies="1 5 16 17 18 19 20 21 22 23 24"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

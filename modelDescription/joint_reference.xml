@@ -104,18 +104,18 @@
       <Unknown index="12" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="1"/>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
+      <Unknown index="1" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="2" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="3" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="4" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="5" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="6" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="7" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="8" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="9" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="10" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="11" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="12" dependencies="13 14 15 16 17 18"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

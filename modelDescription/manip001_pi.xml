@@ -144,10 +144,10 @@
       <Unknown index="18" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
+      <Unknown index="15" dependencies="1 7 25 26 27 28 29 30 31 32"/>
+      <Unknown index="16" dependencies="4 8 25 26 27 28 29 30 31 32"/>
+      <Unknown index="17" dependencies="1 7 25 26 27 28 29 30 31 32"/>
+      <Unknown index="18" dependencies="4 8 25 26 27 28 29 30 31 32"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

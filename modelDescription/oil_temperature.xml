@@ -39,7 +39,7 @@
       <Unknown index="1" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="1"/>
+      <Unknown index="1" dependencies="2 3 4"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

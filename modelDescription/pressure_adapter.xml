@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Pressure adapter (servo load pressure &lt;-&gt; cylinder chamber pressures)" guid="{31a8550e-14e1-1fc0-f3fd-84a31bc322cf}" description="p_load = p1 - area_ratio p2; pa, pb = p_t + (p_s - p_t +/- p_load_in)/2: lets a seed-002 servo controller run on the seed-004 cylinder and back" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Pressure adapter (servo load pressure &lt;-&gt; cylinder chamber pressures)" guid="{7e29437d-8b9e-f4ef-8ff6-95c2fe8fee6e}" description="p_load = p1 - area_ratio p2; pa, pb = p_t + (p_s - p_t +/- p_load_in)/2: lets a seed-002 servo controller run on the seed-004 cylinder and back" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pressure_adapter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -52,14 +52,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
+      <Unknown index="4" dependencies="1 2" dependenciesKind="constant fixed"/>
+      <Unknown index="5" dependencies="3" dependenciesKind="constant"/>
+      <Unknown index="6" dependencies="3" dependenciesKind="constant"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
+      <Unknown index="4" dependencies="1 2 7 8 9"/>
+      <Unknown index="5" dependencies="3 7 8 9"/>
+      <Unknown index="6" dependencies="3 7 8 9"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -133,10 +133,10 @@
       <Unknown index="4" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="1"/>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
+      <Unknown index="1" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
+      <Unknown index="2" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
+      <Unknown index="3" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
+      <Unknown index="4" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

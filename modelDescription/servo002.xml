@@ -156,11 +156,11 @@
       <Unknown index="7" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
+      <Unknown index="3" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="4" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="5" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="6" dependencies="1 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="7" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

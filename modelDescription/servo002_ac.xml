@@ -213,12 +213,12 @@
       <Unknown index="31" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 24 25 26 27 28 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="9" dependencies="1 5 16 17 18 19 20 21 22 23 24 25 26 27 28 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 24 25 26 27 28 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="29" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="30" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="31" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 32 33 34 35 36 37 38 39 40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

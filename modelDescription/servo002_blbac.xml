@@ -250,14 +250,14 @@
       <Unknown index="33" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="9" dependencies="1 5 16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="29" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="30" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="31" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="32" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="33" dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

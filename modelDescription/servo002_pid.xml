@@ -128,8 +128,8 @@
       <Unknown index="9" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
+      <Unknown index="8" dependencies="1 2 5 6 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="9" dependencies="1 5 15 16 17 18 19 20 21 22 23"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -10,11 +10,14 @@
 //!   `pb = p_t + (p_s − p_t − p_load_in)/2`: the chamber pressures of a symmetric ram with a
 //!   critically centred valve (`pa + pb = p_s + p_t`, `pa − pb = p_load_in`).
 //!
-//! The outputs after `doStep(t, h)` are those of the inputs set before it (direct feedthrough,
-//! no delay: in the coupling order the adapter steps between the plant and the controller).
+//! The outputs are direct feedthrough of the inputs (declared with `depends_on`, so the
+//! `ModelStructure` lists them): after `fmi2SetReal` of an input they already follow it at the
+//! same communication point, and after `doStep(t, h)` they are those of the inputs set before
+//! it (no delay: in the coupling order the adapter steps between the plant and the controller).
 
 use fmu_core::{
-    units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
+    units, variables, Ctx, DefaultExperiment, DependencyKind as K, Model, ModelInfo, StepError,
+    Values, Var,
 };
 use serde::{Deserialize, Serialize};
 
@@ -28,11 +31,12 @@ variables! {
         /// Load pressure P_L of a symmetric ram (Pa).
         p_load_in = Var::real(0.0).input().unit(&units::PA),
         /// Load pressure seen by a symmetric-ram controller, p1 − area_ratio · p2 (Pa).
-        p_load = Var::real(0.0).output().unit(&units::PA),
+        p_load = Var::real(0.0).output().unit(&units::PA)
+            .depends_on(&[("p1", K::Constant), ("p2", K::Fixed)]),
         /// Chamber A pressure of the symmetric ram, p_t + (p_s − p_t + p_load_in)/2 (Pa).
-        pa = Var::real(0.0).output().unit(&units::PA),
+        pa = Var::real(0.0).output().unit(&units::PA).depends_on(&[("p_load_in", K::Constant)]),
         /// Chamber B pressure of the symmetric ram, p_t + (p_s − p_t − p_load_in)/2 (Pa).
-        pb = Var::real(0.0).output().unit(&units::PA),
+        pb = Var::real(0.0).output().unit(&units::PA).depends_on(&[("p_load_in", K::Constant)]),
         /// Area ratio A2/A1 of the differential cylinder (1); 1 = symmetric.
         area_ratio = Var::real(1.0).parameter().unit(&units::ONE).range(0.0, 10.0),
         /// Supply pressure of the symmetric ram's valve (Pa).
@@ -79,8 +83,9 @@ impl Model for PressureAdapter {
             pressure: p_load = p1 - area_ratio p2 (area_ratio = A2/A1 gives the differential \
             cylinder's force over its cap area). Load pressure to chambers of a symmetric ram: \
             pa = p_t + (p_s - p_t + p_load_in)/2, pb = p_t + (p_s - p_t - p_load_in)/2. After \
-            doStep(t, h) the outputs are those of the inputs set before the step (direct \
-            feedthrough).",
+            setting an input the outputs follow it at once (direct feedthrough, declared in the \
+            ModelStructure); after doStep(t, h) they are those of the inputs set before the \
+            step.",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
@@ -88,6 +93,11 @@ impl Model for PressureAdapter {
     }
 
     fn initialize(&mut self, values: &mut Values<V>, _ctx: &mut Ctx<'_>) -> Result<(), String> {
+        write(values);
+        Ok(())
+    }
+
+    fn feedthrough(&mut self, values: &mut Values<V>) -> Result<(), String> {
         write(values);
         Ok(())
     }

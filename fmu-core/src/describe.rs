@@ -12,9 +12,12 @@
 //! the packer runs it before it writes anything, so a broken declaration is an error message,
 //! not a broken FMU.
 
-use crate::model::Model;
+use crate::model::{Ctx, Model};
 use crate::units::Unit;
-use crate::vars::{self, Causality, Initial, Kind, Start, Var, Variability, VariableSet};
+use crate::vars::{
+    self, Causality, DependencyKind, Initial, Kind, Start, Value, Values, Var, Variability,
+    VariableSet,
+};
 use quick_xml::events::attributes::Attribute;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::name::QName;
@@ -350,6 +353,75 @@ pub fn is_initial_unknown(var: &Var) -> bool {
     }
 }
 
+/// Sorted 1-based indices of the inputs an output depends on at a communication point, with
+/// their kinds ([`Var::depends_on`]; empty for all but direct-feedthrough outputs).
+pub fn output_dependencies(var: &Var, decls: &[Var]) -> Vec<(usize, DependencyKind)> {
+    let mut deps: Vec<(usize, DependencyKind)> = var
+        .depends_on
+        .iter()
+        .filter_map(|(name, kind)| {
+            decls
+                .iter()
+                .position(|d| d.name == *name)
+                .map(|i| (i + 1, *kind))
+        })
+        .collect();
+    deps.sort_by_key(|(i, _)| *i);
+    deps
+}
+
+/// Sorted 1-based indices of the knowns an initial unknown depends on in initialisation mode:
+/// the inputs its initialisation reads (`inputs`, value references, see
+/// [`initial_input_dependencies`]) or that it is direct feedthrough of, and every variable with
+/// `initial="exact"` that the master can set before or in initialisation (the parameters: the
+/// model's initialisation may read any of them, so all are listed, a safe superset).
+pub fn initial_dependencies(var: &Var, decls: &[Var], inputs: &[usize]) -> Vec<usize> {
+    let feed = output_dependencies(var, decls);
+    let mut deps: Vec<usize> = decls
+        .iter()
+        .enumerate()
+        .filter(|(i, d)| {
+            inputs.contains(i)
+                || feed.iter().any(|(k, _)| k - 1 == *i)
+                || (d.causality != Causality::Input
+                    && effective_initial(d) == Some(Initial::Exact)
+                    && d.settable(crate::vars::Phase::Init))
+        })
+        .map(|(i, _)| i + 1)
+        .collect();
+    deps.sort_unstable();
+    deps
+}
+
+fn index_list(indices: &[usize]) -> String {
+    indices
+        .iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The `<Outputs>` entry of output `i`: `dependencies` always (empty: the output depends on no
+/// input until the next step), `dependenciesKind` when there are dependencies.
+fn output_unknown(i: usize, var: &Var, decls: &[Var]) -> El {
+    let deps = output_dependencies(var, decls);
+    let indices: Vec<usize> = deps.iter().map(|(i, _)| *i).collect();
+    let el = El::new("Unknown")
+        .attr("index", (i + 1).to_string())
+        .attr("dependencies", index_list(&indices));
+    if deps.is_empty() {
+        el
+    } else {
+        el.attr(
+            "dependenciesKind",
+            deps.iter()
+                .map(|(_, k)| k.xml())
+                .collect::<Vec<_>>()
+                .join(" "),
+        )
+    }
+}
+
 fn start_kind(s: &Start) -> Kind {
     match s {
         Start::Real(_) => Kind::Real,
@@ -543,6 +615,21 @@ pub fn declaration_problems(info: &crate::ModelInfo, decls: &[Var]) -> Vec<Strin
         if d.unit.is_some() && d.kind != Kind::Real {
             bad(format!("a {} has no unit", kind_name(d.kind)));
         }
+        if !d.depends_on.is_empty() && d.causality != Causality::Output {
+            bad("only an output can declare input dependencies".to_owned());
+        }
+        for (i, (name, _)) in d.depends_on.iter().enumerate() {
+            match decls.iter().find(|e| e.name == *name) {
+                None => bad(format!("depends on {name:?}, which is not declared")),
+                Some(e) if e.causality != Causality::Input => {
+                    bad(format!("depends on {name:?}, which is not an input"))
+                }
+                Some(_) if d.depends_on[..i].iter().any(|(n, _)| n == name) => {
+                    bad(format!("depends on {name:?} twice"))
+                }
+                Some(_) => {}
+            }
+        }
     }
     // One definition per unit name.
     for u in units_used(decls) {
@@ -660,13 +747,146 @@ fn scalar_variable(vr: usize, d: &Var) -> El {
         .child(type_element(d))
 }
 
-/// The complete `modelDescription.xml` of a model.
+/// The complete `modelDescription.xml` of a model that needs no resource files to initialise
+/// (see [`model_description_with`]).
 pub fn model_description<M: Model>() -> String {
-    description_xml(&M::INFO, <M::Var as VariableSet>::DECLS)
+    model_description_with::<M>(None)
 }
 
-/// [`model_description`] from the parts, for hosts of the declaration that have no model type.
+/// The complete `modelDescription.xml` of a model whose resource files (the FMU's
+/// `resources/` folder) are in `resources`: its initialisation is run to find which inputs the
+/// initial unknowns read ([`initial_input_dependencies`]).
+pub fn model_description_with<M: Model>(resources: Option<&std::path::Path>) -> String {
+    let decls = <M::Var as VariableSet>::DECLS;
+    description_with(&M::INFO, decls, &initial_input_dependencies::<M>(resources))
+}
+
+/// [`model_description`] from the parts, for hosts of the declaration that have no model type:
+/// without the model's code, every initial unknown is taken to read every input in
+/// initialisation mode (the safe superset).
 pub fn description_xml(info: &crate::ModelInfo, decls: &[Var]) -> String {
+    let all: Vec<usize> = input_indices(decls);
+    description_with(info, decls, &vec![all; decls.len()])
+}
+
+fn input_indices(decls: &[Var]) -> Vec<usize> {
+    decls
+        .iter()
+        .enumerate()
+        .filter(|(_, d)| d.causality == Causality::Input)
+        .map(|(i, _)| i)
+        .collect()
+}
+
+/// Changed values for an input, inside its range, for [`initial_input_dependencies`]: across
+/// the whole range of a bounded input (a threshold, a dead band or a saturation hides a
+/// dependency at some values only), around the start value of an unbounded one.
+fn probe_points(d: &Var) -> Vec<Value> {
+    let lo = d.min.unwrap_or(f64::NEG_INFINITY);
+    let hi = d.max.unwrap_or(f64::INFINITY);
+    match d.start {
+        Some(Start::Real(x)) => {
+            let scale = d.nominal.unwrap_or(x.abs().max(1.0));
+            let mut points: Vec<f64> = [0.03, 0.1, 0.21, 0.37, 0.6, 0.9, 1.7]
+                .iter()
+                .flat_map(|f| [x + f * scale, x - f * scale])
+                .collect();
+            if lo.is_finite() && hi.is_finite() {
+                points.extend(
+                    [0.02, 0.13, 0.25, 0.37, 0.5, 0.61, 0.75, 0.89, 0.98]
+                        .map(|f| lo + f * (hi - lo)),
+                );
+            }
+            points
+                .into_iter()
+                .filter(|y| y.is_finite())
+                .map(|y| y.clamp(lo, hi))
+                .filter(|y| *y != x)
+                .map(Value::Real)
+                .collect()
+        }
+        Some(Start::Integer(x)) => [x.saturating_add(1), x.saturating_sub(1)]
+            .into_iter()
+            .filter(|y| (lo..=hi).contains(&f64::from(*y)))
+            .map(Value::Integer)
+            .collect(),
+        Some(Start::Boolean(x)) => vec![Value::Boolean(!x)],
+        Some(Start::String(_)) | None => Vec::new(),
+    }
+}
+
+/// For every variable (by value reference), the inputs (value references) whose value changes
+/// it when the model initialises: found by running the model's own `instantiate` and
+/// `initialize` (as the export layer does in initialisation mode) at the start values and again
+/// with each input moved alone to a few other values in its range. This is what the
+/// `InitialUnknowns` list as input dependencies; the C-API test of every FMU checks it at other
+/// values. When the model cannot be initialised (without its resources, say), or refuses every
+/// probe value of an input, that input counts as read by every initial unknown (the safe
+/// superset).
+pub fn initial_input_dependencies<M: Model>(
+    resources: Option<&std::path::Path>,
+) -> Vec<Vec<usize>> {
+    let decls = <M::Var as VariableSet>::DECLS;
+    let inputs = input_indices(decls);
+    let conservative = vec![inputs.clone(); decls.len()];
+    let start = Values::<M::Var>::start();
+    let run = |model: &M, values: &Values<M::Var>| -> Option<Values<M::Var>> {
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let mut events = Vec::new();
+            let mut ctx = Ctx::new(resources, 0.0, &mut events);
+            let mut m = model.clone();
+            let mut v = values.clone();
+            m.initialize(&mut v, &mut ctx).ok().map(|()| v)
+        }))
+        .ok()
+        .flatten()
+    };
+    let model = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let mut events = Vec::new();
+        M::instantiate(&start, &mut Ctx::new(resources, 0.0, &mut events)).ok()
+    }))
+    .ok()
+    .flatten();
+    let Some(model) = model else {
+        return conservative;
+    };
+    let Some(base) = run(&model, &start) else {
+        return conservative;
+    };
+    let mut deps = vec![Vec::new(); decls.len()];
+    for &i in &inputs {
+        let mut reads = vec![false; decls.len()];
+        let mut tried = 0;
+        for x in probe_points(&decls[i]) {
+            let mut v = start.clone();
+            if let Some(slot) = v.get_mut(i) {
+                *slot = x;
+            }
+            if M::validate(&v).is_err() {
+                continue;
+            }
+            // A value the model refuses to initialise with tells nothing: skipped.
+            if let Some(after) = run(&model, &v) {
+                tried += 1;
+                for (k, r) in reads.iter_mut().enumerate() {
+                    *r |= after.get(k) != base.get(k);
+                }
+            }
+        }
+        if tried == 0 {
+            reads.iter_mut().for_each(|r| *r = true);
+        }
+        for (k, r) in reads.into_iter().enumerate() {
+            if r {
+                deps[k].push(i);
+            }
+        }
+    }
+    deps
+}
+
+/// The description with the given initial input dependencies (per value reference).
+fn description_with(info: &crate::ModelInfo, decls: &[Var], init_inputs: &[Vec<usize>]) -> String {
     let de = &info.default_experiment;
     let co_simulation = El::new("CoSimulation")
         .attr("modelIdentifier", info.identifier)
@@ -711,12 +931,7 @@ pub fn description_xml(info: &crate::ModelInfo, decls: &[Var]) -> String {
             .iter()
             .enumerate()
             .filter(|(_, d)| d.causality == Causality::Output)
-            // No output depends on an input within a communication step.
-            .map(|(i, _)| {
-                El::new("Unknown")
-                    .attr("index", (i + 1).to_string())
-                    .attr("dependencies", "")
-            })
+            .map(|(i, d)| output_unknown(i, d, decls))
             .collect(),
     );
     let initial_unknowns = El::container(
@@ -725,7 +940,12 @@ pub fn description_xml(info: &crate::ModelInfo, decls: &[Var]) -> String {
             .iter()
             .enumerate()
             .filter(|(_, d)| is_initial_unknown(d))
-            .map(|(i, _)| El::new("Unknown").attr("index", (i + 1).to_string()))
+            .map(|(i, d)| {
+                let deps = initial_dependencies(d, decls, &init_inputs[i]);
+                El::new("Unknown")
+                    .attr("index", (i + 1).to_string())
+                    .attr("dependencies", index_list(&deps))
+            })
             .collect(),
     );
     let structure = El::new("ModelStructure")
@@ -1160,10 +1380,144 @@ mod tests {
             .map(|u| u.attrs["index"].as_str())
             .collect();
         assert_eq!(idx, ["8", "9", "10"]);
+        // The toy's initialisation reads no input: every initial unknown lists the six
+        // parameters (m, k, kq, mode, enable, label), no input.
         assert!(iu
             .children
             .iter()
-            .all(|u| !u.attrs.contains_key("dependencies")));
+            .all(|u| u.attrs["dependencies"] == "1 2 3 4 5 6"));
+        assert!(outputs
+            .children
+            .iter()
+            .chain(&iu.children)
+            .all(|u| !u.attrs.contains_key("dependenciesKind")));
+    }
+
+    variables! {
+        /// A gain with one direct-feedthrough output and one sampled output.
+        pub enum FV {
+            /// Gain.
+            g = Var::real(2.0).parameter().range(0.0, 10.0),
+            /// Input a.
+            a = Var::real(0.0).input().range(-1.0, 1.0),
+            /// Input b.
+            b = Var::real(0.0).input(),
+            /// g a + b, direct feedthrough.
+            y = Var::real(0.0).output()
+                .depends_on(&[("b", DependencyKind::Constant), ("a", DependencyKind::Fixed)]),
+            /// b at the last step; initialised from b.
+            z = Var::real(0.0).output(),
+            /// g at the start.
+            w = Var::real(0.0).output(),
+        }
+    }
+
+    #[derive(Clone, serde::Serialize, serde::Deserialize)]
+    struct Feed;
+
+    impl Model for Feed {
+        type Var = FV;
+        const INFO: ModelInfo = ModelInfo {
+            identifier: "feed",
+            ..TestModel::INFO
+        };
+        fn instantiate(_: &Values<FV>, _: &mut Ctx<'_>) -> Result<Self, String> {
+            Ok(Feed)
+        }
+        fn initialize(&mut self, v: &mut Values<FV>, _: &mut Ctx<'_>) -> Result<(), String> {
+            v.set_real(FV::y, v.real(FV::g) * v.real(FV::a) + v.real(FV::b));
+            v.set_real(FV::z, v.real(FV::b));
+            v.set_real(FV::w, v.real(FV::g));
+            Ok(())
+        }
+        fn step(
+            &mut self,
+            v: &mut Values<FV>,
+            _: f64,
+            _: f64,
+            _: &mut Ctx<'_>,
+        ) -> Result<(), StepError> {
+            v.set_real(FV::z, v.real(FV::b));
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn dependencies_follow_the_declaration_and_the_initialisation() {
+        check_declarations::<Feed>().unwrap();
+        let root = parse(&model_description::<Feed>());
+        let attrs = |list: &str| -> Vec<(String, Option<String>)> {
+            root.find(list)[0]
+                .children
+                .iter()
+                .map(|u| {
+                    (
+                        u.attrs["dependencies"].clone(),
+                        u.attrs.get("dependenciesKind").cloned(),
+                    )
+                })
+                .collect()
+        };
+        // Outputs y (4), z (5), w (6): y lists a (2) and b (3) in index order, with their kinds.
+        assert_eq!(
+            attrs("Outputs"),
+            [
+                ("2 3".to_owned(), Some("fixed constant".to_owned())),
+                (String::new(), None),
+                (String::new(), None),
+            ]
+        );
+        // In initialisation: y reads a and b, z reads b, w neither; all list the gain (1).
+        assert_eq!(
+            attrs("InitialUnknowns"),
+            [
+                ("1 2 3".to_owned(), None),
+                ("1 3".to_owned(), None),
+                ("1".to_owned(), None),
+            ]
+        );
+        // Without the model's code, every input counts.
+        let root = parse(&description_xml(&Feed::INFO, FV::DECLS));
+        assert!(root.find("InitialUnknowns")[0]
+            .children
+            .iter()
+            .all(|u| u.attrs["dependencies"] == "1 2 3"));
+    }
+
+    variables! {
+        /// Dependency declarations that are wrong.
+        #[allow(dead_code)]
+        pub enum BadDeps {
+            /// An input.
+            a = Var::real(0.0).input(),
+            /// A parameter.
+            k = Var::real(0.0).parameter(),
+            /// Depends on a parameter, an unknown name and twice on a.
+            y = Var::real(0.0).output().depends_on(&[
+                ("k", DependencyKind::Dependent),
+                ("nope", DependencyKind::Dependent),
+                ("a", DependencyKind::Dependent),
+                ("a", DependencyKind::Dependent),
+            ]),
+            /// A parameter cannot declare dependencies.
+            q = Var::real(0.0).parameter().depends_on(&[("a", DependencyKind::Dependent)]),
+        }
+    }
+
+    #[test]
+    fn wrong_dependency_declarations_are_reported() {
+        let problems = declaration_problems(&TestModel::INFO, BadDeps::DECLS);
+        for needle in [
+            "\"k\", which is not an input",
+            "\"nope\", which is not declared",
+            "\"a\" twice",
+            "only an output can declare input dependencies",
+        ] {
+            assert!(
+                problems.iter().any(|p| p.contains(needle)),
+                "{needle}: {problems:#?}"
+            );
+        }
     }
 
     #[test]

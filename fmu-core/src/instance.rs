@@ -24,7 +24,7 @@ use crate::ffi::*;
 use crate::model::{Ctx, Model, StepError};
 use crate::resource::resource_path;
 use crate::state;
-use crate::vars::{guid, Kind, Phase, Value, Values, Var, VariableSet};
+use crate::vars::{guid, Accepted, Kind, Phase, Value, Values, Var, VariableSet};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::ffi::{CStr, CString};
@@ -210,6 +210,8 @@ pub struct Instance<M: Model> {
     snapshots: HashSet<usize>,
     /// Backing store for the strings `fmi2GetString` returns (valid until the next call).
     strings: Vec<CString>,
+    /// Inputs already reported as clamped to their range (one warning per input and instance).
+    range_warned: HashSet<&'static str>,
 }
 
 /// A per-model tag at the start of every instance: FNV-1a of the model identifier.
@@ -481,6 +483,26 @@ impl<M: Model> Instance<M> {
         Ok(fmi2OK)
     }
 
+    /// After inputs were set between communication steps: if an output is direct feedthrough
+    /// of one of them, the model recomputes its outputs now (in initialisation mode the next
+    /// read initialises the model anyway).
+    fn refresh_feedthrough(&mut self, vrs: &[fmi2ValueReference]) -> Result<(), String> {
+        if self.phase() != Phase::Run {
+            return Ok(());
+        }
+        let decls = decls::<M>();
+        let feeds = vrs.iter().any(|&vr| {
+            let name = decls[vr as usize].name;
+            decls
+                .iter()
+                .any(|d| d.depends_on.iter().any(|(n, _)| *n == name))
+        });
+        if feeds {
+            self.core.model.feedthrough(&mut self.core.values)?;
+        }
+        Ok(())
+    }
+
     fn own_snapshot(&self, s: fmi2FMUstate) -> Result<*mut Core<M>, String> {
         if s.is_null() {
             return Err("the FMU state is NULL".into());
@@ -666,6 +688,7 @@ pub unsafe fn instantiate<M: Model>(
             core,
             snapshots: HashSet::new(),
             strings: Vec::new(),
+            range_warned: HashSet::new(),
         };
         inst.flush(events);
         Box::into_raw(Box::new(inst)).cast()
@@ -902,13 +925,49 @@ macro_rules! setter {
     };
 }
 
-setter!(
-    set_real,
-    "fmi2SetReal",
-    fmi2Real,
-    Kind::Real,
-    |d: &Var, x: f64| { d.check_real(x).map(|()| Value::Real(x)) }
-);
+/// `fmi2SetReal`. An input past its declared range is stored clamped to the range and the call
+/// returns `fmi2Warning`, logged once per input and instance ([`Var::accept_real`]); a
+/// non-finite value, or a parameter outside its range, is an error as for the other setters.
+/// After an input that an output is direct feedthrough of ([`Var::depends_on`]), the model
+/// recomputes those outputs ([`Model::feedthrough`]), so that they are read without a step.
+///
+/// # Safety
+/// See [`with_instance`]; `vr` and `value` must hold `nvr` elements.
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetReal", ALLOW_SET, |inst| {
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let vals = c_slice(value, nvr, "the value array")?;
+            let clamped = std::cell::RefCell::new(Vec::new());
+            let status = inst.set(vrs, vals, Kind::Real, |d: &Var, x: f64| {
+                let accepted = d.accept_real(x)?;
+                if let Accepted::Clamped { warning, .. } = &accepted {
+                    clamped.borrow_mut().push((d.name, warning.clone()));
+                }
+                Ok(Value::Real(accepted.value()))
+            })?;
+            inst.refresh_feedthrough(vrs)?;
+            let clamped = clamped.into_inner();
+            for (name, warning) in &clamped {
+                if inst.range_warned.insert(name) {
+                    inst.log
+                        .status(fmi2Warning, &format!("fmi2SetReal: {warning}"));
+                }
+            }
+            Ok(if clamped.is_empty() {
+                status
+            } else {
+                fmi2Warning
+            })
+        })
+    }
+}
 setter!(
     set_integer,
     "fmi2SetInteger",

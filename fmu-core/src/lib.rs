@@ -19,4 +19,7 @@ pub mod units;
 pub mod vars;
 
 pub use model::{Ctx, DefaultExperiment, Model, ModelInfo, StepError};
-pub use vars::{Causality, Initial, Kind, Start, Value, Values, Var, Variability, VariableSet};
+pub use vars::{
+    Accepted, Causality, DependencyKind, Initial, Kind, Start, Value, Values, Var, Variability,
+    VariableSet,
+};

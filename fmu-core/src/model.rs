@@ -116,6 +116,15 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         ctx: &mut Ctx<'_>,
     ) -> Result<(), StepError>;
 
+    /// Recomputes the outputs that are direct feedthrough of inputs (declared with
+    /// [`Var::depends_on`](crate::Var::depends_on)) from the current values, without advancing
+    /// time. The export layer calls it after the master set such an input between
+    /// communication steps, so that the outputs it reads next are those of the new inputs. The
+    /// default, for models without direct feedthrough, does nothing.
+    fn feedthrough(&mut self, _values: &mut Values<Self::Var>) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Cross-variable checks after the master set values (e.g. `min_x < max_x`), before they
     /// are accepted. The default accepts everything the declaration accepts.
     fn validate(_values: &Values<Self::Var>) -> Result<(), String> {

@@ -58,6 +58,34 @@ pub enum Kind {
     String,
 }
 
+/// How an input enters an output that depends on it (FMI 2.0 `dependenciesKind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DependencyKind {
+    /// Any dependence (no particular structure).
+    Dependent,
+    /// Linear with a constant factor.
+    Constant,
+    /// Linear with a factor that depends only on fixed parameters.
+    Fixed,
+    /// Linear with a factor that depends on tunable parameters.
+    Tunable,
+    /// Linear with a factor that changes only at communication points.
+    Discrete,
+}
+
+impl DependencyKind {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn xml(self) -> &'static str {
+        match self {
+            DependencyKind::Dependent => "dependent",
+            DependencyKind::Constant => "constant",
+            DependencyKind::Fixed => "fixed",
+            DependencyKind::Tunable => "tunable",
+            DependencyKind::Discrete => "discrete",
+        }
+    }
+}
+
 /// A start value, typed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Start {
@@ -83,6 +111,11 @@ pub struct Var {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub nominal: Option<f64>,
+    /// For an output: the inputs (by name) it depends on at a communication point, i.e.
+    /// without a step in between (direct feedthrough), each with how it enters. Empty, the
+    /// default, means the output changes only in `fmi2DoStep` (and in initialisation, from the
+    /// parameters): sampled controllers and integrating plants.
+    pub depends_on: &'static [(&'static str, DependencyKind)],
 }
 
 impl Var {
@@ -103,6 +136,7 @@ impl Var {
             min: None,
             max: None,
             nominal: None,
+            depends_on: &[],
         }
     }
     /// A Real variable with the given start value (a local until a causality is chosen).
@@ -211,6 +245,15 @@ impl Var {
             ..self
         }
     }
+    /// Declares an output as direct feedthrough of the given inputs: after the master sets one of
+    /// them, the export layer has the model recompute its outputs
+    /// ([`Model::feedthrough`](crate::Model::feedthrough)) before they are read, without a step.
+    pub const fn depends_on(self, inputs: &'static [(&'static str, DependencyKind)]) -> Var {
+        Var {
+            depends_on: inputs,
+            ..self
+        }
+    }
     #[doc(hidden)]
     pub const fn named(self, name: &'static str, description: &'static str) -> Var {
         Var {
@@ -262,6 +305,31 @@ impl Var {
         Ok(())
     }
 
+    /// Checks a real value the master sets (`fmi2SetReal`). An input outside its declared range
+    /// is clamped to the range, like a spool at its stop: `Ok` with the clamped value and a
+    /// warning text. A non-finite value stays an error, and every other causality (parameters
+    /// above all) keeps the strict check of [`Var::check_real`].
+    pub fn accept_real(&self, value: f64) -> Result<Accepted, String> {
+        if self.causality != Causality::Input || !value.is_finite() {
+            return self.check_real(value).map(|()| Accepted::Exact(value));
+        }
+        let lo = self.min.unwrap_or(f64::NEG_INFINITY);
+        let hi = self.max.unwrap_or(f64::INFINITY);
+        if (lo..=hi).contains(&value) {
+            return Ok(Accepted::Exact(value));
+        }
+        let clamped = value.clamp(lo, hi);
+        Ok(Accepted::Clamped {
+            value: clamped,
+            warning: format!(
+                "input {} = {value} is outside its range{}: clamped to {clamped} (reported once \
+                 per input and instance)",
+                self.name,
+                self.range_text()
+            ),
+        })
+    }
+
     /// Checks an integer value against this declaration's min/max.
     pub fn check_integer(&self, value: i32) -> Result<(), String> {
         let v = f64::from(value);
@@ -285,6 +353,24 @@ impl Var {
             (Some(a), None) => format!(" [{a}, inf){unit}"),
             (None, Some(b)) => format!(" (-inf, {b}]{unit}"),
             (None, None) => String::new(),
+        }
+    }
+}
+
+/// A real value accepted by [`Var::accept_real`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Accepted {
+    /// Within the range: stored as given.
+    Exact(f64),
+    /// An input past its range edge: stored clamped, with a warning for the host.
+    Clamped { value: f64, warning: String },
+}
+
+impl Accepted {
+    /// The value to store.
+    pub fn value(&self) -> f64 {
+        match self {
+            Accepted::Exact(x) | Accepted::Clamped { value: x, .. } => *x,
         }
     }
 }
@@ -466,7 +552,7 @@ pub fn canonical_declaration(identifier: &str, decls: &[Var]) -> String {
     let mut s = format!("model {identifier}\n");
     for (vr, d) in decls.iter().enumerate() {
         s.push_str(&format!(
-            "{vr} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}\n",
+            "{vr} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
             d.name,
             d.kind,
             d.causality,
@@ -478,6 +564,12 @@ pub fn canonical_declaration(identifier: &str, decls: &[Var]) -> String {
             d.max,
             d.nominal
         ));
+        // Written only when declared, so that the GUIDs of models without direct feedthrough
+        // stay as they were.
+        if !d.depends_on.is_empty() {
+            s.push_str(&format!(" depends_on {:?}", d.depends_on));
+        }
+        s.push('\n');
     }
     s
 }

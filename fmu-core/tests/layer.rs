@@ -1158,6 +1158,58 @@ fn discard_error_and_non_finite_results() {
 }
 
 #[test]
+fn inputs_past_their_range_are_clamped_with_one_warning() {
+    let f = Fmu::new("clamp");
+    // Before initialisation: just past the edge (a solver's finite-difference probe).
+    let past = 1000.0 + 1000.0 * 1.5e-8;
+    let e = f.expect(
+        f.set_real(V::u, past),
+        fmi2Warning,
+        &[
+            "fmi2SetReal",
+            "u = 1000.000015",
+            "[-1000, 1000]",
+            "clamped to 1000",
+        ],
+    );
+    assert_eq!(e.category, "logStatusWarning");
+    f.init();
+    assert_eq!(f.real(V::u), 1000.0);
+    assert_eq!(f.step(0.0, 0.1), fmi2OK);
+    // Well past the other edge: clamped, the status says so again, the log does not.
+    assert_eq!(f.set_real(V::u, -5e6), fmi2Warning);
+    assert_eq!(f.real(V::u), -1000.0);
+    assert_eq!(f.set_reals(&[(V::k, 1.0), (V::u, 1e300)]), fmi2Warning);
+    assert_eq!((f.real(V::u), f.real(V::k)), (1000.0, 1.0));
+    f.assert_quiet();
+    // Inside the range: OK. Non-finite stays an error, and so does a parameter past its range.
+    assert_eq!(f.set_real(V::u, 3.0), fmi2OK);
+    f.expect(
+        f.set_real(V::u, f64::INFINITY),
+        fmi2Error,
+        &["u = inf", "finite"],
+    );
+    f.expect(f.set_real(V::k, 10.5), fmi2Error, &["k = 10.5", "outside"]);
+    assert_eq!(f.real(V::u), 3.0);
+    // The step runs on the clamped value: the same as setting the edge itself.
+    let (a, b) = (Fmu::new("past"), Fmu::new("edge"));
+    a.init();
+    b.init();
+    assert_eq!(a.set_real(V::u, 7e3), fmi2Warning);
+    assert_eq!(b.set_real(V::u, 1000.0), fmi2OK);
+    assert_eq!((a.step(0.0, 0.1), b.step(0.0, 0.1)), (fmi2OK, fmi2OK));
+    assert_eq!(a.real(V::y), b.real(V::y));
+    assert!(a.real(V::y) > 0.0);
+    // Once per instance: the second instance's first clamp warns on its own.
+    let _ = a.log();
+    b.expect(
+        b.set_real(V::u, -1001.0),
+        fmi2Warning,
+        &["u = -1001", "clamped to -1000"],
+    );
+}
+
+#[test]
 fn bad_values_are_refused_and_rolled_back() {
     let f = Fmu::new("values");
     // Before initialisation.
@@ -1242,10 +1294,12 @@ fn bad_values_are_refused_and_rolled_back() {
     assert_eq!(f.step(0.0, 0.1), fmi2OK);
     let before = f.obs();
     f.expect(f.set_real(V::u, f64::NAN), fmi2Error, &["u = NaN"]);
+    // A tunable parameter outside its range is refused; the input in the same call, past its
+    // own range, is rolled back with it and warns of nothing.
     f.expect(
-        f.set_reals(&[(V::k, 1.0), (V::u, 2000.0)]),
+        f.set_reals(&[(V::u, 2000.0), (V::k, 11.0)]),
         fmi2Error,
-        &["u = 2000", "outside"],
+        &["k = 11", "outside"],
     );
     f.expect(
         f.set_integer(V::substeps, 1001),

@@ -165,6 +165,8 @@ struct Host {
     c: fmi2Component,
     sink: Box<Sink>,
     _callbacks: Box<fmi2CallbackFunctions>,
+    /// Whether this instance already logged its one warning for clamping `u`.
+    u_clamp_logged: std::cell::Cell<bool>,
 }
 
 impl Host {
@@ -190,6 +192,7 @@ impl Host {
             c,
             sink,
             _callbacks: cb,
+            u_clamp_logged: std::cell::Cell::new(false),
         }
     }
     fn new() -> Host {
@@ -670,10 +673,14 @@ fn check(
     let fail = |msg: String| Err(format!("{what}: {msg}"));
     let (st, want): (fmi2Status, fmi2Status) = match *op {
         Op::SetU(x) => {
-            let want = expect_set(sh.m, in_range(x, -1000.0, 1000.0));
+            // An input past its range is clamped with a warning; only non-finite is refused.
+            let want = match expect_set(sh.m, x.is_finite()) {
+                s if s == fmi2OK && !in_range(x, -1000.0, 1000.0) => fmi2Warning,
+                s => s,
+            };
             let st = h.set_real(V::u, x);
-            if st == fmi2OK {
-                sh.u = x;
+            if st == fmi2OK || st == fmi2Warning {
+                sh.u = x.clamp(-1000.0, 1000.0);
             }
             (st, want)
         }
@@ -891,7 +898,19 @@ fn check(
     if !STATUSES.contains(&st) {
         return fail(format!("undefined status {st}"));
     }
-    if st != fmi2OK && !log.iter().any(|(s, _)| *s == st) {
+    // A clamped input warns in its log once per instance; later clamps only return the status.
+    let clamp = matches!(op, Op::SetU(_)) && st == fmi2Warning;
+    if clamp
+        && log
+            .iter()
+            .any(|(s, m)| *s == fmi2Warning && m.contains("clamped"))
+    {
+        if h.u_clamp_logged.replace(true) {
+            return fail("the clamp of u was logged twice".to_owned());
+        }
+    } else if clamp && !h.u_clamp_logged.get() {
+        return fail(format!("the first clamp of u was not logged: {log:?}"));
+    } else if st != fmi2OK && !clamp && !log.iter().any(|(s, _)| *s == st) {
         return fail(format!(
             "status {st} without a message of that status: {log:?}"
         ));

@@ -17,7 +17,7 @@ pub struct Entry {
     /// The folder (relative to the workspace root) whose files become the FMU's `resources/`,
     /// used only when it exists.
     pub resources: PathBuf,
-    description: fn() -> String,
+    description: fn(Option<&Path>) -> String,
     documentation: fn() -> String,
     check: fn() -> std::result::Result<(), String>,
 }
@@ -38,7 +38,7 @@ pub fn entry<M: Model>(resources_dir: &str) -> Entry {
         info: M::INFO,
         decls: <M::Var as VariableSet>::DECLS,
         resources: Path::new(resources_dir).join(M::INFO.identifier),
-        description: describe::model_description::<M>,
+        description: describe::model_description_with::<M>,
         documentation: describe::documentation_html::<M>,
         check: describe::check_declarations::<M>,
     }
@@ -49,9 +49,11 @@ impl Entry {
     pub fn identifier(&self) -> &'static str {
         self.info.identifier
     }
-    /// The `modelDescription.xml` text.
+    /// The `modelDescription.xml` text. The model's initialisation is run with its resource
+    /// files from the workspace this binary was built from, to find which inputs its initial
+    /// unknowns read.
     pub fn model_description(&self) -> String {
-        (self.description)()
+        (self.description)(self.resource_dir(&crate::default_root()).as_deref())
     }
     /// The `documentation/index.html` text.
     pub fn documentation(&self) -> String {

@@ -1,0 +1,102 @@
+"""Interoperability with masters other than ours: the declared ModelStructure dependencies
+against what each FMU does through the C API, inputs at their range edge, and the tools of
+docs/interop.md."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+from fmpy.fmi2 import fmi2Error, fmi2OK, fmi2Warning
+
+from tests.fmi_support import instance
+from tests.harness.fmu import LogCollector, UnpackedFmu, status_of
+from tests.interop_probe import declared, measure
+
+pytestmark = pytest.mark.fmu
+
+
+@pytest.fixture
+def fmu(dist_fmu: Path | None):
+    assert dist_fmu is not None
+    f = UnpackedFmu(dist_fmu)
+    yield f
+    f.cleanup()
+
+
+# --- item 1: dependencies -------------------------------------------------------------------
+
+def test_every_unknown_declares_its_dependencies(fmu: UnpackedFmu) -> None:
+    """An absent ``dependencies`` means "depends on all knowns": a master then sees a plant's
+    input -> output as an algebraic loop. Every Unknown writes it."""
+    md = fmu.md
+    unknowns = list(md.outputs) + list(md.initialUnknowns)
+    assert unknowns
+    missing = [u.variable.name for u in unknowns if u.dependencies is None]
+    assert missing == [], f"{fmu.identifier}: no dependencies attribute on {missing}"
+    for u in md.outputs:
+        if u.dependencies:
+            assert u.dependenciesKind is not None
+            assert len(u.dependenciesKind) == len(u.dependencies)
+        assert all(d.causality == "input" for d in u.dependencies), u.variable.name
+
+
+def test_initial_unknowns_list_every_parameter(fmu: UnpackedFmu) -> None:
+    """The parameter part of the InitialUnknowns' dependencies is the documented superset:
+    every variable with initial="exact" the master may set, and nothing else but inputs."""
+    exact = {v.name for v in fmu.md.modelVariables
+             if v.causality == "parameter" and v.initial in (None, "exact")}
+    for u in fmu.md.initialUnknowns:
+        params = {d.name for d in u.dependencies if d.causality != "input"}
+        assert params == exact, f"{fmu.identifier}.{u.variable.name}"
+
+
+def test_declared_dependencies_match_the_c_api(fmu: UnpackedFmu) -> None:
+    """Each input set alone to other values in its range, without a step: an output declared
+    independent of it must not change, and one declared dependent must change for at least one
+    of the values. After initialisation (``<Outputs>``) and in initialisation mode
+    (``<InitialUnknowns>``)."""
+    got, want = measure(fmu), declared(fmu)
+    for mode in ("step", "init"):
+        g, w = getattr(got, mode), getattr(want, mode)
+        wrong = {o: (sorted(g[o]), sorted(w.get(o) or [])) for o in g if g[o] != w.get(o)}
+        assert wrong == {}, f"{fmu.identifier} ({mode}): output: (measured, declared) {wrong}"
+
+
+def test_pressure_adapter_is_direct_feedthrough(dist: Path) -> None:
+    """The one direct-feedthrough model: its outputs follow an input at the same communication
+    point, with the kinds of p_load = p1 - area_ratio p2 and pa, pb = ... +/- p_load_in / 2."""
+    f = UnpackedFmu(dist / "pressure_adapter.fmu")
+    try:
+        kinds = {u.variable.name: dict(zip((d.name for d in u.dependencies), u.dependenciesKind))
+                 for u in f.md.outputs}
+        assert kinds == {"p_load": {"p1": "constant", "p2": "fixed"},
+                         "pa": {"p_load_in": "constant"}, "pb": {"p_load_in": "constant"}}
+        with instance(f) as inst:
+            inst.do_step(0.0, 1e-3)
+            inst.set("p1", 5e6)
+            inst.set("p2", 1e6)
+            inst.set("p_load_in", 2e6)
+            assert inst.get("p_load") == 4e6
+            assert inst.get("pa") == 21e6 / 2 + 1e6
+            inst.do_step(1e-3, 1e-3)
+            assert inst.get("pb") == 21e6 / 2 - 1e6
+    finally:
+        f.cleanup()
+
+
+def test_plant_outputs_wait_for_the_step(dist: Path) -> None:
+    """A plant's outputs change only in doStep: a new command is seen after the step."""
+    f = UnpackedFmu(dist / "servo002.fmu")
+    try:
+        with instance(f) as inst:
+            inst.do_step(0.0, 1e-3)
+            before = [inst.get(o) for o in inst.outputs()]
+            inst.set("u", 5.0)
+            assert [inst.get(o) for o in inst.outputs()] == before
+            inst.do_step(1e-3, 1e-3)
+            inst.do_step(2e-3, 1e-3)
+            assert [inst.get(o) for o in inst.outputs()] != before
+    finally:
+        f.cleanup()
