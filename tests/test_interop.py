@@ -11,7 +11,7 @@ import pytest
 from fmpy.fmi2 import fmi2Error, fmi2OK, fmi2Warning
 
 from tests.fmi_support import instance
-from tests.harness.fmu import LogCollector, UnpackedFmu, status_of
+from tests.harness.fmu import LogCollector, UnpackedFmu
 from tests.interop_probe import declared, measure
 
 pytestmark = pytest.mark.fmu
@@ -98,5 +98,65 @@ def test_plant_outputs_wait_for_the_step(dist: Path) -> None:
             inst.do_step(1e-3, 1e-3)
             inst.do_step(2e-3, 1e-3)
             assert [inst.get(o) for o in inst.outputs()] != before
+    finally:
+        f.cleanup()
+
+
+# --- item 2: inputs at their range edge -------------------------------------------------------
+
+def set_real(inst, name: str, x: float) -> int:
+    """fmi2SetReal of one variable; its status (fmpy's setReal drops fmi2Warning)."""
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import fmi2Real, fmi2ValueReference
+
+    try:
+        return int(inst.slave.fmi2SetReal(inst.slave.component,
+                                          (fmi2ValueReference * 1)(inst.vr(name)), 1,
+                                          (fmi2Real * 1)(x)))
+    except FMICallException as e:
+        return int(e.status)
+
+def test_input_past_its_range_is_clamped_with_one_warning(dist: Path) -> None:
+    """A solver's probe just past a saturated command (u = 10.000000149011612 V on +/-10 V) and a
+    value well past the other edge: stored clamped, fmi2Warning, one log message per input and
+    instance naming the value and the range; NaN stays an error, and so does a parameter."""
+    f = UnpackedFmu(dist / "servo002.fmu")
+    try:
+        u = f.var("u")
+        lo, hi = float(u.min), float(u.max)
+        assert (lo, hi) == (-10.0, 10.0)
+        log = LogCollector()
+        with instance(f, log=log) as inst:
+            inst.do_step(0.0, 1e-3)
+            assert set_real(inst, "u", 10.000000149011612) == fmi2Warning
+            assert inst.get("u") == hi
+            warnings = inst.messages(min_status=fmi2Warning)
+            assert len(warnings) == 1, warnings
+            assert "u = 10.000000149011612" in warnings[0] and "[-10, 10]" in warnings[0]
+            assert "clamped to 10" in warnings[0]
+            assert set_real(inst, "u", -1e9) == fmi2Warning
+            assert inst.get("u") == lo
+            assert len(inst.messages(min_status=fmi2Warning)) == 1, "logged twice"
+            assert set_real(inst, "u", 3.0) == fmi2OK
+            assert set_real(inst, "u", math.nan) == fmi2Error
+            assert inst.get("u") == 3.0
+            inst.do_step(1e-3, 1e-3)
+        # Another instance logs its own first clamp.
+        with instance(f, name="second", log=log) as inst:
+            assert set_real(inst, "u", 11.0) == fmi2Warning
+            assert len(inst.messages(min_status=fmi2Warning)) == 1
+    finally:
+        f.cleanup()
+
+
+def test_parameter_past_its_range_is_still_an_error(dist: Path) -> None:
+    f = UnpackedFmu(dist / "pressure_adapter.fmu")
+    try:
+        with instance(f, init=False) as inst:
+            assert set_real(inst, "area_ratio", 10.5) == fmi2Error
+            assert any("area_ratio = 10.5" in m for m in inst.messages(min_status=fmi2Error))
+            inst.setup(0.0)
+            inst.enter_init()
+            assert inst.get("area_ratio") == 1.0
     finally:
         f.cleanup()

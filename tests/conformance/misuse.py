@@ -53,7 +53,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .ffi import (
-    DISCARD, DO_STEP_STATUS, ERROR, LAST_SUCCESSFUL_TIME, MODEL_EXCHANGE, OK,
+    DISCARD, DO_STEP_STATUS, ERROR, LAST_SUCCESSFUL_TIME, MODEL_EXCHANGE, OK, WARNING,
     PENDING_STATUS, PROTOTYPES, STATUS_NAMES, TERMINATED, Fmu, Instance, Library, Variable,
     ints, reals, unpack, vrs,
 )
@@ -488,17 +488,33 @@ def setter_cases(kind: str) -> list[Case]:
              lambda f, s: has(f, s) and not_settable(f) is not None),
     ]
     if kind == "Real":
-        def bounded(f: Fmu) -> Variable | None:
+        def bounded(f: Fmu, causality: str = "parameter") -> Variable | None:
             return next((v for v in f.variables if v.type == "Real" and v.max is not None
-                         and v.causality in ("input", "parameter") and v.start is not None), None)
+                         and v.causality == causality and v.start is not None), None)
+
+        def clamped(ctx: Ctx) -> Outcome:
+            """An input past its max is stored clamped to it (fmi2Warning): read back where
+            the state allows reading."""
+            v = bounded(ctx.fmu, "input")
+            st = call(ctx, [v.vr], 1, [2 * abs(v.max) + 1.0])
+            if st != WARNING or ctx.state not in _READ:
+                return Outcome(st)
+            buf = (C.c_double * 1)()
+            got = ctx.lib.fmi2GetReal(ctx.inst.c, vrs([v.vr]), 1, buf)
+            ctx.inst.take_log()
+            return Outcome(st, check=(got == OK and buf[0] == v.max),
+                           note=f"{v.name} read back {buf[0]}, max {v.max}")
         for label, x in (("NaN", math.nan), ("+inf", math.inf), ("-inf", -math.inf)):
             cases.append(Case(fn, f"{label} into a settable variable", "bad values",
                               lambda ctx, x=x: Outcome(call(ctx, [settable(ctx).vr], 1, [x])),
                               ERROR, has))
-        cases.append(Case(fn, "above the declared max", "bad values",
+        cases.append(Case(fn, "a parameter above its declared max", "bad values",
                           lambda ctx: Outcome(call(ctx, [bounded(ctx.fmu).vr], 1,
                                                    [2 * abs(bounded(ctx.fmu).max) + 1.0])),
                           ERROR, lambda f, s: bounded(f) is not None))
+        cases.append(Case(fn, "an input above its declared max (clamped, fmi2Warning)",
+                          "bad values", clamped, WARNING,
+                          lambda f, s: bounded(f, "input") is not None))
         cases.append(Case(fn, "two values, the second NaN (rolled back whole)", "bad values",
                           lambda ctx: Outcome(call(ctx, [settable(ctx).vr, settable(ctx).vr], 2,
                                                    [_start_value(settable(ctx)), math.nan])),
@@ -862,7 +878,8 @@ def run_case(ctx: Ctx, case: Case) -> str | None:
     now = probe_state(inst)
     if now != expected_state:
         problems.append(f"state afterwards {now}, expected {expected_state}")
-    if out.status != OK and readable and now == ctx.state:
+    # A warning (an input clamped to its range) stores the value; only a refusal must not.
+    if out.status not in (OK, WARNING) and readable and now == ctx.state:
         after = snapshot(inst, ctx.fmu)
         if after != before:
             problems.append("a rejected call changed variable values")
