@@ -100,10 +100,19 @@ fn parameter_set_element<'a>(
     })
 }
 
-/// The `.ssv` document of a component's parameter values, or `None` when it has none.
-pub fn parameter_set(component: &Component) -> Option<String> {
+/// The name of every parameter set of a scenario: the scenario's id. Each component's `.ssv`
+/// carries its own values under this one name, so that a master that applies one named set
+/// (ecos: the set chosen at init) gets every component's values, and a master that applies
+/// every binding (libcosim, the harness) is unaffected.
+pub fn parameter_set_name(scenario: &Scenario) -> &str {
+    &scenario.id
+}
+
+/// The `.ssv` document of a component's parameter values (a set named `set_name`, see
+/// [`parameter_set_name`]), or `None` when it has none.
+pub fn parameter_set(set_name: &str, component: &Component) -> Option<String> {
     let set = parameter_set_element(
-        &component.name,
+        set_name,
         component.parameters.iter().map(|(n, v)| (n.clone(), v)),
     )?;
     Some(
@@ -132,7 +141,7 @@ pub fn system_parameter_set(scenario: &Scenario) -> Option<String> {
 
 /// The `<ssd:ParameterBindings>` of a component: the one place that decides how parameter
 /// values reach the importer ([`BINDING`]).
-fn parameter_bindings(component: &Component, binding: Binding) -> Option<Element> {
+fn parameter_bindings(set_name: &str, component: &Component, binding: Binding) -> Option<Element> {
     if component.parameters.is_empty() {
         return None;
     }
@@ -142,7 +151,7 @@ fn parameter_bindings(component: &Component, binding: Binding) -> Option<Element
         }
         Binding::Inline => Element::new("ssd:ParameterBinding").child(
             Element::new("ssd:ParameterValues").child(parameter_set_element(
-                &component.name,
+                set_name,
                 component.parameters.iter().map(|(n, v)| (n.clone(), v)),
             )?),
         ),
@@ -187,7 +196,7 @@ pub fn system_structure(scenario: &Scenario, models: &[Entry], binding: Binding)
         if !connectors.is_empty() {
             component = component.child(Element::new("ssd:Connectors").children(connectors));
         }
-        if let Some(b) = parameter_bindings(c, binding) {
+        if let Some(b) = parameter_bindings(parameter_set_name(scenario), c, binding) {
             component = component.child(b);
         }
         elements = elements.child(component);
@@ -266,7 +275,7 @@ pub fn ssp_bytes(scenario: &Scenario, models: &[Entry], fmu_dir: &Path) -> Resul
     }
     if BINDING == Binding::SourceFile {
         for c in &scenario.components {
-            if let Some(ssv) = parameter_set(c) {
+            if let Some(ssv) = parameter_set(parameter_set_name(scenario), c) {
                 zip.file(&ssv_path(&c.name), ssv.as_bytes(), false)?;
             }
         }
@@ -456,6 +465,12 @@ mod tests {
             .map(|(_, a)| a["value"].as_str())
             .collect();
         assert_eq!(values, ["0.06", "20.0"]);
+        let names: Vec<_> = els
+            .iter()
+            .filter(|(p, _)| p.ends_with("ssd:ParameterValues/ssv:ParameterSet"))
+            .map(|(_, a)| a["name"].as_str())
+            .collect();
+        assert_eq!(names, ["toy_loop", "toy_loop"]);
         assert!(els
             .iter()
             .any(|(p, _)| p.ends_with("ssv:Parameter/ssv:Integer")));
@@ -464,10 +479,11 @@ mod tests {
     #[test]
     fn parameter_sets() {
         let s = toy();
-        let ssv = parameter_set(&s.components[2]).unwrap();
+        let ssv = parameter_set(parameter_set_name(&s), &s.components[2]).unwrap();
         let els = elements(&ssv);
         assert_eq!(els[0].0, "ssv:ParameterSet");
-        assert_eq!(els[0].1["name"], "plant");
+        // Named after the scenario, not the component (one name for every component's set).
+        assert_eq!(els[0].1["name"], "toy_loop");
         assert_eq!(els[0].1["version"], "1.0");
         let params: Vec<_> = els
             .iter()
@@ -475,7 +491,7 @@ mod tests {
             .map(|(_, a)| a["name"].as_str())
             .collect();
         assert_eq!(params, ["m", "segments"]);
-        assert!(parameter_set(&s.components[1]).is_none());
+        assert!(parameter_set(parameter_set_name(&s), &s.components[1]).is_none());
         let all = system_parameter_set(&s).unwrap();
         let names: Vec<_> = elements(&all)
             .into_iter()
@@ -527,6 +543,16 @@ mod tests {
         )
         .unwrap();
         assert_eq!(fmu, "toy_plant");
+        // One set name in every .ssv of the archive: a master applying one named set gets all.
+        for ssv in [
+            "resources/plant.ssv",
+            "resources/ref.ssv",
+            "resources/all-parameters.ssv",
+        ] {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut zip.by_name(ssv).unwrap(), &mut text).unwrap();
+            assert_eq!(elements(&text)[0].1["name"], "toy_loop", "{ssv}");
+        }
         let json: serde_json::Value =
             serde_json::from_slice(&std::fs::read(dir.join("toy_loop.json")).unwrap()).unwrap();
         assert_eq!(json["ssp"], "toy_loop.ssp");
