@@ -5,6 +5,9 @@ docs/interop.md."""
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -160,3 +163,63 @@ def test_parameter_past_its_range_is_still_an_error(dist: Path) -> None:
             assert inst.get("area_ratio") == 1.0
     finally:
         f.cleanup()
+
+
+# --- item 3: one parameter-set name per scenario ----------------------------------------------
+
+def test_every_parameter_set_is_named_after_its_scenario(dist: Path) -> None:
+    """ecos applies one named set: with every component's set named after the scenario,
+    ``init(parameter_set=<scenario id>)`` applies all of them (tests/test_ecos.py runs it).
+    The harness and libcosim apply every binding whatever its name."""
+    import xml.etree.ElementTree as ET
+
+    ssps = sorted(dist.glob("*.ssp"))
+    assert ssps
+    for ssp in ssps:
+        with zipfile.ZipFile(ssp) as z:
+            sets = [n for n in z.namelist() if n.endswith(".ssv")]
+            assert sets, ssp.name
+            names = {n: ET.fromstring(z.read(n)).get("name") for n in sets}
+        assert set(names.values()) == {ssp.stem}, (ssp.name, names)
+
+
+# --- item 4: fmu-manipulation-toolbox's checker -------------------------------------------------
+
+def _fmutool() -> Path:
+    tool = Path(sys.executable).parent / "fmutool"
+    if not tool.exists():
+        pytest.fail(f"{tool} is missing: fmu-manipulation-toolbox (requirements.txt) is not "
+                    f"installed; run scripts/setup")
+    return tool
+
+
+def _fmutool_problems(fmu_path: Path) -> list[str]:
+    """``fmutool -check``'s ERROR and WARNING lines (it exits 0 either way)."""
+    out = subprocess.run([str(_fmutool()), "-input", str(fmu_path), "-check"],
+                         capture_output=True, text=True, timeout=120)
+    text = out.stdout + out.stderr
+    assert "FMU Manipulation Toolbox version" in text, text
+    problems = [line for line in text.splitlines()
+                if line.startswith(("ERROR", "WARNING", "CRITICAL"))]
+    if not problems:
+        assert out.returncode == 0, text
+        assert "No semantic error" in text and "seems to be compliant" in text, text
+    return problems
+
+
+def test_fmutool_check_passes(dist_fmu: Path | None) -> None:
+    assert dist_fmu is not None
+    assert _fmutool_problems(dist_fmu) == []
+
+
+def test_fmutool_check_can_fail(dist: Path, tmp_path: Path) -> None:
+    """A model description with a misspelt causality: the checker reports it."""
+    bad = tmp_path / "pressure_adapter.fmu"
+    with zipfile.ZipFile(dist / "pressure_adapter.fmu") as src, \
+            zipfile.ZipFile(bad, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "modelDescription.xml":
+                data = data.replace(b'causality="output"', b'causality="outptu"')
+            dst.writestr(item, data)
+    assert any("not an output" in p for p in _fmutool_problems(bad))

@@ -1,0 +1,108 @@
+"""A third SSP master: ecos (pip ``ecospy``), running the shipped ``.ssp`` files unmodified,
+against libcosim. Both are fixed-step Jacobi masters with the same sample instants, so their
+metrics must agree within ``AGREEMENT``; the harness's own master (Gauss-Seidel) is compared
+with libcosim in test_closed_loop.py.
+
+Measured relative differences of max|e|, mean|e| and RMSE (ecos against libcosim): about 1e-12
+for the seed-002 and seed-004 loops and the swap with the pressure adapter, 1e-9 for seed 001,
+1e-6 for seed 003, 2e-5 for the seed-000 SMC trench. ecos adds up its time (t += h), libcosim
+counts steps, so the communication points differ by about 1e-13 s; the loops amplify that by
+their sensitivity. ``AGREEMENT`` = 1e-3 leaves room for that and is far below what a lost
+parameter set does (cyl004_sine_30c_pid without its sets: mean |e| 0.040 m against 0.00033 m;
+tested below).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tests.harness import cosim, ecos, metrics
+from tests.harness.result import SimResult
+from tests.harness.scenario import Scenario, load_scenario
+from tests.harness.ssp import extracted_ssp
+
+pytestmark = pytest.mark.fmu
+
+AGREEMENT = 1e-3
+COMPARED = ("max_abs_error", "mean_abs_error", "rmse")
+
+# One scenario per seed, and the swap that runs through the direct-feedthrough adapter.
+SCENARIOS = {
+    "000": "excavator000_trench_smc",
+    "001": "manip001_sine_pi",
+    "002": "servo_sine_pid",
+    "003": "boom003_sine_pid",
+    "004": "cyl004_sine_30c_pid",
+    "swap": "swap_cyl004_pid_on_servo_sine",
+}
+
+
+def _runs(dist: Path, scenario_id: str) -> tuple[Scenario, SimResult, SimResult]:
+    sc = load_scenario(dist / f"{scenario_id}.json")
+    with extracted_ssp(sc.ssp) as system:
+        return sc, cosim.run(sc, system), ecos.run(sc, system)
+
+
+def _disagreements(sc: Scenario, a: SimResult, b: SimResult,
+                   axes: list[str] | None = None) -> list[str]:
+    ma, mb = metrics.compute_metrics(a, sc), metrics.compute_metrics(b, sc)
+    out = []
+    for ax in axes or list(ma):
+        for name in COMPARED:
+            x, y = ma[ax][name], mb[ax][name]
+            if not abs(y - x) <= AGREEMENT * abs(x):
+                out.append(f"{ax}.{name}: libcosim {x:.6g}, ecos {y:.6g}")
+    return out
+
+
+def test_ecos_loads():
+    ecos.load()
+    assert ecos.version() == "0.7.2"
+
+
+@pytest.mark.parametrize("seed", sorted(SCENARIOS))
+def test_ecos_agrees_with_libcosim(dist: Path, seed: str) -> None:
+    sc, a, b = _runs(dist, SCENARIOS[seed])
+    assert len(a.time) == len(b.time) == sc.n_steps + 1
+    assert np.max(np.abs(a.time - b.time)) < 1e-9
+    assert _disagreements(sc, a, b) == []
+
+
+def test_ecos_without_the_parameter_set_disagrees(dist: Path) -> None:
+    """The agreement check sees a master that applies no parameter set (ecos's default when it
+    is not told a set name; what it did when each component's set had its own name)."""
+    sc = load_scenario(dist / "cyl004_sine_30c_pid.json")
+    with extracted_ssp(sc.ssp) as system:
+        a = cosim.run(sc, system)
+        with pytest.raises(ecos.EcosError, match="did not apply parameters"):
+            ecos.run(sc, system, parameter_set="plant")
+        # Read back nothing (no set named): the run itself shows the lost parameters.
+        b = ecos.run(sc, system, parameter_set=None)
+    assert _disagreements(sc, a, b)
+    mean = metrics.compute_metrics(b, sc)["y"]["mean_abs_error"]
+    assert mean > 10 * metrics.compute_metrics(a, sc)["y"]["mean_abs_error"]
+
+
+TSBLF = "excavator000_trench_tsblf"
+TSBLF_REASON = ("the TSBLF trench is on the edge of stability in a Jacobi master: from about 1.5 s "
+                "libcosim's run grows an oscillation and leaves F1 (a strict expected failure in "
+                "test_closed_loop.py) that ecos's run does not grow. Up to 1.5 s the joints agree "
+                "to 1e-6 rad; that difference is there from the start, more than the 1e-13 s "
+                "offset of the communication points explains, so the two masters' "
+                "initialisation differs slightly (not found out which way); the steady phase "
+                "cannot agree")
+
+
+def test_tsblf_trench_agrees_only_before_libcosims_oscillation(dist: Path) -> None:
+    sc, a, b = _runs(dist, TSBLF)
+    joints = [ax.measured for ax in sc.axes if ax.name in ("q_boom", "q_stick", "q_bucket")]
+    assert len(joints) == 3
+    early = a.time <= 1.5
+    for q in joints:
+        assert np.max(np.abs(a[q][early] - b[q][early])) < 1e-5, q
+    steady = [ax.name for ax in sc.axes if ax.name.endswith("_steady")]
+    assert _disagreements(sc, a, b, steady), f"XPASS: the steady phase agrees now ({TSBLF_REASON})"
+    pytest.xfail(TSBLF_REASON)
