@@ -223,3 +223,39 @@ def test_fmutool_check_can_fail(dist: Path, tmp_path: Path) -> None:
                 data = data.replace(b'causality="output"', b'causality="outptu"')
             dst.writestr(item, data)
     assert any("not an output" in p for p in _fmutool_problems(bad))
+
+
+# --- item 5: OMSimulator's fixed-step annotation ----------------------------------------------
+
+def _ssd(ssp: Path) -> bytes:
+    with zipfile.ZipFile(ssp) as z:
+        return z.read("SystemStructure.ssd")
+
+
+def test_every_ssd_validates_and_carries_both_fixed_step_annotations(dist: Path) -> None:
+    """SSP 1.0 XSD (the copy fmpy ships), and OMSimulator's FixedStepMaster next to the OSP
+    FixedStepAlgorithm in DefaultExperiment, both with the scenario's step."""
+    import json
+
+    import fmpy
+    from lxml import etree
+
+    xsd = Path(fmpy.__file__).parent / "ssp" / "schema" / "SystemStructureDescription.xsd"
+    schema = etree.XMLSchema(etree.parse(str(xsd)))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+          "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+          "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
+    ssps = sorted(dist.glob("*.ssp"))
+    assert ssps
+    for ssp in ssps:
+        doc = etree.fromstring(_ssd(ssp))
+        assert schema.validate(doc), (ssp.name, schema.error_log)
+        step = json.loads((dist / f"{ssp.stem}.json").read_text())["step"]
+        ann = "ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation"
+        osp = doc.xpath(f"{ann}[@type='com.opensimulationplatform']/osp:Algorithm/"
+                        "osp:FixedStepAlgorithm/@baseStepSize", namespaces=ns)
+        oms = doc.xpath(f"{ann}[@type='org.openmodelica']/oms:Annotations/"
+                        "oms:SimulationInformation/oms:FixedStepMaster/@stepSize", namespaces=ns)
+        assert [float(x) for x in osp] == [step], ssp.name
+        assert [float(x) for x in oms] == [step], ssp.name

@@ -23,6 +23,9 @@ pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescriptio
 pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 pub const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+/// OMSimulator's annotation namespace, as its own SSD files declare it.
+pub const NS_OMS: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 /// The SSD's name inside the archive.
 pub const SSD_FILE: &str = "SystemStructure.ssd";
@@ -218,26 +221,35 @@ pub fn system_structure(scenario: &Scenario, models: &[Entry], binding: Binding)
             }),
         ));
     }
+    // The fixed step, once for each master that needs it spelt its own way: libcosim reads
+    // the OSP annotation, OMSimulator's command line its FixedStepMaster (without it the
+    // import fails).
+    let osp = Element::new("ssc:Annotation")
+        .attr("type", "com.opensimulationplatform")
+        .child(Element::new("osp:Algorithm").child(
+            Element::new("osp:FixedStepAlgorithm").real_attr("baseStepSize", scenario.step),
+        ));
+    let oms = Element::new("ssc:Annotation")
+        .attr("type", "org.openmodelica")
+        .child(
+            Element::new("oms:Annotations").child(
+                Element::new("oms:SimulationInformation").child(
+                    Element::new("oms:FixedStepMaster")
+                        .attr("description", "oms-ma")
+                        .real_attr("stepSize", scenario.step),
+                ),
+            ),
+        );
     let experiment = Element::new("ssd:DefaultExperiment")
         .real_attr("startTime", scenario.start_time)
         .real_attr("stopTime", scenario.stop_time)
-        .child(
-            Element::new("ssd:Annotations").child(
-                Element::new("ssc:Annotation")
-                    .attr("type", "com.opensimulationplatform")
-                    .child(
-                        Element::new("osp:Algorithm").child(
-                            Element::new("osp:FixedStepAlgorithm")
-                                .real_attr("baseStepSize", scenario.step),
-                        ),
-                    ),
-            ),
-        );
+        .child(Element::new("ssd:Annotations").child(osp).child(oms));
     let root = Element::new("ssd:SystemStructureDescription")
         .attr("xmlns:ssd", NS_SSD)
         .attr("xmlns:ssc", NS_SSC)
         .attr("xmlns:ssv", NS_SSV)
         .attr("xmlns:osp", NS_OSP)
+        .attr("xmlns:oms", NS_OMS)
         .attr("version", "1.0")
         .attr("name", scenario.id.as_str())
         .attr(
@@ -448,6 +460,31 @@ mod tests {
             .find(|(p, _)| p.ends_with("osp:FixedStepAlgorithm"))
             .unwrap();
         assert_eq!(step.1["baseStepSize"], "0.001");
+        // OMSimulator's fixed-step master, next to the OSP annotation, with the same step.
+        let exp = "ssd:SystemStructureDescription/ssd:DefaultExperiment/ssd:Annotations";
+        let types: Vec<_> = els
+            .iter()
+            .filter(|(p, _)| *p == format!("{exp}/ssc:Annotation"))
+            .map(|(_, a)| a["type"].as_str())
+            .collect();
+        assert_eq!(types, ["com.opensimulationplatform", "org.openmodelica"]);
+        let oms = format!(
+            "{exp}/ssc:Annotation/oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster"
+        );
+        let master: Vec<_> = els.iter().filter(|(p, _)| *p == oms).collect();
+        assert_eq!(master.len(), 1);
+        assert_eq!(master[0].1["stepSize"], "0.001");
+        assert_eq!(master[0].1["description"], "oms-ma");
+        assert_eq!(root.1["xmlns:oms"], NS_OMS);
+        // Another step is written as that step.
+        let fine = toy().time(0.0, 1.0, 5e-4);
+        let els = elements(&system_structure(&fine, &models, Binding::SourceFile).unwrap());
+        let steps: Vec<_> = els
+            .iter()
+            .filter(|(p, _)| p.ends_with("FixedStepMaster") || p.ends_with("FixedStepAlgorithm"))
+            .map(|(_, a)| a.get("stepSize").or(a.get("baseStepSize")).unwrap().clone())
+            .collect();
+        assert_eq!(steps, ["0.0005", "0.0005"]);
     }
 
     #[test]
