@@ -119,8 +119,8 @@ pub fn fmu_bytes(entry: &Entry, lib_dir: &Path, root: &Path) -> Result<Vec<u8>> 
     if !lib.is_file() {
         return Err(Error(format!(
             "model {id}: shared library {} is missing; build it with \
-             `cargo build --release -p fmu-plant -p fmu-controller --examples` \
-             (an example named lib{id} with crate-type cdylib)",
+             `scripts/build-fmus` (or `cargo build --release -p fmu-plant -p fmu-controller \
+             --examples`; an example named lib{id} with crate-type cdylib)",
             lib.display()
         )));
     }
