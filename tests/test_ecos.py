@@ -3,9 +3,10 @@ against libcosim. Both are fixed-step Jacobi masters with the same sample instan
 metrics must agree within ``AGREEMENT``; the harness's own master (Gauss-Seidel) is compared
 with libcosim in test_closed_loop.py.
 
-Measured relative differences of max|e|, mean|e| and RMSE (ecos against libcosim): about 1e-12
-for the seed-002 and seed-004 loops and the swap with the pressure adapter, 1e-9 for seed 001,
-1e-6 for seed 003, 2e-5 for the seed-000 SMC trench. ecos adds up its time (t += h), libcosim
+Every scenario in dist/ runs in both. Measured relative differences of max|e|, mean|e| and RMSE
+(ecos against libcosim): 1e-14 to 1e-9 for most, 5e-8 and 4e-7 for seed 003, 3e-4 for the
+seed-000 SMC trench, 7e-4 for the servo PID on the cylinder's poly reference; the scenarios
+that part further are in ``DISAGREE``, each with why. ecos adds up its time (t += h), libcosim
 counts steps, so the communication points differ by about 1e-13 s; the loops amplify that by
 their sensitivity. ``AGREEMENT`` = 1e-3 leaves room for that and is far below what a lost
 parameter set does (cyl004_sine_30c_pid without its sets: mean |e| 0.040 m against 0.00033 m;
@@ -23,21 +24,48 @@ from tests.harness import cosim, ecos, metrics
 from tests.harness.result import SimResult
 from tests.harness.scenario import Scenario, load_scenario
 from tests.harness.ssp import extracted_ssp
+from tests.conftest import dist_dir
 
 pytestmark = pytest.mark.fmu
 
 AGREEMENT = 1e-3
+TSBLF = "excavator000_trench_tsblf"
 COMPARED = ("max_abs_error", "mean_abs_error", "rmse")
 
-# One scenario per seed, and the swap that runs through the direct-feedthrough adapter.
-SCENARIOS = {
-    "000": "excavator000_trench_smc",
-    "001": "manip001_sine_pi",
-    "002": "servo_sine_pid",
-    "003": "boom003_sine_pid",
-    "004": "cyl004_sine_30c_pid",
-    "swap": "swap_cyl004_pid_on_servo_sine",
+# The scenarios whose ecos run does not agree with libcosim's, and why. Measured worst relative
+# difference of max|e|, mean|e| or RMSE over the axes, ecos against libcosim, in brackets. The
+# other 59 scenarios agree within 1e-7, except the seed-003 PID (4e-7), the seed-000 SMC trench
+# (3e-4, nominal and not) and the servo-PID-on-cylinder swap on the poly reference (7e-4).
+BLF_TRENCH = ("the barrier-Lyapunov trench controllers (TSBLF, TLBLF) are on the edge of "
+              "stability in a Jacobi master: the two masters' runs part in the steady phase "
+              "(see test_tsblf_trench_agrees_only_before_libcosims_oscillation)")
+RIG_NOISE = ("the seed-001 rig adds sensor noise, and the runs part by 1 to 5 % (the noise-free "
+             "manip001_sine_* scenarios agree to 1e-9); why the two masters see different noise "
+             "is not found out")
+DISAGREE = {
+    "excavator000_trench_tlblf": BLF_TRENCH + " [0.18]",
+    "excavator000_trench_tlblf_nominal": BLF_TRENCH + " [0.25]",
+    "excavator000_trench_tsblf_nominal": BLF_TRENCH + " [59]",
+    "excavator000_trench_ssa_tsblf": BLF_TRENCH + " [8.4]",
+    "manip001_rig_ac": RIG_NOISE + " [0.013]",
+    "manip001_rig_ac_frozen": RIG_NOISE + " [0.053]",
+    "manip001_rig_pi": RIG_NOISE + " [0.040]",
+    "manip001_rig_ppc": RIG_NOISE + " [0.039]",
 }
+
+
+def _scenario_params() -> list:
+    """Every scenario in dist/ (the TSBLF trench has its own test below); the ones in
+    ``DISAGREE`` are strict expected failures."""
+    ids = sorted(p.name[: -len(".json")] for p in dist_dir().glob("*.json")
+                 if not p.name.endswith(".family.json")) if dist_dir().is_dir() else []
+    out = []
+    for sid in ids:
+        if sid == TSBLF:
+            continue
+        marks = [pytest.mark.xfail(strict=True, reason=DISAGREE[sid])] if sid in DISAGREE else []
+        out.append(pytest.param(sid, marks=marks, id=sid))
+    return out or [pytest.param(None, id="none")]
 
 
 def _runs(dist: Path, scenario_id: str) -> tuple[Scenario, SimResult, SimResult]:
@@ -63,9 +91,10 @@ def test_ecos_loads():
     assert ecos.version() == "0.7.2"
 
 
-@pytest.mark.parametrize("seed", sorted(SCENARIOS))
-def test_ecos_agrees_with_libcosim(dist: Path, seed: str) -> None:
-    sc, a, b = _runs(dist, SCENARIOS[seed])
+@pytest.mark.parametrize("scenario_id", _scenario_params())
+def test_ecos_agrees_with_libcosim(dist: Path, scenario_id: str | None) -> None:
+    assert scenario_id is not None
+    sc, a, b = _runs(dist, scenario_id)
     assert len(a.time) == len(b.time) == sc.n_steps + 1
     assert np.max(np.abs(a.time - b.time)) < 1e-9
     assert _disagreements(sc, a, b) == []
@@ -86,7 +115,6 @@ def test_ecos_without_the_parameter_set_disagrees(dist: Path) -> None:
     assert mean > 10 * metrics.compute_metrics(a, sc)["y"]["mean_abs_error"]
 
 
-TSBLF = "excavator000_trench_tsblf"
 TSBLF_REASON = ("the TSBLF trench is on the edge of stability in a Jacobi master: from about 1.5 s "
                 "libcosim's run grows an oscillation and leaves F1 (a strict expected failure in "
                 "test_closed_loop.py) that ecos's run does not grow. Up to 1.5 s the joints agree "
