@@ -39,9 +39,11 @@ COMPARED = ("max_abs_error", "mean_abs_error", "rmse")
 BLF_TRENCH = ("the barrier-Lyapunov trench controllers (TSBLF, TLBLF) are on the edge of "
               "stability in a Jacobi master: the two masters' runs part in the steady phase "
               "(see test_tsblf_trench_agrees_only_before_libcosims_oscillation)")
-RIG_NOISE = ("the seed-001 rig adds sensor noise, and the runs part by 1 to 5 % (the noise-free "
-             "manip001_sine_* scenarios agree to 1e-9); why the two masters see different noise "
-             "is not found out")
+RIG_NOISE = ("the seed-001 rig's sensor noise is keyed by the bits of the communication time "
+             "(t.to_bits() in fmu-plant/src/manip001.rs); ecos sums its time, libcosim counts "
+             "steps, so 6261 of the 6281 times of manip001_rig_pi differ (by up to 4e-12 s) and "
+             "the two masters draw different noise: the runs part by 1 to 5 % (the noise-free "
+             "manip001_sine_* scenarios agree to 1e-9)")
 DISAGREE = {
     "excavator000_trench_tlblf": BLF_TRENCH + " [0.18]",
     "excavator000_trench_tlblf_nominal": BLF_TRENCH + " [0.25]",
