@@ -124,6 +124,15 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         ctx: &mut Ctx<'_>,
     ) -> Result<(), StepError>;
 
+    /// Recomputes the outputs that are direct feedthrough of inputs (declared with
+    /// [`Var::depends_on`](crate::Var::depends_on)) from the current values, without advancing
+    /// time. The export layer calls it after the master set such an input between
+    /// communication steps, so that the outputs it reads next are those of the new inputs. The
+    /// default, for models without direct feedthrough, does nothing.
+    fn feedthrough(&mut self, _values: &mut Values<Self::Var>) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Cross-variable checks (e.g. `min_x < max_x`). Before initialisation ends they run when
     /// the model initialises (`fmi2ExitInitializationMode`, or a get in initialisation mode
     /// after a change), so that the order in which a master sets a consistent parameter set

@@ -23,6 +23,9 @@ pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescriptio
 pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 pub const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+/// OMSimulator's annotation namespace, as its own SSD files declare it.
+pub const NS_OMS: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 /// The SSD's name inside the archive.
 pub const SSD_FILE: &str = "SystemStructure.ssd";
@@ -100,10 +103,19 @@ fn parameter_set_element<'a>(
     })
 }
 
-/// The `.ssv` document of a component's parameter values, or `None` when it has none.
-pub fn parameter_set(component: &Component) -> Option<String> {
+/// The name of every parameter set of a scenario: the scenario's id. Each component's `.ssv`
+/// carries its own values under this one name, so that a master that applies one named set
+/// (ecos: the set chosen at init) gets every component's values, and a master that applies
+/// every binding (libcosim, the harness) is unaffected.
+pub fn parameter_set_name(scenario: &Scenario) -> &str {
+    &scenario.id
+}
+
+/// The `.ssv` document of a component's parameter values (a set named `set_name`, see
+/// [`parameter_set_name`]), or `None` when it has none.
+pub fn parameter_set(set_name: &str, component: &Component) -> Option<String> {
     let set = parameter_set_element(
-        &component.name,
+        set_name,
         component.parameters.iter().map(|(n, v)| (n.clone(), v)),
     )?;
     Some(
@@ -132,7 +144,7 @@ pub fn system_parameter_set(scenario: &Scenario) -> Option<String> {
 
 /// The `<ssd:ParameterBindings>` of a component: the one place that decides how parameter
 /// values reach the importer ([`BINDING`]).
-fn parameter_bindings(component: &Component, binding: Binding) -> Option<Element> {
+fn parameter_bindings(set_name: &str, component: &Component, binding: Binding) -> Option<Element> {
     if component.parameters.is_empty() {
         return None;
     }
@@ -142,7 +154,7 @@ fn parameter_bindings(component: &Component, binding: Binding) -> Option<Element
         }
         Binding::Inline => Element::new("ssd:ParameterBinding").child(
             Element::new("ssd:ParameterValues").child(parameter_set_element(
-                &component.name,
+                set_name,
                 component.parameters.iter().map(|(n, v)| (n.clone(), v)),
             )?),
         ),
@@ -187,7 +199,7 @@ pub fn system_structure(scenario: &Scenario, models: &[Entry], binding: Binding)
         if !connectors.is_empty() {
             component = component.child(Element::new("ssd:Connectors").children(connectors));
         }
-        if let Some(b) = parameter_bindings(c, binding) {
+        if let Some(b) = parameter_bindings(parameter_set_name(scenario), c, binding) {
             component = component.child(b);
         }
         elements = elements.child(component);
@@ -209,26 +221,35 @@ pub fn system_structure(scenario: &Scenario, models: &[Entry], binding: Binding)
             }),
         ));
     }
+    // The fixed step, once for each master that needs it spelt its own way: libcosim reads
+    // the OSP annotation, OMSimulator's command line its FixedStepMaster (without it the
+    // import fails).
+    let osp = Element::new("ssc:Annotation")
+        .attr("type", "com.opensimulationplatform")
+        .child(Element::new("osp:Algorithm").child(
+            Element::new("osp:FixedStepAlgorithm").real_attr("baseStepSize", scenario.step),
+        ));
+    let oms = Element::new("ssc:Annotation")
+        .attr("type", "org.openmodelica")
+        .child(
+            Element::new("oms:Annotations").child(
+                Element::new("oms:SimulationInformation").child(
+                    Element::new("oms:FixedStepMaster")
+                        .attr("description", "oms-ma")
+                        .real_attr("stepSize", scenario.step),
+                ),
+            ),
+        );
     let experiment = Element::new("ssd:DefaultExperiment")
         .real_attr("startTime", scenario.start_time)
         .real_attr("stopTime", scenario.stop_time)
-        .child(
-            Element::new("ssd:Annotations").child(
-                Element::new("ssc:Annotation")
-                    .attr("type", "com.opensimulationplatform")
-                    .child(
-                        Element::new("osp:Algorithm").child(
-                            Element::new("osp:FixedStepAlgorithm")
-                                .real_attr("baseStepSize", scenario.step),
-                        ),
-                    ),
-            ),
-        );
+        .child(Element::new("ssd:Annotations").child(osp).child(oms));
     let root = Element::new("ssd:SystemStructureDescription")
         .attr("xmlns:ssd", NS_SSD)
         .attr("xmlns:ssc", NS_SSC)
         .attr("xmlns:ssv", NS_SSV)
         .attr("xmlns:osp", NS_OSP)
+        .attr("xmlns:oms", NS_OMS)
         .attr("version", "1.0")
         .attr("name", scenario.id.as_str())
         .attr(
@@ -266,7 +287,7 @@ pub fn ssp_bytes(scenario: &Scenario, models: &[Entry], fmu_dir: &Path) -> Resul
     }
     if BINDING == Binding::SourceFile {
         for c in &scenario.components {
-            if let Some(ssv) = parameter_set(c) {
+            if let Some(ssv) = parameter_set(parameter_set_name(scenario), c) {
                 zip.file(&ssv_path(&c.name), ssv.as_bytes(), false)?;
             }
         }
@@ -439,6 +460,31 @@ mod tests {
             .find(|(p, _)| p.ends_with("osp:FixedStepAlgorithm"))
             .unwrap();
         assert_eq!(step.1["baseStepSize"], "0.001");
+        // OMSimulator's fixed-step master, next to the OSP annotation, with the same step.
+        let exp = "ssd:SystemStructureDescription/ssd:DefaultExperiment/ssd:Annotations";
+        let types: Vec<_> = els
+            .iter()
+            .filter(|(p, _)| *p == format!("{exp}/ssc:Annotation"))
+            .map(|(_, a)| a["type"].as_str())
+            .collect();
+        assert_eq!(types, ["com.opensimulationplatform", "org.openmodelica"]);
+        let oms = format!(
+            "{exp}/ssc:Annotation/oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster"
+        );
+        let master: Vec<_> = els.iter().filter(|(p, _)| *p == oms).collect();
+        assert_eq!(master.len(), 1);
+        assert_eq!(master[0].1["stepSize"], "0.001");
+        assert_eq!(master[0].1["description"], "oms-ma");
+        assert_eq!(root.1["xmlns:oms"], NS_OMS);
+        // Another step is written as that step.
+        let fine = toy().time(0.0, 1.0, 5e-4);
+        let els = elements(&system_structure(&fine, &models, Binding::SourceFile).unwrap());
+        let steps: Vec<_> = els
+            .iter()
+            .filter(|(p, _)| p.ends_with("FixedStepMaster") || p.ends_with("FixedStepAlgorithm"))
+            .map(|(_, a)| a.get("stepSize").or(a.get("baseStepSize")).unwrap().clone())
+            .collect();
+        assert_eq!(steps, ["0.0005", "0.0005"]);
     }
 
     #[test]
@@ -456,6 +502,12 @@ mod tests {
             .map(|(_, a)| a["value"].as_str())
             .collect();
         assert_eq!(values, ["0.06", "20.0"]);
+        let names: Vec<_> = els
+            .iter()
+            .filter(|(p, _)| p.ends_with("ssd:ParameterValues/ssv:ParameterSet"))
+            .map(|(_, a)| a["name"].as_str())
+            .collect();
+        assert_eq!(names, ["toy_loop", "toy_loop"]);
         assert!(els
             .iter()
             .any(|(p, _)| p.ends_with("ssv:Parameter/ssv:Integer")));
@@ -464,10 +516,11 @@ mod tests {
     #[test]
     fn parameter_sets() {
         let s = toy();
-        let ssv = parameter_set(&s.components[2]).unwrap();
+        let ssv = parameter_set(parameter_set_name(&s), &s.components[2]).unwrap();
         let els = elements(&ssv);
         assert_eq!(els[0].0, "ssv:ParameterSet");
-        assert_eq!(els[0].1["name"], "plant");
+        // Named after the scenario, not the component (one name for every component's set).
+        assert_eq!(els[0].1["name"], "toy_loop");
         assert_eq!(els[0].1["version"], "1.0");
         let params: Vec<_> = els
             .iter()
@@ -475,7 +528,7 @@ mod tests {
             .map(|(_, a)| a["name"].as_str())
             .collect();
         assert_eq!(params, ["m", "segments"]);
-        assert!(parameter_set(&s.components[1]).is_none());
+        assert!(parameter_set(parameter_set_name(&s), &s.components[1]).is_none());
         let all = system_parameter_set(&s).unwrap();
         let names: Vec<_> = elements(&all)
             .into_iter()
@@ -527,6 +580,16 @@ mod tests {
         )
         .unwrap();
         assert_eq!(fmu, "toy_plant");
+        // One set name in every .ssv of the archive: a master applying one named set gets all.
+        for ssv in [
+            "resources/plant.ssv",
+            "resources/ref.ssv",
+            "resources/all-parameters.ssv",
+        ] {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut zip.by_name(ssv).unwrap(), &mut text).unwrap();
+            assert_eq!(elements(&text)[0].1["name"], "toy_loop", "{ssv}");
+        }
         let json: serde_json::Value =
             serde_json::from_slice(&std::fs::read(dir.join("toy_loop.json")).unwrap()).unwrap();
         assert_eq!(json["ssp"], "toy_loop.ssp");
