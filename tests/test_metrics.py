@@ -164,3 +164,51 @@ def test_window_restricts_every_metric_and_the_barriers() -> None:
     assert early["mean_abs_error"] == 1.0 and early["barrier_violations"] == 5.0
     with pytest.raises(ValueError, match="no sample"):
         m.axis_metrics(res, Axis("y", "c.r", "p.y", window=(2.0, 3.0)))
+
+
+def test_reversals_count_turning_points_beyond_the_dead_band() -> None:
+    t = np.linspace(0.0, 1.0, 10_001)
+    # A 4 Hz square wave between -1 and 1: 8 half periods, 7 moves; the first sets the
+    # direction, the other 6 reverse it.
+    sq = np.where(np.floor(8 * t) % 2 == 0, 1.0, -1.0)[:-1]
+    assert m.reversals(sq) == 6
+    assert m.reversal_rate(t[:-1], sq) == pytest.approx(6 / t[-2])
+    # The same wave sampled at 10x fewer points: the count does not depend on the sampling.
+    assert m.reversals(sq[::10]) == 6
+    # A 3 Hz sine of amplitude 0.5: 6 turning points in 1 s.
+    assert m.reversals(0.5 * np.sin(2 * np.pi * 3 * t)) == 6
+    # Dither below the dead band on a slow ramp counts none; the ramp reverses once.
+    ramp = np.concatenate([np.linspace(-0.5, 0.5, 500), np.linspace(0.5, 0.0, 500)])
+    dither = 0.009 * np.where(np.arange(1000) % 2 == 0, 1.0, -1.0)
+    assert m.reversals(ramp + dither) == 1
+    # Dither beyond the dead band counts at every sample after the first move.
+    assert m.reversals(0.05 * np.where(np.arange(101) % 2 == 0, 1.0, -1.0)) == 99
+    assert m.reversals(np.zeros(10)) == 0
+    assert m.reversals(np.array([])) == 0
+    with pytest.raises(ValueError):
+        m.reversals(sq, deadband=0.0)
+
+
+def test_total_variation_rate() -> None:
+    t = np.linspace(0.0, 2.0, 2001)
+    # Once from -1 to 1 and back in 2 s: variation 4, 2 per second.
+    u = np.interp(t, [0.0, 1.0, 2.0], [-1.0, 1.0, -1.0])
+    assert m.total_variation_rate(t, u) == pytest.approx(2.0)
+    assert m.total_variation_rate(t, np.full_like(t, 0.3)) == 0.0
+
+
+def test_axis_valve_activity_needs_named_commands() -> None:
+    t = np.linspace(0.0, 1.0, 1001)
+    sig = {"ref.r": np.zeros_like(t), "plant.y": np.zeros_like(t),
+           "c.u1": np.where(np.floor(20 * t) % 2 == 0, 1.0, -1.0),  # 10 Hz square
+           "c.u2": 0.1 * np.sin(2 * np.pi * t)}
+    res = SimResult("test", t, sig)
+    ms = m.axis_metrics(res, Axis("x", "ref.r", "plant.y", commands=("c.u1", "c.u2")))
+    # The worse of the two commands: u1 moves 20 times by 2 (the sample at t = 1 s starts a
+    # 21st half period), 19 of them reversals, in 1 s.
+    assert ms["command_reversals"] == pytest.approx(19.0)
+    assert ms["command_variation"] == pytest.approx(40.0)
+    win = m.axis_metrics(res, Axis("x", "ref.r", "plant.y", window=(0.5, 1.0),
+                                   commands=("c.u2",)))
+    assert win["command_reversals"] == pytest.approx(1 / 0.5)
+    assert "command_reversals" not in m.axis_metrics(res, Axis("x", "ref.r", "plant.y"))

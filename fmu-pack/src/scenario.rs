@@ -106,6 +106,10 @@ pub struct Axis {
     /// model): its control input and what the paper's figures show beside it (a compensation,
     /// an estimate). Empty: the controller's `u`, when it has one.
     pub plot: Vec<String>,
+    /// The actuator commands behind the axis (`component.variable`, Real, computed by the
+    /// model; plotted too): the `command_variation` and `command_reversals` metrics (valve
+    /// activity) are computed over them. Empty: those metrics are not computed.
+    pub commands: Vec<String>,
 }
 
 /// The metrics a band can limit.
@@ -125,10 +129,17 @@ pub enum Metric {
     Overshoot,
     SettlingTime,
     BarrierViolations,
+    /// Total variation of the axis's commands per second: max over its commands of
+    /// sum |u_i - u_(i-1)| / duration (1/s; full stroke = 2 for a command in [-1, 1]).
+    CommandVariation,
+    /// Direction reversals of the axis's commands per second: max over its commands of the
+    /// number of turning points beyond a dead band, divided by the duration (1/s; see
+    /// tests/harness/metrics.py).
+    CommandReversals,
 }
 
 impl Metric {
-    pub const ALL: [Metric; 10] = [
+    pub const ALL: [Metric; 12] = [
         Metric::MaxAbsError,
         Metric::MeanAbsError,
         Metric::ErrorRange,
@@ -139,6 +150,8 @@ impl Metric {
         Metric::Overshoot,
         Metric::SettlingTime,
         Metric::BarrierViolations,
+        Metric::CommandVariation,
+        Metric::CommandReversals,
     ];
     /// The name in the sidecar.
     pub fn name(self) -> &'static str {
@@ -153,6 +166,8 @@ impl Metric {
             Metric::Overshoot => "overshoot",
             Metric::SettlingTime => "settling_time",
             Metric::BarrierViolations => "barrier_violations",
+            Metric::CommandVariation => "command_variation",
+            Metric::CommandReversals => "command_reversals",
         }
     }
 }
@@ -304,6 +319,7 @@ impl Scenario {
             upper: None,
             window: None,
             plot: Vec::new(),
+            commands: Vec::new(),
         });
         self
     }
@@ -311,6 +327,17 @@ impl Scenario {
     pub fn plot(mut self, signal: &str) -> Scenario {
         if let Some(axis) = self.axes.last_mut() {
             axis.plot.push(signal.to_owned());
+        }
+        self
+    }
+    /// Names `signal` as an actuator command of the axis added last (see [`Axis::commands`]);
+    /// it is plotted as well.
+    pub fn command(mut self, signal: &str) -> Scenario {
+        if let Some(axis) = self.axes.last_mut() {
+            axis.commands.push(signal.to_owned());
+            if !axis.plot.iter().any(|p| p == signal) {
+                axis.plot.push(signal.to_owned());
+            }
         }
         self
     }
@@ -724,6 +751,13 @@ impl Scenario {
             {
                 p.push(format!("{at}: the axis has no barrier"));
             }
+            if matches!(
+                b.metric,
+                Metric::CommandVariation | Metric::CommandReversals
+            ) && axis.commands.is_empty()
+            {
+                p.push(format!("{at}: the axis names no command"));
+            }
             if b.source.trim().is_empty() {
                 p.push(format!("{at}: the source of the number is missing"));
             }
@@ -888,6 +922,8 @@ struct AxisJson<'a> {
     window: Option<[f64; 2]>,
     #[serde(skip_serializing_if = "<[String]>::is_empty")]
     plot: &'a [String],
+    #[serde(skip_serializing_if = "<[String]>::is_empty")]
+    commands: &'a [String],
 }
 
 fn bound_json(b: &Option<Bound>) -> Option<Json> {
@@ -908,6 +944,7 @@ impl<'a> From<&'a Axis> for AxisJson<'a> {
             upper: bound_json(&a.upper),
             window: a.window.map(|(from, to)| [from, to]),
             plot: &a.plot,
+            commands: &a.commands,
         }
     }
 }
@@ -1126,6 +1163,10 @@ mod tests {
         assert_problem(
             &toy().band(Metric::BarrierViolations, "y", Limit::Max(0.0), "s"),
             "no barrier",
+        );
+        assert_problem(
+            &toy().band(Metric::CommandReversals, "y", Limit::Max(8.0), "s"),
+            "names no command",
         );
         let s = toy()
             .axis("y2", "ref.r", "plant.y", "m")

@@ -182,6 +182,7 @@ def run_family(fam: Family, which: str = "fmpy") -> FamilyRun:
 
 
 TABLE_METRICS = ("max_abs_error", "mean_abs_error", "std_abs_error", "rmse")
+ACTIVITY_METRICS = ("command_variation", "command_reversals")
 
 
 def _label(fam: Family, sc: Scenario) -> str:
@@ -196,10 +197,15 @@ def markdown(run: FamilyRun) -> str:
     for axis in axes:
         unit = next(a.unit for a in fam.scenarios[0].axes if a.name == axis)
         scale, shown = (1e3, "mm") if unit == "m" else (1.0, unit)
-        head = " | ".join(f"{mt} ours | paper" for mt in TABLE_METRICS)
+        # Valve activity next to the tracking error, where the axis names its commands.
+        activity = [mt for mt in ACTIVITY_METRICS
+                    if any(mt in run.metrics[sc.id][axis] for sc in fam.scenarios)]
+        head = " | ".join([f"{mt} ours | paper" for mt in TABLE_METRICS]
+                          + [f"{mt} (1/s)" for mt in activity])
         lines += [f"## axis {axis} ({shown})", "",
                   f"| controller | scenario | {head} | bands |",
-                  "|---|---|" + "---|---|" * len(TABLE_METRICS) + "---|"]
+                  "|---|---|" + "---|---|" * len(TABLE_METRICS) + "---|" * len(activity)
+                  + "---|"]
         for sc in fam.scenarios:
             vals = run.metrics[sc.id][axis]
             paper = fam.paper.get(sc.id, ("", {}))[1]
@@ -208,6 +214,7 @@ def markdown(run: FamilyRun) -> str:
                 ours = f"{vals[mt] * scale:.4g}"
                 p = f"{paper[mt] * scale:.4g}" if mt in paper else ""
                 cells.append(f"{ours} | {p}")
+            cells += [f"{vals[mt]:.4g}" if mt in vals else "" for mt in activity]
             vs = checks.verdicts(run.band_checks(sc.id, axis), run.master)
             failed = [v for v in vs if not v.check.holds]
             unexpected = [v for v in vs if not v.ok]

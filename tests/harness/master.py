@@ -50,7 +50,7 @@ def recorded_signals(sc: Scenario, extra: Sequence[str] = ()) -> list[str]:
     for ax in sc.axes:
         names += [ax.reference, ax.measured]
         names += [b for b in (ax.lower, ax.upper) if isinstance(b, str)]
-        names += list(ax.plot)
+        names += list(ax.plot) + list(ax.commands)
     names += list(extra)
     return list(dict.fromkeys(names))
 

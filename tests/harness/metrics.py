@@ -14,6 +14,17 @@ relative_rmse    rmse / sqrt((1/N) sum_i reference_i^2): how closely an estimate
 overshoot        % of the step by which measured passes the final reference (step references)
 settling_time    time from start after which |e| stays within the settling band
 barrier_violations  number of samples with measured outside [lower, upper]
+command_variation   valve activity: max over the axis's commands u of sum_i |u_i - u_(i-1)| / T,
+                 T the duration of the axis's window (1/s; a command in [-1, 1] moving once
+                 from one end to the other adds 2)
+command_reversals   valve activity: max over the axis's commands of the number of direction
+                 reversals / T (1/s). A reversal is counted with a dead band d
+                 (REVERSAL_DEADBAND = 0.02, 1 % of the [-1, 1] stroke): the command's
+                 direction is the sign of its last move of more than d away from its last
+                 extreme; a reversal is a change of that direction. Moves smaller than d
+                 (numerical dither, a sample-and-hold ripple) never count, and a slow monotone
+                 ramp counts none however its increments are sampled.
+The two command metrics are computed only for an axis that names its commands.
 
 About sigma: eq. (40) subtracts mu (the mean of |e|) from the *signed* e_i. That is what
 ``std_error`` computes. It is not a standard deviation of anything: for a zero-mean error it is
@@ -34,8 +45,10 @@ from .scenario import Axis, Band, Scenario
 
 METRICS = (
     "max_abs_error", "mean_abs_error", "error_range", "std_error", "std_abs_error", "rmse", "relative_rmse",
-    "overshoot", "settling_time", "barrier_violations",
+    "overshoot", "settling_time", "barrier_violations", "command_variation", "command_reversals",
 )
+# Dead band of a direction reversal, in command units (commands are fractions of the stroke).
+REVERSAL_DEADBAND = 0.02
 Signal = np.ndarray | float
 
 
@@ -125,6 +138,57 @@ def barrier_violations(measured: np.ndarray, lower: Signal | None, upper: Signal
     return int(np.count_nonzero(bad))
 
 
+def total_variation_rate(time: np.ndarray, u: np.ndarray) -> float:
+    """sum |u_i - u_(i-1)| over the samples, divided by the duration time[-1] - time[0]."""
+    u = np.asarray(u, dtype=float)
+    duration = float(time[-1] - time[0])
+    if len(u) < 2 or duration <= 0.0:
+        return 0.0
+    return float(np.sum(np.abs(np.diff(u)))) / duration
+
+
+def reversals(u: np.ndarray, deadband: float = REVERSAL_DEADBAND) -> int:
+    """Number of direction reversals of ``u`` with hysteresis ``deadband``.
+
+    Walks the samples keeping the current direction (+1, -1 or not yet known) and the extreme
+    reached in it: a move of more than ``deadband`` against the direction from that extreme is
+    a reversal (the direction flips and the extreme restarts there); until a direction is
+    known, a move of more than ``deadband`` from the first sample sets it."""
+    if deadband <= 0.0:
+        raise ValueError("deadband must be > 0")
+    u = np.asarray(u, dtype=float)
+    if len(u) == 0:
+        return 0
+    direction = 0
+    extreme = float(u[0])
+    count = 0
+    for x in u[1:]:
+        x = float(x)
+        if direction == 0:
+            if abs(x - extreme) > deadband:
+                direction = 1 if x > extreme else -1
+                extreme = x
+        elif direction > 0:
+            if x > extreme:
+                extreme = x
+            elif extreme - x > deadband:
+                direction, extreme, count = -1, x, count + 1
+        else:
+            if x < extreme:
+                extreme = x
+            elif x - extreme > deadband:
+                direction, extreme, count = 1, x, count + 1
+    return count
+
+
+def reversal_rate(time: np.ndarray, u: np.ndarray, deadband: float = REVERSAL_DEADBAND) -> float:
+    """Direction reversals of ``u`` (see :func:`reversals`) per second of ``time``."""
+    duration = float(time[-1] - time[0])
+    if duration <= 0.0:
+        return 0.0
+    return reversals(u, deadband) / duration
+
+
 def _bound(result: SimResult, b: str | float | None) -> Signal | None:
     if b is None:
         return None
@@ -159,6 +223,10 @@ def axis_metrics(result: SimResult, axis: Axis, settle_fraction: float = 0.02) -
         "overshoot": overshoot(r, y),
         "settling_time": settling_time(time, e, band),
     }
+    if axis.commands:
+        us = [np.asarray(result[c])[keep] for c in axis.commands]
+        out["command_variation"] = max(total_variation_rate(time, u) for u in us)
+        out["command_reversals"] = max(reversal_rate(time, u) for u in us)
     if axis.lower is not None or axis.upper is not None:
         def cut(b: Signal | None) -> Signal | None:
             return b[keep] if isinstance(b, np.ndarray) else b

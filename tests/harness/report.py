@@ -58,7 +58,8 @@ def markdown_table(sc: Scenario, metrics: dict[str, dict[str, float]],
     for axis, values in metrics.items():
         for metric, value in values.items():
             unit = {"overshoot": "%", "settling_time": "s", "barrier_violations": "samples",
-                    "relative_rmse": "1"}.get(
+                    "relative_rmse": "1", "command_variation": "1/s",
+                    "command_reversals": "1/s"}.get(
                 metric, units.get(axis, ""))
             bands = [b for b in sc.bands if b.axis == axis and b.metric == metric]
             if not bands:

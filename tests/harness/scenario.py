@@ -45,6 +45,8 @@ class Axis:
     # Signals plotted under the tracking (the control input, a compensation, an estimate);
     # empty: the controller's `u`.
     plot: tuple[str, ...] = ()
+    # The actuator commands behind the axis (valve activity metrics); empty: none computed.
+    commands: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -139,6 +141,7 @@ def _axis(d: dict[str, Any]) -> Axis:
         upper=d.get("upper"),
         window=(float(d["window"][0]), float(d["window"][1])) if "window" in d else None,
         plot=tuple(str(x) for x in d.get("plot", ())),
+        commands=tuple(str(x) for x in d.get("commands", ())),
     )
 
 
@@ -233,7 +236,7 @@ def validate_scenario(sc: Scenario) -> None:
             raise ValueError(f"{sc.id}: parameters for unknown component {c!r}")
     names = {a.name for a in sc.axes}
     for ax in sc.axes:
-        for q in (ax.reference, ax.measured, *ax.plot):
+        for q in (ax.reference, ax.measured, *ax.plot, *ax.commands):
             if split_var(q)[0] not in comps:
                 raise ValueError(f"{sc.id}: axis {ax.name} names unknown component in {q}")
     for b in sc.bands:
