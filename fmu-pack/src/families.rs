@@ -21,50 +21,71 @@ pub fn all() -> Vec<Family> {
 /// [`crate::scenarios000::TRANSIENT_END`]), and per joint the TSBLF's overshoot and time to
 /// settle below the TLBLF's (paper: -28.6 / -93.8 / -85.7 % and -28.3 / -39.4 / -85.5 %).
 /// Stated before the controllers were run on the trench in the harness.
+///
+/// Under two conditions (issue 20; docs/seed000.md): `excavator000_trench` is the `rig` (the
+/// project's plant: 20 ms valve lag, 1 ms sample), declared with its uncertainty and run
+/// nominal until the harness's draws engine lands; `excavator000_trench_paper` is the paper's
+/// (static valves, 0.1 ms), with the same bands and orderings, and
+/// `excavator000_trench_paper_pose2` confirms it from a start pose not used before.
 fn excavator000() -> Vec<Family> {
-    use crate::scenarios000::{trench_id, CONTROLLERS, JOINTS};
+    use crate::family::Dist;
+    use crate::scenarios000::{paper_id, trench_id, CONTROLLERS};
     let ids: Vec<String> = CONTROLLERS
         .iter()
         .map(|(c, _)| trench_id(c, true))
         .collect();
     let all: Vec<&str> = ids.iter().map(String::as_str).collect();
-    let mut f = Family::new(
+    let mut f = trench_family(
         "excavator000_trench",
-        "000",
-        "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC",
+        "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC \
+         (rig: 20 ms valve lag, 1 ms sample)",
+        &all,
     )
-    .paper_source(
-        "seed 000, Sec. V-B (mean error extremum: transient 0.01 / 0.026 / 0.06, steady \
-         0.001 / 0.01 / 0.04; TSBLF overshoot -28.6 / -93.8 / -85.7 % and settling time \
-         -28.3 / -39.4 / -85.5 % against TLBLF, boom / stick / bucket)",
+    // The rig's uncertainty (issue 20), stated before any draw was run.
+    .rig(20, 20, 0.05)
+    .uncertain(
+        "plant.tau_valve",
+        Dist::Uniform(0.02, 0.05),
+        "the project's modelling notes for mobile proportional valves: a first-order lag of \
+         20-50 ms (fmu-plant/src/excavator000.rs, tau_valve); the controllers keep 20 ms",
+    )
+    .uncertain(
+        "plant.delta_mech",
+        Dist::Uniform(0.0, 0.1),
+        "seed 000, eq. (56): 5 % of the nominal dynamics; the paper gives one value, the \
+         spread 0-10 % (its size unknown to the controller, up to twice the paper's) is ours",
+    )
+    .uncertain(
+        "plant.delta_hyd",
+        Dist::Uniform(0.0, 0.1),
+        "seed 000, eq. (56): 5 % of the nominal chamber flows; spread 0-10 % ours, as delta_mech",
     );
-    for ((_, label), id) in CONTROLLERS.iter().zip(&all) {
-        f = f.scenario(id, label, &[]);
-    }
-    for phase in ["transient", "steady"] {
-        let joints: Vec<String> = JOINTS.iter().map(|j| format!("q_{j}_{phase}")).collect();
-        f = f.ordering(
-            Metric::ErrorRange,
-            &joints.join("+"),
-            &all,
-            &format!(
-                "seed 000, Sec. V-B: mean over the joints of the error extremum (max - min) in \
-                 the {phase} phase, TSBLF < TLBLF < SMC"
-            ),
+    for (j, amp) in [("boom", 2e4), ("stick", 4e3), ("bucket", 4e2)] {
+        f = f.uncertain(
+            &format!("plant.d1_amp_{j}"),
+            Dist::Uniform(0.5 * amp, 1.5 * amp),
+            "seed 000, eq. (57): the disturbance torque's printed amplitude; +-50 % is ours \
+             (the paper states one load, a real dig varies)",
         );
     }
-    for j in JOINTS {
-        let axis = format!("q_{j}");
-        for metric in [Metric::Overshoot, Metric::SettlingTime] {
-            f = f.ordering(
-                metric,
-                &axis,
-                &all[..2],
-                "seed 000, Sec. V-B: the TSBLF's overshoot and time to settle below the TLBLF's \
-                 on every joint",
-            );
-        }
-    }
+    let paper_ids: Vec<String> = CONTROLLERS
+        .iter()
+        .map(|(c, _)| paper_id(c, false))
+        .collect();
+    let paper_all: Vec<&str> = paper_ids.iter().map(String::as_str).collect();
+    let paper = trench_family(
+        "excavator000_trench_paper",
+        "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC \
+         (paper: static valves, 0.1 ms sample)",
+        &paper_all,
+    );
+    let pose2_ids: Vec<String> = CONTROLLERS.iter().map(|(c, _)| paper_id(c, true)).collect();
+    let pose2_all: Vec<&str> = pose2_ids.iter().map(String::as_str).collect();
+    let pose2 = trench_family(
+        "excavator000_trench_paper_pose2",
+        "Seed 000, the paper condition from a second start pose (confirmation): TSBLF, TLBLF, SMC",
+        &pose2_all,
+    );
     let nominal: Vec<String> = CONTROLLERS
         .iter()
         .map(|(c, _)| trench_id(c, false))
@@ -88,7 +109,46 @@ fn excavator000() -> Vec<Family> {
     .paper_source("seed 000, Sec. IV (the planners) and V-B (the TSBLF's bands)")
     .scenario(all[0], "TSBLF, ISSA trench", &[])
     .scenario("excavator000_trench_ssa_tsblf", "TSBLF, SSA trench", &[]);
-    vec![f, n, planners]
+    vec![f, paper, pose2, n, planners]
+}
+
+/// A seed-000 trench family over `all` (TSBLF, TLBLF, SMC scenarios in that order) with the
+/// paper's Sec. V-B orderings.
+fn trench_family(id: &str, title: &str, all: &[&str]) -> Family {
+    use crate::scenarios000::{CONTROLLERS, JOINTS};
+    let mut f = Family::new(id, "000", title).paper_source(
+        "seed 000, Sec. V-B (mean error extremum: transient 0.01 / 0.026 / 0.06, steady \
+         0.001 / 0.01 / 0.04; TSBLF overshoot -28.6 / -93.8 / -85.7 % and settling time \
+         -28.3 / -39.4 / -85.5 % against TLBLF, boom / stick / bucket)",
+    );
+    for ((_, label), id) in CONTROLLERS.iter().zip(all) {
+        f = f.scenario(id, label, &[]);
+    }
+    for phase in ["transient", "steady"] {
+        let joints: Vec<String> = JOINTS.iter().map(|j| format!("q_{j}_{phase}")).collect();
+        f = f.ordering(
+            Metric::ErrorRange,
+            &joints.join("+"),
+            all,
+            &format!(
+                "seed 000, Sec. V-B: mean over the joints of the error extremum (max - min) in \
+                 the {phase} phase, TSBLF < TLBLF < SMC"
+            ),
+        );
+    }
+    for j in JOINTS {
+        let axis = format!("q_{j}");
+        for metric in [Metric::Overshoot, Metric::SettlingTime] {
+            f = f.ordering(
+                metric,
+                &axis,
+                &all[..2],
+                "seed 000, Sec. V-B: the TSBLF's overshoot and time to settle below the TLBLF's \
+                 on every joint",
+            );
+        }
+    }
+    f
 }
 
 /// The paper's figures as (max |e|, mean |e|, sigma) in metres; sigma is the spread of |e|

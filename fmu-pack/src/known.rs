@@ -136,6 +136,18 @@ const TRENCH_JACOBI: &str = "libcosim's extra step of loop delay (a Jacobi maste
     TSBLF's narrow margin: the transient agrees with the harness master, then the boom and stick \
     oscillate and leave F1 from about 2.5 s, and the back pressures and network estimates follow";
 
+const VALVE_CHATTER: &str = "the barrier laws' valve commands reverse about ten times faster \
+    than the 20 ms valve's corner (7.96 /s): their cascade asks the stick and bucket for force \
+    rates no valve can follow (about 1.8e3 rad/s on the bucket; docs/seed000.md) and the commands \
+    switch bang-bang, the boom's pressure-held valve with them; a rig trench without chatter \
+    (issue 20, item 3) is not built";
+const SMC_RIPPLE: &str = "the SMC's valve commands, which do not saturate, still reverse 20-29 \
+    times per second beyond the 0.02 dead band, mostly in the steady phase (cause not analysed; \
+    issue 20, item 3)";
+const CHATTER_JACOBI: &str = "libcosim's extra step of loop delay: the TSBLF's boom and stick \
+    leave F1 from about 2.5 s and their valve commands reverse less often than in the harness \
+    master, still far above the band";
+
 // Seed 001 (manip001).
 const PPC_EXACT: &str = "noise-free, C2 is far better relative to C1 than on the rig (paper: mean \
     |e| 38.7 % / 38.2 %, spread 40.3 % / 39.2 % of the PI's): the plant has none of the rig's \
@@ -760,6 +772,190 @@ pub const BANDS: &[KnownBand] = &[
         Some("libcosim"),
         Known::Fail(Side::Above, 9.15824),
         TRENCH_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_boom",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 78.2025),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_stick",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 70.2063),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_bucket",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 72.2853),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "q_boom",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 81.0811),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "q_stick",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 76.9231),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tlblf",
+        "q_bucket",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 72.4452),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_smc",
+        "q_boom",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 19.5106),
+        SMC_RIPPLE,
+    ),
+    (
+        "excavator000_trench_smc",
+        "q_stick",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 20.9499),
+        SMC_RIPPLE,
+    ),
+    (
+        "excavator000_trench_smc",
+        "q_bucket",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 28.7862),
+        SMC_RIPPLE,
+    ),
+    (
+        "excavator000_trench_tsblf_nominal",
+        "q_boom",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 83.32),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tsblf_nominal",
+        "q_stick",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 72.1254),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tsblf_nominal",
+        "q_bucket",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 72.7651),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tlblf_nominal",
+        "q_boom",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 79.6418),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tlblf_nominal",
+        "q_stick",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 74.6842),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tlblf_nominal",
+        "q_bucket",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 72.6051),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_smc_nominal",
+        "q_boom",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 19.5106),
+        SMC_RIPPLE,
+    ),
+    (
+        "excavator000_trench_smc_nominal",
+        "q_stick",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 21.2698),
+        SMC_RIPPLE,
+    ),
+    (
+        "excavator000_trench_smc_nominal",
+        "q_bucket",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 28.3064),
+        SMC_RIPPLE,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "q_boom",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 81.7208),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "q_stick",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 62.8498),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_ssa_tsblf",
+        "q_bucket",
+        Metric::CommandReversals,
+        None,
+        Known::Fail(Side::Above, 72.2853),
+        VALVE_CHATTER,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_boom",
+        Metric::CommandReversals,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 49.4163),
+        CHATTER_JACOBI,
+    ),
+    (
+        "excavator000_trench_tsblf",
+        "q_stick",
+        Metric::CommandReversals,
+        Some("libcosim"),
+        Known::Fail(Side::Above, 53.7342),
+        CHATTER_JACOBI,
     ),
 ];
 

@@ -19,8 +19,19 @@
 //! Bands (Sec. V-B): TSBLF and TLBLF keep every sample of every joint inside `|e1| < F1(t)`
 //! (the barriers `q_d ± F1` computed by the controller); the SMC is allowed to cross (the paper
 //! says it does) and its count is only reported. The family `excavator000_trench` ranks them.
+//!
+//! Two conditions (docs/seed000.md):
+//! - `rig` (the ids above): the project's plant, valves with a 20 ms first-order lag, the
+//!   controllers sampled at 1 ms and compensating that lag. On these, the valve-activity band
+//!   [`REVERSALS_MAX`] applies: a valve command that reverses more often fails.
+//! - `paper` (`excavator000_trench_paper_<controller>`): what the paper assumes, static valves
+//!   (`tau_valve = 0` in the plant and the controller) and a controller sampled at the step,
+//!   0.1 ms; eqs. (56)/(57) on; the gains and e3 units unchanged. The confirming set
+//!   `excavator000_trench_paper_pose2_<controller>` is the same from a start pose not used before
+//!   ([`POSE2`]). Declared before they were run; which variants had been run before is in
+//!   docs/seed000.md.
 
-use crate::scenario::{boolean, string, Bound, Limit, Metric, Scenario};
+use crate::scenario::{boolean, real, string, Bound, Limit, Metric, Scenario};
 
 /// Horizon (s): the ISSA trench ends at 6.253439 s (the last row of
 /// planner/data/trench_issa.csv, 6.2534 s for the SSA one); whole 1 ms steps below both.
@@ -31,6 +42,27 @@ pub const STEP: f64 = 1e-3;
 /// steady phase" (it gives no instant): two time constants of F1's 0.8 1/s decay, where F1 has
 /// fallen from 0.11 to 0.024 rad.
 pub const TRANSIENT_END: f64 = 2.5;
+/// The paper condition's communication step and controller sample (s): the paper's valves are
+/// static and its controller continuous; 0.1 ms is the finest sample whose 6.253 s run stays
+/// affordable (about 10x a 1 ms run).
+pub const PAPER_STEP: f64 = 1e-4;
+/// The second start pose of the paper condition (rad): the ISSA trench's first row
+/// (0.5017822, -1.2538445, -0.1837832 rad) minus the paper's start offsets from it (29, -71.6,
+/// -11 deg are +0.0044 / +0.0042 / -0.0082 rad off it), so the same distance with every sign
+/// turned. Not run before it was declared.
+pub const POSE2: [f64; 3] = [
+    2.0 * 0.501_782_159_948_369_7 - 29.0 * DEG,
+    2.0 * -1.253_844_534_632_726_5 + 71.6 * DEG,
+    2.0 * -0.183_783_170_235_002_93 + 11.0 * DEG,
+];
+const DEG: f64 = std::f64::consts::PI / 180.0;
+/// The valve-activity band of the rig trench (reversals per second of each valve command):
+/// the corner frequency of the plant's 20 ms valve, 1 / (2 pi 0.02 s) = 7.96 Hz, taken as a
+/// reversal rate, i.e. a full command oscillation at half the corner frequency. At that
+/// frequency the valve already lags its command by 27 deg; a command oscillating faster is
+/// a loop fighting its own valve, not one following the trench (whose references reverse a few
+/// times in 6 s). Stated before the metric was measured.
+pub const REVERSALS_MAX: f64 = 1.0 / (2.0 * std::f64::consts::PI * 0.02);
 /// The joints, in the plant's and the tables' names.
 pub const JOINTS: [&str; 3] = ["boom", "stick", "bucket"];
 /// The controllers: (model identifier suffix, label).
@@ -45,6 +77,25 @@ pub fn trench_id(controller: &str, disturbed: bool) -> String {
     }
 }
 
+/// The scenario id of a controller on the ISSA trench under the paper condition, from the
+/// paper's start pose (`pose2 = false`) or from [`POSE2`].
+pub fn paper_id(controller: &str, pose2: bool) -> String {
+    if pose2 {
+        format!("excavator000_trench_paper_pose2_{controller}")
+    } else {
+        format!("excavator000_trench_paper_{controller}")
+    }
+}
+
+/// The condition a scenario is run under.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Cond {
+    /// The project's plant: 20 ms valve lag, 1 ms controller sample.
+    Rig,
+    /// Static valves, 0.1 ms sample and step; an optional start pose other than the paper's.
+    Paper(Option<[f64; 3]>),
+}
+
 /// Every seed-000 scenario.
 pub fn all() -> Vec<Scenario> {
     let mut v = Vec::new();
@@ -56,6 +107,7 @@ pub fn all() -> Vec<Scenario> {
                 label,
                 "issa",
                 disturbed,
+                Cond::Rig,
             ));
         }
     }
@@ -65,12 +117,56 @@ pub fn all() -> Vec<Scenario> {
         "TSBLF",
         "ssa",
         true,
+        Cond::Rig,
     ));
+    for (c, label) in CONTROLLERS {
+        for pose2 in [false, true] {
+            v.push(scenario(
+                &paper_id(c, pose2),
+                c,
+                label,
+                "issa",
+                true,
+                Cond::Paper(pose2.then_some(POSE2)),
+            ));
+        }
+    }
     v
 }
 
-fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: bool) -> Scenario {
+fn scenario(
+    id: &str,
+    controller: &str,
+    label: &str,
+    planner: &str,
+    disturbed: bool,
+    cond: Cond,
+) -> Scenario {
     let table = format!("trench_{planner}.csv");
+    let step = match cond {
+        Cond::Rig => STEP,
+        Cond::Paper(_) => PAPER_STEP,
+    };
+    let mut controller_params = Vec::new();
+    let mut plant_params = vec![
+        ("unmodelled_on", boolean(disturbed)),
+        ("disturbance_on", boolean(disturbed)),
+    ];
+    if let Cond::Paper(pose) = cond {
+        controller_params.push(("tau_valve", real(0.0)));
+        controller_params.push(("ts", real(PAPER_STEP)));
+        plant_params.push(("tau_valve", real(0.0)));
+        if let Some(q) = pose {
+            for (j, x) in JOINTS.iter().zip(q) {
+                let name: &'static str = match *j {
+                    "boom" => "q_start_boom",
+                    "stick" => "q_start_stick",
+                    _ => "q_start_bucket",
+                };
+                plant_params.push((name, real(x)));
+            }
+        }
+    }
     let mut s = Scenario::new(id, "000")
         .component(
             "reference",
@@ -80,16 +176,9 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
         .component(
             "controller",
             &format!("excavator000_{controller}"),
-            Vec::new(),
+            controller_params,
         )
-        .component(
-            "plant",
-            "excavator000",
-            [
-                ("unmodelled_on", boolean(disturbed)),
-                ("disturbance_on", boolean(disturbed)),
-            ],
-        )
+        .component("plant", "excavator000", plant_params)
         .plant("plant")
         .controller("controller");
     for j in JOINTS {
@@ -107,7 +196,7 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
         }
     }
     s = s
-        .time(0.0, TRENCH_T, STEP)
+        .time(0.0, TRENCH_T, step)
         .coupling_order(&["controller", "plant", "reference"]);
     for j in JOINTS {
         s = s
@@ -121,9 +210,10 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
                 Some(Bound::Signal(format!("controller.q_lo_{j}"))),
                 Some(Bound::Signal(format!("controller.q_hi_{j}"))),
             )
-            // The joint's two valve commands under its tracking in the plots.
-            .plot(&format!("controller.u1_{j}"))
-            .plot(&format!("controller.u2_{j}"));
+            // The joint's two valve commands: plotted under its tracking, and their activity
+            // (command_variation, command_reversals) computed.
+            .command(&format!("controller.u1_{j}"))
+            .command(&format!("controller.u2_{j}"));
         // The same signals in the transient and in the steady phase (metrics only).
         for (phase, from, to) in [
             ("transient", 0.0, TRANSIENT_END),
@@ -136,7 +226,19 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
                     &format!("plant.q_{j}"),
                     "rad",
                 )
-                .window(from, to);
+                .window(from, to)
+                .command(&format!("controller.u1_{j}"))
+                .command(&format!("controller.u2_{j}"));
+        }
+        if cond == Cond::Rig {
+            s = s.band(
+                Metric::CommandReversals,
+                &format!("q_{j}"),
+                Limit::Max(REVERSALS_MAX),
+                "ours (issue 20), stated before measuring: each valve command reverses at most \
+                 1/(2 pi tau_valve) = 7.96 times per second (tau_valve = 20 ms, the plant's \
+                 valve lag; dead band 0.02 of the stroke)",
+            );
         }
         if controller != "smc" {
             s = s.band(
@@ -190,9 +292,21 @@ fn scenario(id: &str, controller: &str, label: &str, planner: &str, disturbed: b
         }
     }
     s = s.total("pump_energy", "plant.e_pump", "J");
+    let condition = match cond {
+        Cond::Rig => {
+            "rig condition: 20 ms valve lag, h = ts = 1 ms; start 29, -71.6, -11 deg".to_owned()
+        }
+        Cond::Paper(pose) => format!(
+            "paper condition: static valves, h = ts = 0.1 ms; start {}",
+            match pose {
+                None => "29, -71.6, -11 deg".to_owned(),
+                Some(q) => format!("{:.5} / {:.5} / {:.5} rad (POSE2)", q[0], q[1], q[2]),
+            }
+        ),
+    };
     s.notes(&format!(
         "Seed 000, {label} inlet-flow controller with the adaptive return-pressure controller \
-         (P_bd = 2 MPa) on the {} trench ({TRENCH_T} s) from 29, -71.6, -11 deg; h = 1 ms; {}. \
+         (P_bd = 2 MPa) on the {} trench ({TRENCH_T} s); {condition}; {}. \
          Bands: {}",
         planner.to_uppercase(),
         if disturbed {
@@ -217,7 +331,7 @@ mod tests {
     fn every_seed_000_scenario_validates() {
         let models = registry::models();
         let all = all();
-        assert_eq!(all.len(), 7);
+        assert_eq!(all.len(), 13);
         for sc in all {
             sc.validate(&models).unwrap();
         }
