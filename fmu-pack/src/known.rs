@@ -148,6 +148,22 @@ const CHATTER_JACOBI: &str = "libcosim's extra step of loop delay: the TSBLF's b
     leave F1 from about 2.5 s and their valve commands reverse less often than in the harness \
     master, still far above the band";
 
+const NN_TRACK_PAPER: &str = "on static valves at 0.1 ms too, the networks (one input each, \
+    phi(q_i) for f1_hat and phi(q_dot_i) for f2_hat, adaptation gains 0.1 / 0.2) do not follow the \
+    true unmodelled terms: they absorb every mismatch of the loop, not only eq. (56)'s, and start \
+    at W0 = 0.2";
+const PAPER_TRANSIENT: &str = "under the paper condition the TLBLF's transient range is below the \
+    TSBLF's: the two barrier laws have the same linearisation (gain 14.6 1/s), the range is floored \
+    by the start offsets and decided by the boom's undershoot; the order TLBLF < TSBLF was seen in \
+    the review's run before the declaration (docs/seed000.md)";
+const PAPER_OVERSHOOT_TIE: &str = "neither barrier law overshoots the stick under the paper \
+    condition (0 and 0 %): a tie";
+
+const PAPER_TRANSIENT_POSE2: &str = "from the second start pose (every start offset's sign \
+    turned; not run before the declaration) the transient order is reversed, SMC < TLBLF < TSBLF \
+    (6.17 / 5.76 / 5.42 mrad): the start offsets floor the range and the two barrier laws share \
+    their linearisation";
+
 // Seed 001 (manip001).
 const PPC_EXACT: &str = "noise-free, C2 is far better relative to C1 than on the rig (paper: mean \
     |e| 38.7 % / 38.2 %, spread 40.3 % / 39.2 % of the PI's): the plant has none of the rig's \
@@ -957,6 +973,262 @@ pub const BANDS: &[KnownBand] = &[
         Known::Fail(Side::Above, 53.7342),
         CHATTER_JACOBI,
     ),
+    (
+        "excavator000_trench_paper_tsblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 4.05954),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tsblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.17507),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tsblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.60237),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tsblf",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.848576),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tsblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.00261),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tlblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.943458),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tlblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.25876),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tlblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.64435),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tlblf",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.936197),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_tlblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.00261),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_smc",
+        "f1_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.19088),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_smc",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.778732),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_smc",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.36155),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_smc",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.10706),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_smc",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.99766),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_smc",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.73039),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tsblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.992859),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tsblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.18673),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tsblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.7021),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tsblf",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.846769),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tsblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.00263),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tlblf",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.939019),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tlblf",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.25809),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tlblf",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.68312),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tlblf",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.936085),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_tlblf",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.00261),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_smc",
+        "f1_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 1.18529),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_smc",
+        "f2_boom",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.792763),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_smc",
+        "f1_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.35392),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_smc",
+        "f2_stick",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.1605),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_smc",
+        "f1_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 0.997668),
+        NN_TRACK_PAPER,
+    ),
+    (
+        "excavator000_trench_paper_pose2_smc",
+        "f2_bucket",
+        Metric::RelativeRmse,
+        None,
+        Known::Fail(Side::Above, 2.77908),
+        NN_TRACK_PAPER,
+    ),
 ];
 
 /// Family orderings and ratios known to miss.
@@ -1408,6 +1680,62 @@ pub const CHECKS: &[KnownCheck] = &[
         Some("libcosim"),
         Known::Fail(Side::Above, 1.68797),
         C3_ARM_SIGMA_LIBCOSIM,
+    ),
+    (
+        "excavator000_trench_paper",
+        "ordering:q_boom_transient+q_stick_transient+q_bucket_transient.error_range:excavator000_trench_paper_tsblf<excavator000_trench_paper_tlblf<excavator000_trench_paper_smc",
+        None,
+        Known::Fail(Side::Above, 1.12224),
+        PAPER_TRANSIENT,
+    ),
+    (
+        "excavator000_trench_paper",
+        "ordering:q_stick.overshoot:excavator000_trench_paper_tsblf<excavator000_trench_paper_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        PAPER_OVERSHOOT_TIE,
+    ),
+    (
+        "excavator000_trench_paper",
+        "ordering:q_stick.settling_time:excavator000_trench_paper_tsblf<excavator000_trench_paper_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        SETTLED,
+    ),
+    (
+        "excavator000_trench_paper",
+        "ordering:q_bucket.settling_time:excavator000_trench_paper_tsblf<excavator000_trench_paper_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        SETTLED,
+    ),
+    (
+        "excavator000_trench_paper_pose2",
+        "ordering:q_boom_transient+q_stick_transient+q_bucket_transient.error_range:excavator000_trench_paper_pose2_tsblf<excavator000_trench_paper_pose2_tlblf<excavator000_trench_paper_pose2_smc",
+        None,
+        Known::Fail(Side::Above, 1.0716),
+        PAPER_TRANSIENT_POSE2,
+    ),
+    (
+        "excavator000_trench_paper_pose2",
+        "ordering:q_stick.overshoot:excavator000_trench_paper_pose2_tsblf<excavator000_trench_paper_pose2_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        PAPER_OVERSHOOT_TIE,
+    ),
+    (
+        "excavator000_trench_paper_pose2",
+        "ordering:q_stick.settling_time:excavator000_trench_paper_pose2_tsblf<excavator000_trench_paper_pose2_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        SETTLED,
+    ),
+    (
+        "excavator000_trench_paper_pose2",
+        "ordering:q_bucket.settling_time:excavator000_trench_paper_pose2_tsblf<excavator000_trench_paper_pose2_tlblf",
+        None,
+        Known::Fail(Side::Above, 1.0),
+        SETTLED,
     ),
 ];
 
