@@ -383,7 +383,7 @@
     <ScalarVariable name="theta_q_max" valueReference="109" description="Projection bound |theta_Q| (Pa.m3/s)." causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000000.0" start="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="switch_band" valueReference="110" description="Hysteresis of the chamber-role switch on the required force alpha2 (N)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="switch_band" valueReference="110" description="Hysteresis of the chamber-role switch on the feedforward force (M xdd_d + N1)/J (N)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000000.0" start="2000.0"/>
     </ScalarVariable>
     <ScalarVariable name="ts" valueReference="111" description="Sample time ts (s); 0 = every communication point." causality="parameter" variability="fixed" initial="exact">

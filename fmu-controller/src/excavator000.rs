@@ -527,4 +527,38 @@ mod tests {
         assert!((b.value(0.0) - 0.11).abs() < 1e-15);
         assert!((b.rate(0.0) + 0.08).abs() < 1e-15);
     }
+
+    /// Seed 000's Lemma 1 states sec^γ − 1 > (sec − 1)^γ for 0 < γ < 1, and the fixed-time
+    /// bound (48)-(50) rests on it. It is false for every sec > 1: a concave power is
+    /// subadditive, s^γ ≤ (s − 1)^γ + 1, strictly for s > 1. Checked here on the secants the
+    /// barrier produces (x = πe/2F from 0.001 to the clamp) at the project's γ1 = 0.8 and
+    /// across (0, 1); the reverse inequality holds at every point, by a margin that is not a
+    /// rounding effect (docs/seed000.md).
+    #[test]
+    fn lemma_1_of_seed_000_is_false_for_every_secant_above_one() {
+        let mut checked = 0;
+        for gamma in [0.05, 0.2, 0.5, 0.8, 0.95] {
+            for k in 1..=1000 {
+                let x = X_MAX * f64::from(k) / 1000.0;
+                let s = Secant::new(2.0 * x / PI, 1.0);
+                assert!(s.sec > 1.0);
+                let lhs = s.sec.powf(gamma) - 1.0;
+                let rhs = (s.sec - 1.0).powf(gamma);
+                // The lemma's claim lhs > rhs fails, with room to spare.
+                assert!(
+                    lhs < rhs * (1.0 - 1e-6),
+                    "gamma {gamma}, x {x}: {lhs} vs {rhs}"
+                );
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 5000);
+        // One point in numbers: e = F/2 (x = π/4, sec = √2) at γ1 = 0.8.
+        let s = Secant::new(0.5, 1.0);
+        let (lhs, rhs) = (s.sec.powf(0.8) - 1.0, (s.sec - 1.0).powf(0.8));
+        assert!(
+            (lhs - 0.3195).abs() < 1e-3 && (rhs - 0.4941).abs() < 1e-3,
+            "{lhs} {rhs}"
+        );
+    }
 }

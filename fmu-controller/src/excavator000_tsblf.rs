@@ -64,9 +64,11 @@
 //! - **Chamber roles (switching).** The print controls the cap side's inflow and holds the rod
 //!   side at P2d. The rod side at 2 MPa can pull only 9.6 kN; the stick starts in tension
 //!   (−35 kN) and the bucket too (−4.7 kN). The flow-controlled chamber follows the sign of the
-//!   required force α2: cap side for α2 > +h, rod side for α2 < −h (hysteresis h =
-//!   `switch_band`, 2 kN), the other chamber held at 2 MPa by the pressure loop. Every switch
-//!   is logged (`ctx.event`) and shown in `active_<joint>`.
+//!   feedforward force F_ff = (M(q) ẍ_d + N1(q, q̇)) / J, the force the reference needs, not
+//!   of the required force α2 (which contains the error feedback and would switch with e2):
+//!   cap side for F_ff > +h, rod side for F_ff < −h (hysteresis h = `switch_band`, 2 kN), the
+//!   other chamber held at 2 MPa by the pressure loop. Every switch is logged (`ctx.event`) and
+//!   shown in `active_<joint>`.
 //! - **Return-pressure loop (52)-(53)** on the held chamber b, `z_p = P_b − P_bd`, with the
 //!   volume balance `V_b Ṗ_b = θ_β (w_b − Q_out) − θ_Q` (`w_2 = A2 ẋ`, `w_1 = −A1 ẋ`, `Q_out` the
 //!   flow out of the chamber): `Q_out = w_b − θ̂_Q/θ̂_β − V_b Ṗ_bd/θ̂_β + (k1 + k2) V_b z_p/θ_β,min`.
@@ -353,7 +355,7 @@ variables! {
         /// Projection bound |theta_Q| (Pa.m3/s).
         theta_q_max = Var::real(1e5).parameter().range(0.0, 1e9),
         // ----- parameters: switching and timing ---------------------------------------------
-        /// Hysteresis of the chamber-role switch on the required force alpha2 (N).
+        /// Hysteresis of the chamber-role switch on the feedforward force (M xdd_d + N1)/J (N).
         switch_band = Var::real(2e3).parameter().unit(&units::N).range(0.0, 1e7),
         /// Sample time ts (s); 0 = every communication point.
         ts = Var::real(1e-3).parameter().unit(&units::S).range(0.0, 1.0),
@@ -776,7 +778,7 @@ impl<const LAW: u8> Excavator000Ctl<LAW> {
             let f2hat = self.nn2[i].output(&phi2);
             let e3_rate = a2_dot + s3.bound_rate_term(df3) - p.stabiliser(&s3) + c23 - f2hat;
             let force_rate = e3_rate * scale;
-            // Chamber roles from the sign of the required force, with hysteresis.
+            // Chamber roles from the sign of the feedforward force, with hysteresis.
             let f_req = v.force_ff[i];
             let role = match self.active[i] {
                 _ if f_req > p.switch_band => 1,
