@@ -25,12 +25,11 @@ pub fn all() -> Vec<Family> {
 /// Stated before the controllers were run on the trench in the harness.
 ///
 /// Under two conditions (issue 20; docs/seed000.md): `excavator000_trench` is the `rig` (the
-/// project's plant: 20 ms valve lag, 1 ms sample), declared with its uncertainty and run
-/// nominal until the harness's draws engine lands; `excavator000_trench_paper` is the paper's
+/// project's plant: 20 ms valve lag, 1 ms sample), one nominal run until its declared draws
+/// (docs/seed000.md) are run and committed; `excavator000_trench_paper` is the paper's
 /// (static valves, 0.1 ms), with the same bands and orderings, and
 /// `excavator000_trench_paper_pose2` confirms it from a start pose not used before.
 fn excavator000() -> Vec<Family> {
-    use crate::family::Dist;
     use crate::scenarios000::{paper_id, trench_id, CONTROLLERS};
     let ids: Vec<String> = CONTROLLERS
         .iter()
@@ -42,34 +41,9 @@ fn excavator000() -> Vec<Family> {
         "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC \
          (rig: 20 ms valve lag, 1 ms sample)",
         &all,
-    )
-    // The rig's uncertainty (issue 20), stated before any draw was run.
-    .rig(20, 20, 0.05)
-    .uncertain(
-        "plant.tau_valve",
-        Dist::Uniform(0.02, 0.05),
-        "the project's modelling notes for mobile proportional valves: a first-order lag of \
-         20-50 ms (fmu-plant/src/excavator000.rs, tau_valve); the controllers keep 20 ms",
-    )
-    .uncertain(
-        "plant.delta_mech",
-        Dist::Uniform(0.0, 0.1),
-        "seed 000, eq. (56): 5 % of the nominal dynamics; the paper gives one value, the \
-         spread 0-10 % (its size unknown to the controller, up to twice the paper's) is ours",
-    )
-    .uncertain(
-        "plant.delta_hyd",
-        Dist::Uniform(0.0, 0.1),
-        "seed 000, eq. (56): 5 % of the nominal chamber flows; spread 0-10 % ours, as delta_mech",
     );
-    for (j, amp) in [("boom", 2e4), ("stick", 4e3), ("bucket", 4e2)] {
-        f = f.uncertain(
-            &format!("plant.d1_amp_{j}"),
-            Dist::Uniform(0.5 * amp, 1.5 * amp),
-            "seed 000, eq. (57): the disturbance torque's printed amplitude; +-50 % is ours \
-             (the paper states one load, a real dig varies)",
-        );
-    }
+    // The rig trench's draws are declared in docs/seed000.md (before any was run) and not yet
+    // in the data: until they are run and committed, this family is decided by its one run.
     let paper_ids: Vec<String> = CONTROLLERS
         .iter()
         .map(|(c, _)| paper_id(c, false))
