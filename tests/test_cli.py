@@ -121,7 +121,7 @@ def test_help_documents_the_exit_codes() -> None:
     assert proc.returncode == 0
     text = proc.stdout
     assert "Exit codes:" in text
-    assert "1  with --check: a band failed" in text
+    assert "1  with --check: a band is not as recorded" in text
     assert "2  bad input" in text
 
 

@@ -6,7 +6,8 @@ with libcosim in test_closed_loop.py.
 Every scenario in dist/ runs in both. Measured relative differences of max|e|, mean|e| and RMSE
 (ecos against libcosim): 1e-14 to 1e-9 for most, 5e-8 and 4e-7 for seed 003, 3e-4 for the
 seed-000 SMC trench, 7e-4 for the servo PID on the cylinder's poly reference; the scenarios
-that part further are in ``DISAGREE``, each with why. ecos adds up its time (t += h), libcosim
+that part further are in ``DISAGREE``, each with why and by how much: the test asserts that
+they still part, by about that much. ecos adds up its time (t += h), libcosim
 counts steps, so the communication points differ by about 1e-13 s; the loops amplify that by
 their sensitivity. ``AGREEMENT`` = 1e-3 leaves room for that and is far below what a lost
 parameter set does (cyl004_sine_30c_pid without its sets: mean |e| 0.040 m against 0.00033 m;
@@ -44,30 +45,27 @@ RIG_NOISE = ("the seed-001 rig's sensor noise is keyed by the bits of the commun
              "steps, so 6261 of the 6281 times of manip001_rig_pi differ (by up to 4e-12 s) and "
              "the two masters draw different noise: the runs part by 1 to 5 % (the noise-free "
              "manip001_sine_* scenarios agree to 1e-9)")
-DISAGREE = {
-    "excavator000_trench_tlblf": BLF_TRENCH + " [0.18]",
-    "excavator000_trench_tlblf_nominal": BLF_TRENCH + " [0.25]",
-    "excavator000_trench_tsblf_nominal": BLF_TRENCH + " [59]",
-    "excavator000_trench_ssa_tsblf": BLF_TRENCH + " [8.4]",
-    "manip001_rig_ac": RIG_NOISE + " [0.013]",
-    "manip001_rig_ac_frozen": RIG_NOISE + " [0.053]",
-    "manip001_rig_pi": RIG_NOISE + " [0.040]",
-    "manip001_rig_ppc": RIG_NOISE + " [0.039]",
+# (reason, measured worst relative difference). A scenario here must still part, by about its
+# recorded figure (within a factor FACTOR: the parting is an amplified last-bit difference,
+# so its size is known to an order of magnitude, not to a digit).
+DISAGREE: dict[str, tuple[str, float]] = {
+    "excavator000_trench_tlblf": (BLF_TRENCH, 0.18),
+    "excavator000_trench_tlblf_nominal": (BLF_TRENCH, 0.25),
+    "excavator000_trench_tsblf_nominal": (BLF_TRENCH, 59.0),
+    "excavator000_trench_ssa_tsblf": (BLF_TRENCH, 8.4),
+    "manip001_rig_ac": (RIG_NOISE, 0.013),
+    "manip001_rig_ac_frozen": (RIG_NOISE, 0.053),
+    "manip001_rig_pi": (RIG_NOISE, 0.040),
+    "manip001_rig_ppc": (RIG_NOISE, 0.039),
 }
+FACTOR = 3.0
 
 
-def _scenario_params() -> list:
-    """Every scenario in dist/ (the TSBLF trench has its own test below); the ones in
-    ``DISAGREE`` are strict expected failures."""
+def _scenario_ids() -> list[str | None]:
+    """Every scenario in dist/ (the TSBLF trench has its own test below)."""
     ids = sorted(p.name[: -len(".json")] for p in dist_dir().glob("*.json")
                  if not p.name.endswith(".family.json")) if dist_dir().is_dir() else []
-    out = []
-    for sid in ids:
-        if sid == TSBLF:
-            continue
-        marks = [pytest.mark.xfail(strict=True, reason=DISAGREE[sid])] if sid in DISAGREE else []
-        out.append(pytest.param(sid, marks=marks, id=sid))
-    return out or [pytest.param(None, id="none")]
+    return [sid for sid in ids if sid != TSBLF] or [None]
 
 
 def _runs(dist: Path, scenario_id: str) -> tuple[Scenario, SimResult, SimResult]:
@@ -76,16 +74,20 @@ def _runs(dist: Path, scenario_id: str) -> tuple[Scenario, SimResult, SimResult]
         return sc, cosim.run(sc, system), ecos.run(sc, system)
 
 
+def _differences(sc: Scenario, a: SimResult, b: SimResult,
+                 axes: list[str] | None = None) -> dict[str, tuple[float, float, float]]:
+    """{axis.metric: (libcosim, ecos, relative difference)}."""
+    ma, mb = metrics.compute_metrics(a, sc), metrics.compute_metrics(b, sc)
+    return {f"{ax}.{name}": (ma[ax][name], mb[ax][name],
+                             abs(mb[ax][name] - ma[ax][name]) / abs(ma[ax][name]))
+            for ax in axes or list(ma) for name in COMPARED}
+
+
 def _disagreements(sc: Scenario, a: SimResult, b: SimResult,
                    axes: list[str] | None = None) -> list[str]:
-    ma, mb = metrics.compute_metrics(a, sc), metrics.compute_metrics(b, sc)
-    out = []
-    for ax in axes or list(ma):
-        for name in COMPARED:
-            x, y = ma[ax][name], mb[ax][name]
-            if not abs(y - x) <= AGREEMENT * abs(x):
-                out.append(f"{ax}.{name}: libcosim {x:.6g}, ecos {y:.6g}")
-    return out
+    return [f"{k}: libcosim {x:.6g}, ecos {y:.6g}"
+            for k, (x, y, d) in _differences(sc, a, b, axes).items()
+            if not d <= AGREEMENT]
 
 
 def test_ecos_loads():
@@ -93,13 +95,22 @@ def test_ecos_loads():
     assert ecos.version() == "0.7.2"
 
 
-@pytest.mark.parametrize("scenario_id", _scenario_params())
+@pytest.mark.parametrize("scenario_id", _scenario_ids())
 def test_ecos_agrees_with_libcosim(dist: Path, scenario_id: str | None) -> None:
+    """Every scenario agrees within AGREEMENT, except those in DISAGREE, which must still part
+    by about their recorded figure (the test fails when one starts to agree, or moves)."""
     assert scenario_id is not None
     sc, a, b = _runs(dist, scenario_id)
     assert len(a.time) == len(b.time) == sc.n_steps + 1
     assert np.max(np.abs(a.time - b.time)) < 1e-9
-    assert _disagreements(sc, a, b) == []
+    if scenario_id not in DISAGREE:
+        assert _disagreements(sc, a, b) == []
+        return
+    reason, recorded = DISAGREE[scenario_id]
+    worst = max(d for _, _, d in _differences(sc, a, b).values())
+    assert worst > AGREEMENT, f"{scenario_id} agrees now ({worst:.3g}): remove it ({reason})"
+    assert recorded / FACTOR <= worst <= recorded * FACTOR, \
+        f"{scenario_id} parts by {worst:.3g}, recorded {recorded:g} ({reason})"
 
 
 def test_ecos_without_the_parameter_set_disagrees(dist: Path) -> None:
@@ -134,5 +145,4 @@ def test_tsblf_trench_agrees_only_before_libcosims_oscillation(dist: Path) -> No
     for q in joints:
         assert np.max(np.abs(a[q][early] - b[q][early])) < 1e-5, q
     steady = [ax.name for ax in sc.axes if ax.name.endswith("_steady")]
-    assert _disagreements(sc, a, b, steady), f"XPASS: the steady phase agrees now ({TSBLF_REASON})"
-    pytest.xfail(TSBLF_REASON)
+    assert _disagreements(sc, a, b, steady), f"the steady phase agrees now ({TSBLF_REASON})"

@@ -1406,12 +1406,12 @@ mod tests {
             /// Input b.
             b = Var::real(0.0).input(),
             /// g a + b, direct feedthrough.
-            y = Var::real(0.0).output()
+            y = Var::REAL.output()
                 .depends_on(&[("b", DependencyKind::Constant), ("a", DependencyKind::Fixed)]),
             /// b at the last step; initialised from b.
-            z = Var::real(0.0).output(),
+            z = Var::REAL.output(),
             /// g at the start.
-            w = Var::real(0.0).output(),
+            w = Var::REAL.output(),
         }
     }
 
@@ -1496,7 +1496,7 @@ mod tests {
             /// A parameter.
             k = Var::real(0.0).parameter(),
             /// Depends on a parameter, an unknown name and twice on a.
-            y = Var::real(0.0).output().depends_on(&[
+            y = Var::REAL.output().depends_on(&[
                 ("k", DependencyKind::Dependent),
                 ("nope", DependencyKind::Dependent),
                 ("a", DependencyKind::Dependent),

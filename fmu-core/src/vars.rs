@@ -453,7 +453,12 @@ pub enum Accepted {
     /// Within the range: stored as given.
     Exact(f64),
     /// An input past its range edge: stored clamped, with a warning for the host.
-    Clamped { value: f64, warning: String },
+    Clamped {
+        /// The value clamped to the declared range.
+        value: f64,
+        /// The message for the host's logger (the value given and the range).
+        warning: String,
+    },
 }
 
 impl Accepted {

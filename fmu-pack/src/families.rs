@@ -36,7 +36,7 @@ fn excavator000() -> Vec<Family> {
         .map(|(c, _)| trench_id(c, true))
         .collect();
     let all: Vec<&str> = ids.iter().map(String::as_str).collect();
-    let mut f = trench_family(
+    let f = trench_family(
         "excavator000_trench",
         "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC \
          (rig: 20 ms valve lag, 1 ms sample)",
