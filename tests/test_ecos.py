@@ -34,8 +34,8 @@ TSBLF = "excavator000_trench_tsblf"
 COMPARED = ("max_abs_error", "mean_abs_error", "rmse")
 
 # The scenarios whose ecos run does not agree with libcosim's, and why. Measured worst relative
-# difference of max|e|, mean|e| or RMSE over the axes, ecos against libcosim, in brackets. The
-# other 59 scenarios agree within 1e-7, except the seed-003 PID (4e-7), the seed-000 SMC trench
+# difference of max|e|, mean|e| or RMSE over the axes, ecos against libcosim. The other
+# scenarios agree within 1e-7, except the seed-003 PID (4e-7), the seed-000 SMC trench
 # (3e-4, nominal and not) and the servo-PID-on-cylinder swap on the poly reference (7e-4).
 BLF_TRENCH = ("the barrier-Lyapunov trench controllers (TSBLF, TLBLF) are on the edge of "
               "stability in a Jacobi master: the two masters' runs part in the steady phase "
@@ -53,6 +53,12 @@ DISAGREE: dict[str, tuple[str, float]] = {
     "excavator000_trench_tlblf_nominal": (BLF_TRENCH, 0.25),
     "excavator000_trench_tsblf_nominal": (BLF_TRENCH, 59.0),
     "excavator000_trench_ssa_tsblf": (BLF_TRENCH, 8.4),
+    # The paper-condition trench (static valves, 0.1 ms), both start poses: measured once
+    # after the families of issue 20 were added.
+    "excavator000_trench_paper_tlblf": (BLF_TRENCH, 0.0015),
+    "excavator000_trench_paper_tsblf": (BLF_TRENCH, 0.65),
+    "excavator000_trench_paper_pose2_tlblf": (BLF_TRENCH, 0.098),
+    "excavator000_trench_paper_pose2_tsblf": (BLF_TRENCH, 0.10),
     "manip001_rig_ac": (RIG_NOISE, 0.013),
     "manip001_rig_ac_frozen": (RIG_NOISE, 0.053),
     "manip001_rig_pi": (RIG_NOISE, 0.040),
