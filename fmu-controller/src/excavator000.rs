@@ -63,7 +63,7 @@ pub struct State {
 
 impl Nominal {
     /// The plant's default parameters (fmu-plant/src/excavator000.rs; Table 1 and the
-    /// MODELING-NOTES hinge proposals).
+    /// hinge geometry proposed in the plant's module docs where Table 1 gives none).
     pub fn plant_defaults() -> Nominal {
         let link = |length: f64, mass: f64, inertia: f64| Link {
             length,

@@ -53,7 +53,7 @@
 //!   (`M⁻¹(N2 + d1)`, rad/s²), `f̂2` the unknown force rate (`d2 − g4`, in `e3`'s unit per s).
 //!   Inputs: `φ(q_i)` for `f̂1`, `φ(q̇_i)` for `f̂2` (the print's `φ(x1)`, `φ(x2)`); width
 //!   σ = 0.1 (not given; about the centre spacing 3/31).
-//! - **Units.** `e1` in rad, `e2` in rad/s (MODELING-NOTES: the initial errors
+//! - **Units.** `e1` in rad, `e2` in rad/s (the initial errors
 //!   0.0044/0.0042/0.0082 rad sit inside F1(0) = 0.11 only in rad).
 //! - **x3 scaling.** F3 = 1.1 cannot be in N for forces of 1e5 N. `e3` is taken as a cap-side
 //!   pressure, `x3 / (A1 · x3_scale)` with `x3_scale = 10 MPa` (a parameter): then
@@ -361,7 +361,7 @@ variables! {
         ts = Var::real(1e-3).parameter().unit(&units::S).range(0.0, 1.0),
         // ----- parameters: valve-lag compensation (not in the paper) ---------------------------
         // The paper's valves are static; the plant's follow their command with a first-order lag
-        // (MODELING-NOTES: 20-50 ms), which the cascade at the paper's gains does not survive
+        // (20-50 ms for a mobile proportional valve's spool, the plant's tau_valve), which the cascade at the paper's gains does not survive
         // (measured: divergence within 0.2 s). The controller runs the same lag on its own
         // commands and asks for the opening that brings the modelled spool to the wanted one
         // with the time constant tau_close instead of tau_valve.
