@@ -8,7 +8,7 @@
 //! # Design (the derivation the print garbles)
 //!
 //! Model (6)-(8) with `x = [y, ẏ, P_L]`, `f2 = −(K x1 + B x2)/m`, `g2 = A/m` (the print's
-//! `(A + f)/m` is a typo: the force balance (6) has no `f` term in the input gain), `f3 = −(4βe/V_t)(A x2 + C_t x3)`,
+//! `(A + f)/m` is a typo: `A` is an area and `f` a force, so they cannot add), `f3 = −(4βe/V_t)(A x2 + C_t x3)`,
 //! `g3 = (4βe k/V_t) √(P_s − sign(u) x3)` (the print multiplies `g3` by `u` once too often).
 //! Uncertainty (9), `f_i = φ_iᵀθ`: the print does not say which parameters; here the uncertain
 //! part of `f2` beyond the nominal `K, B` (Remark 1 names both uncertain),
