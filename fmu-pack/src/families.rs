@@ -31,41 +31,30 @@ pub fn all() -> Vec<Family> {
 /// `excavator000_trench_paper_pose2` confirms it from a start pose not used before.
 fn excavator000() -> Vec<Family> {
     use crate::scenarios000::{paper_id, trench_id, CONTROLLERS};
-    let ids: Vec<String> = CONTROLLERS
-        .iter()
-        .map(|(c, _)| trench_id(c, true))
-        .collect();
-    let all: Vec<&str> = ids.iter().map(String::as_str).collect();
+    let per_controller = |id: fn(&str, bool) -> String, flag: bool| -> Vec<String> {
+        CONTROLLERS.iter().map(|(c, _)| id(c, flag)).collect()
+    };
+    let ids = per_controller(trench_id, true);
     let f = trench_family(
         "excavator000_trench",
         "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC \
          (rig: 20 ms valve lag, 1 ms sample)",
-        &all,
+        &ids,
     );
     // The rig trench's draws are declared in docs/seed000.md (before any was run) and not yet
     // in the data: until they are run and committed, this family is decided by its one run.
-    let paper_ids: Vec<String> = CONTROLLERS
-        .iter()
-        .map(|(c, _)| paper_id(c, false))
-        .collect();
-    let paper_all: Vec<&str> = paper_ids.iter().map(String::as_str).collect();
     let paper = trench_family(
         "excavator000_trench_paper",
         "Seed 000, ISSA trench with 5 % model error and disturbances: TSBLF, TLBLF, SMC \
          (paper: static valves, 0.1 ms sample)",
-        &paper_all,
+        &per_controller(paper_id, false),
     );
-    let pose2_ids: Vec<String> = CONTROLLERS.iter().map(|(c, _)| paper_id(c, true)).collect();
-    let pose2_all: Vec<&str> = pose2_ids.iter().map(String::as_str).collect();
     let pose2 = trench_family(
         "excavator000_trench_paper_pose2",
         "Seed 000, the paper condition from a second start pose (confirmation): TSBLF, TLBLF, SMC",
-        &pose2_all,
+        &per_controller(paper_id, true),
     );
-    let nominal: Vec<String> = CONTROLLERS
-        .iter()
-        .map(|(c, _)| trench_id(c, false))
-        .collect();
+    let nominal = per_controller(trench_id, false);
     let mut n = Family::new(
         "excavator000_trench_nominal",
         "000",
@@ -83,14 +72,16 @@ fn excavator000() -> Vec<Family> {
         "Seed 000, TSBLF on the ISSA- and on the SSA-planned trench, disturbances on",
     )
     .paper_source("seed 000, Sec. IV (the planners) and V-B (the TSBLF's bands)")
-    .scenario(all[0], "TSBLF, ISSA trench", &[])
+    .scenario(&ids[0], "TSBLF, ISSA trench", &[])
     .scenario("excavator000_trench_ssa_tsblf", "TSBLF, SSA trench", &[]);
     vec![f, paper, pose2, n, planners]
 }
 
 /// A seed-000 trench family over `all` (TSBLF, TLBLF, SMC scenarios in that order) with the
 /// paper's Sec. V-B orderings.
-fn trench_family(id: &str, title: &str, all: &[&str]) -> Family {
+fn trench_family(id: &str, title: &str, ids: &[String]) -> Family {
+    let all: Vec<&str> = ids.iter().map(String::as_str).collect();
+    let all = all.as_slice();
     use crate::scenarios000::{CONTROLLERS, JOINTS};
     let mut f = Family::new(id, "000", title).paper_source(
         "seed 000, Sec. V-B (mean error extremum: transient 0.01 / 0.026 / 0.06, steady \
