@@ -63,9 +63,10 @@
 //! **Not printed:** the RBF width (2.0, so that the 10-dimensional inputs reach several
 //! centres), σ_w (taken = σ_ϑ = 0.16), the centres' arrangement (32 points on the diagonal of
 //! the input space, evenly over [−1.5, 1.5]). The nominal model is the plant's Table 1 /
-//! notes geometry without the payload (`m_payload_nominal` = 0): the sandbag is the
-//! uncertainty the networks compensate. Barrier safety: a z at or beyond its bound is counted
-//! in `violations` and evaluated at 0.999 of the bound so the law stays finite.
+//! estimated geometry (`docs/modeling.md#seed-001-hinge-geometry`) without the payload
+//! (`m_payload_nominal` = 0): the sandbag is the uncertainty the networks compensate. Barrier
+//! safety: a z at or beyond its bound is counted in `violations` and evaluated at 0.999 of the
+//! bound so the law stays finite.
 
 use crate::manip001::{manip001_inputs, manip001_outputs, report_joint_saturation, Inputs, U_MAX};
 use crate::sampling::SampleClock;

@@ -10,9 +10,10 @@
 //! u   = sat(u_p + u_i + u_d, u_min, u_max)        held until the next sample (V)
 //! ```
 //!
-//! Units: the paper works in mm and V (MODELING-NOTES, seed 002), so its gains 2 / 3 / 0.021 are
-//! V/mm, V/(mm.s) and V.s/mm: 2000 V/m, 3000 V/(m.s) and 21 V.s/m here. The signs follow from
-//! `e = y − x_d` and the plant's convention that a positive command moves the load in +y.
+//! Units: the paper works in mm and V (`docs/modeling.md#seed-002-units-sampling-and-valve`), so
+//! its gains 2 / 3 / 0.021 are V/mm, V/(mm.s) and V.s/mm: 2000 V/m, 3000 V/(m.s) and 21 V.s/m here.
+//! The signs follow from `e = y − x_d` and the plant's convention that a positive command moves the
+//! load in +y.
 //!
 //! Timing. The scenario master steps the controller first (coupling order controller, plant,
 //! reference): at a communication point `t` it sets `x_d(t)`, `y(t)`, ... , calls

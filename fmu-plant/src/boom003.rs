@@ -23,13 +23,13 @@
 //! extended by the internal leakage `C_ic` (external leakage neglected, as the paper does).
 //! `T` is viscous plus regularised Coulomb joint friction.
 //!
-//! Parameter set: the paper gives no numbers. The defaults are the SWE85 estimates of
-//! MODELING-NOTES ("Seed 003": boom/stick/bucket ≈ 3.7/1.7/0.85 m, 420/200/180 kg, boom
-//! cylinder 110/65 mm × 0.85 m, relief 24.5–27 MPa, A10VO 63–71 cm³/rev, ΔP 1.5–2.5 MPa, dead
-//! band 20–30 %, pilot lag 50–100 ms, C_ic 1e-12…1e-11, βe 7e8), not excavator000's geometry
-//! (a larger machine: 4.24 m, 762 kg boom). The cylinder's pins are chosen (no drawing is
-//! given) so that the 0.85 m stroke spans the boom's −48…+41° (the paper's test needs
-//! −42…+38°) with 0.45–0.60 m of lever. Everything is an estimate that needs a spec sheet.
+//! Parameter set: the paper gives no numbers. The defaults are SWE85 estimates
+//! (`docs/modeling.md#seed-003-swe85-estimates`: boom/stick/bucket ≈ 3.7/1.7/0.85 m, 420/200/180
+//! kg, boom cylinder 110/65 mm × 0.85 m, relief 24.5–27 MPa, A10VO 63–71 cm³/rev, ΔP 1.5–2.5 MPa,
+//! dead band 20–30 %, pilot lag 50–100 ms, C_ic 1e-12…1e-11, βe 7e8), not excavator000's geometry
+//! (a larger machine: 4.24 m, 762 kg boom). The cylinder's pins are chosen (no drawing is given) so
+//! that the 0.85 m stroke spans the boom's −48…+41° (the paper's test needs −42…+38°) with
+//! 0.45–0.60 m of lever. Everything is an estimate that needs a spec sheet.
 //!
 //! # Work per communication step
 //!
@@ -97,7 +97,7 @@ variables! {
         /// Payload m_L at the bucket tip (kg).
         m_payload = Var::real(0.0).parameter().unit(&units::KG).range(0.0, 5000.0),
 
-        // ----- parameters: links (MODELING-NOTES seed 003, SWE85 estimates) --------------
+        // ----- parameters: links (SWE85 estimates, docs/modeling.md#seed-003-swe85-estimates) ---
         /// Boom length l2, boom foot to stick joint (m). Notes: about 3.7 m.
         l_boom = Var::real(3.7).parameter().unit(&units::M).range(0.1, 20.0),
         /// Stick length l3 (m). Notes: about 1.7 m.
@@ -185,8 +185,9 @@ variables! {
         // Notes: 20-30 % of the spool stroke; the middle.
         /// Dead band x_d of eq. (14), fraction of the spool stroke (1).
         dead_band = Var::real(0.25).parameter().unit(&units::ONE).range(0.0, 0.9),
-        // Fig. 6's two lines (no numbers printed, none in the notes): fine metering up to 30 %
-        // of the live stroke passes 15 % of the full area, the second line the rest.
+        // Fig. 6's two lines (no numbers printed; a choice,
+        // docs/modeling.md#seed-003-swe85-estimates): fine metering up to 30 % of the live stroke
+        // passes 15 % of the full area, the second line the rest.
         /// Knee of the two-segment flow gain: live opening (1).
         knee_opening = Var::real(0.3).parameter().unit(&units::ONE).range(0.01, 0.99),
         /// Knee of the two-segment flow gain: area fraction there (1).

@@ -22,8 +22,8 @@
 //!
 //! **Line losses.** Table 1 gives l1..l4 as linear in the flow: resistances in series with each
 //! valve edge, which take part of the edge's pressure drop. With `|Q|` the loss always opposes
-//! the flow (MODELING-NOTES, seed 004: with `Q` itself, l3 and l4 would change sign on
-//! retraction). The flow equation is then implicit in `Q`; it is solved in closed form by
+//! the flow (`docs/modeling.md#seed-004-line-losses`: with `Q` itself, l3 and l4 would change
+//! sign on retraction). The flow equation is then implicit in `Q`; it is solved in closed form by
 //! `hydraulics::orifice_line_flow` (`Q = 2aΔp / (aR + sqrt(a²R² + 4Δp))`, `a = K_v|u|`), the
 //! exact solution of `Q = a sqrt(Δp − R|Q|)`, regularised like every orifice of the project at a
 //! zero pressure drop and signed so that the flow reverses when the drop does.
@@ -63,7 +63,7 @@
 //!
 //! Numbers derived from the defaults (tested below):
 //! - hydraulic natural frequency at mid-stroke `ω_h = sqrt(β/M (A1²/V10 + A2²/V20))` = 415 rad/s
-//!   (66 Hz), MODELING-NOTES: 66 Hz;
+//!   (66 Hz), `docs/modeling.md#seed-004-speeds-and-natural-frequency`;
 //! - full-command steady speeds (30 °C) 0.125 m/s extending and 0.079 m/s retracting, against
 //!   0.49/0.27 m/s without the line losses; with the valve wide open the lines alone allow
 //!   0.127/0.081 m/s. The lines and B act as a linear damper of 19.3 kN·s/m (extending) and
@@ -90,7 +90,7 @@ use serde::{Deserialize, Serialize};
 pub const U_RATED: f64 = 10.0;
 
 /// The valve gain of Table 1, `sqrt(2)·15.11e-9 m3/(s.V.Pa0.5)`: 24 L/min per control edge at
-/// 35 bar and 10 V, the 4WRPEH 6 "24 L/min" rating (MODELING-NOTES, seed 004).
+/// 35 bar and 10 V, the 4WRPEH 6 "24 L/min" rating (`docs/modeling.md#seed-004-table-1-readings`).
 pub const K_V_TABLE1: f64 = core::f64::consts::SQRT_2 * 15.11e-9;
 
 /// Rest pressures for a slow extension from rest (Pa): with the valve just opened, the flows
@@ -230,7 +230,8 @@ variables! {
         n_line = Var::real(0.0).parameter().unit(&units::ONE).range(0.0, 2.0),
 
         // ----- parameters: valve dynamics, limits, numerics ---------------------------------
-        // Eq. (5) has an ideal valve; MODELING-NOTES estimate 60-100 Hz for a 4WRPEH 6. The
+        // Eq. (5) has an ideal valve; 60-100 Hz is an estimate for a 4WRPEH 6
+        // (docs/modeling.md#seed-004-valve-dynamics-and-temperature). The
         // default is the paper's model; set e.g. 80 Hz / 0.7 to study the valve lag.
         /// Natural frequency of a second-order valve spool f_v (Hz); 0 = ideal valve (eq. (5)).
         f_valve = Var::real(0.0).parameter().unit(&units::HZ).range(0.0, 1e4),

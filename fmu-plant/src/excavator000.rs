@@ -47,18 +47,20 @@
 //!
 //! **Table 2 and the lengths.** The joint angles of Table 2 are the reference (the paper's
 //! initial state 29°, −71.6°, −11° matches its first row); the link lengths stay Table 1's. With
-//! them the bucket tip misses Table 2's (x, z) by 0.33-0.47 m (MODELING-NOTES, "Seed 000": the
-//! angles fit lengths of 4.24/2.81/1.145 m): `tip_x`, `tip_z` are the tip of *this* arm and are
-//! not meant to reproduce Table 2's points.
+//! them the bucket tip misses Table 2's (x, z) by 0.33-0.47 m
+//! (`docs/modeling.md#seed-000-table-2-angles-and-the-link-lengths`: the angles fit lengths of
+//! 4.24/2.81/1.145 m): `tip_x`, `tip_z` are the tip of *this* arm and are not meant to reproduce
+//! Table 2's points.
 //!
-//! **Hinge geometry** (not in the paper; MODELING-NOTES "Seed 000" proposals, scaled from open
-//! models to Table 1's lengths): boom and stick cylinders from `OpenHydraulics`'s excavator
-//! (`MechanicsBody_noFriction.mo`, boom ×0.596 = 4.24/7.11, stick ×0.846 = 3.09/3.654), bucket
-//! four-bar from `KennyVilella/excavator_simulator_mujoco` (`model/excavator/README.md`, ×1.548 =
-//! 3.09/1.996). Strokes: OpenHydraulics's cylinders scaled the same way (boom 2.48 m closed,
-//! 1.25 m stroke; arm 2.26/1.64 m, `HydraulicsSubSyst.mo`), the bucket's 0.5 m stroke of the
-//! MuJoCo model ×1.548. Joint ranges they give (tested): boom −16.7…54.1°, stick −145.8…−22.4°,
-//! bucket −97.7…−5.1°; every Table 2 row lies inside, at least 4.5° from a stop.
+//! **Hinge geometry** (not in the paper; estimates scaled from open models to Table 1's lengths,
+//! `docs/modeling.md#seed-000-hinge-geometry-and-strokes`): boom and stick cylinders from
+//! `OpenHydraulics`'s excavator (`MechanicsBody_noFriction.mo`, boom ×0.596 = 4.24/7.11, stick
+//! ×0.846 = 3.09/3.654), bucket four-bar from `KennyVilella/excavator_simulator_mujoco`
+//! (`model/excavator/README.md`, ×1.548 = 3.09/1.996). Strokes: OpenHydraulics's cylinders scaled
+//! the same way (boom 2.48 m closed, 1.25 m stroke; arm 2.26/1.64 m, `HydraulicsSubSyst.mo`), the
+//! bucket's 0.5 m stroke of the MuJoCo model ×1.548. Joint ranges they give (tested): boom
+//! −16.7…54.1°, stick −145.8…−22.4°, bucket −97.7…−5.1°; every Table 2 row lies inside, at least
+//! 4.5° from a stop.
 //!
 //! Numbers derived from the defaults (tested below), at the initial pose 29°, −71.6°, −11°:
 //! - `J_ha` = 0.604, −0.779, −0.288 m/rad; strokes x = 0.506, 0.484, 0.024 m;
@@ -307,7 +309,8 @@ variables! {
         /// Bucket length L3, bucket joint to tip (m).
         l_bucket = Var::real(1.34).parameter().unit(&units::M).range(0.05, 20.0),
         // Table 1: m1 = 762 kg, m2 = 1621 kg, m3 = 344 kg. Kept (a stick heavier than its boom
-        // is atypical, MODELING-NOTES; it is the paper's machine).
+        // is atypical, docs/modeling.md#seed-000-masses-and-centres-of-mass; it is the paper's
+        // machine).
         /// Boom mass m1 (kg).
         m_boom = Var::real(762.0).parameter().unit(&units::KG).range(1.0, 1e6),
         /// Stick mass m2 (kg).
@@ -323,8 +326,9 @@ variables! {
         i_stick = Var::real(2052.0).parameter().unit(&units::KG_M2).range(0.0, 1e8),
         /// Bucket inertia I3 about its centre of mass (kg.m2).
         i_bucket = Var::real(83.0).parameter().unit(&units::KG_M2).range(0.0, 1e8),
-        // Not in the paper: mid-link (MODELING-NOTES, "Centres of mass"; OpenHydraulics puts
-        // the boom's at 0.48 L with a 0.09 L offset, the arm's at 0.32 L with 0.08 L).
+        // Not in the paper: mid-link (docs/modeling.md#seed-000-masses-and-centres-of-mass;
+        // OpenHydraulics puts the boom's at 0.48 L with a 0.09 L offset, the arm's at 0.32 L with
+        // 0.08 L).
         /// Boom centre of mass along the link, as a fraction of L1 (1).
         com_along_boom = Var::real(0.5).parameter().unit(&units::ONE).range(-1.0, 2.0),
         /// Stick centre of mass along the link, as a fraction of L2 (1).
@@ -383,11 +387,12 @@ variables! {
         /// Bucket cylinder stroke (m).
         stroke_bucket = Var::real(0.774).parameter().unit(&units::M).range(0.01, 10.0),
         // Dead volumes (hoses, end clearance): 3e-4 m3, Hopsan's cylinder default
-        // (HydraulicCylinderC.hpp, MODELING-NOTES). Table 1's V01 = 1.29e-3 m3, V02 = 3.12e-3
-        // m3 are the volumes at the paper's (unstated) origin of x_ha; with this geometry the
-        // boom's cap side alone holds A1 x = 4.35e-3 m3 at the initial pose, so they cannot be
-        // its volumes at t = 0. The paper's form V1 = V01 + A1 x, V2 = V02 - A2 x holds with
-        // V01 = dead1 and V02 = dead2 + A2 stroke.
+        // (HydraulicCylinderC.hpp;
+        // docs/modeling.md#seed-000-bulk-modulus-volumes-friction-and-stops). Table 1's V01 =
+        // 1.29e-3 m3, V02 = 3.12e-3 m3 are the volumes at the paper's (unstated) origin of x_ha;
+        // with this geometry the boom's cap side alone holds A1 x = 4.35e-3 m3 at the initial pose,
+        // so they cannot be its volumes at t = 0. The paper's form V1 = V01 + A1 x, V2 = V02 - A2 x
+        // holds with V01 = dead1 and V02 = dead2 + A2 stroke.
         /// Boom cylinder cap-side dead volume (at full retraction) (m3).
         v_dead1_boom = Var::real(3e-4).parameter().unit(&units::M3).range(1e-6, 1.0),
         /// Boom cylinder rod-side dead volume (at full extension) (m3).
@@ -408,16 +413,18 @@ variables! {
         /// Bucket cylinder internal leakage coefficient (m3/(s.Pa)).
         c_leak_bucket = Var::real(0.0).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-9),
         // Not in the paper (its only friction is the joints' B_i). 0 by default; a seal's
-        // viscous friction is of order 1e3-1e4 N.s/m (MODELING-NOTES, Simscape cylinder).
+        // viscous friction is of order 1e3-1e4 N.s/m (Simscape cylinder,
+        // docs/modeling.md#shared-hydraulics).
         /// Boom cylinder viscous friction (N.s/m).
         b_cyl_boom = Var::real(0.0).parameter().unit(&units::N_S_PER_M).range(0.0, 1e8),
         /// Stick cylinder viscous friction (N.s/m).
         b_cyl_stick = Var::real(0.0).parameter().unit(&units::N_S_PER_M).range(0.0, 1e8),
         /// Bucket cylinder viscous friction (N.s/m).
         b_cyl_bucket = Var::real(0.0).parameter().unit(&units::N_S_PER_M).range(0.0, 1e8),
-        // 1e9 N/m: MODELING-NOTES (Simscape, OpenHydraulics stops). It deflects 0.3 mm under
-        // the full force A1 (p_relief - p_tank) and rings at most at sqrt(k/m_eff) = 733 rad/s
-        // (the bucket, whose pin sees m_eff = 1860 kg). 0 disables the stops.
+        // 1e9 N/m: Simscape and OpenHydraulics stops (docs/modeling.md#shared-hydraulics). It
+        // deflects 0.3 mm under the full force A1 (p_relief - p_tank) and rings at most at
+        // sqrt(k/m_eff) = 733 rad/s (the bucket, whose pin sees m_eff = 1860 kg). 0 disables the
+        // stops.
         /// End-stop contact stiffness of every cylinder (N/m); 0 = no end stops.
         k_stop = Var::real(1e9).parameter().unit(&units::N_PER_M).range(0.0, 1e11),
         // Damping ratio 0.37 on the bucket (1e6/(2*sqrt(1e9*1860))); the stop only pushes.
@@ -476,7 +483,7 @@ variables! {
         coupler_pin_left = Var::boolean(true).parameter(),
 
         // ----- parameters: valves and supply ----------------------------------------------
-        // 150 L/min per edge: MODELING-NOTES ("saturation of about 150 L/min"), rated at 35 bar
+        // 150 L/min per edge (docs/modeling.md#seed-000-valves-supply-and-relief), rated at 35 bar
         // per control edge, the rating drop of proportional and servo valves (ISO 10770-1),
         // so k = 2.5e-3/sqrt(3.5e6). The trench's fastest cylinder needs about 80 L/min.
         /// Boom valves: flow of one edge fully open at dp_rated (m3/s).
@@ -487,22 +494,25 @@ variables! {
         q_rated_bucket = Var::real(2.5e-3).parameter().unit(&units::M3_PER_S).range(1e-6, 1.0),
         /// Pressure drop at which q_rated is rated (Pa).
         dp_rated = Var::real(3.5e6).parameter().unit(&units::PA).range(1e4, 1e8),
-        // MODELING-NOTES: a first-order lag of 20-50 ms; the faster end. 0 = static valve.
+        // A first-order lag of 20-50 ms is usual; the faster end
+        // (docs/modeling.md#seed-000-valves-supply-and-relief). 0 = static valve.
         /// Valve opening time constant tau_v (s); 0 = the opening follows the command.
         tau_valve = Var::real(0.02).parameter().unit(&units::S).range(0.0, 1.0),
         // Load-holding checks in the supply edges, standard in independent-metering blocks.
         /// Check valve in every supply edge (no flow back into the supply).
         supply_check = Var::boolean(true).parameter(),
-        // 31.5 MPa: the top of MODELING-NOTES' 28-31.5 MPa. Holding the boom at the initial
-        // pose needs P1 = 22.8 MPa; with the paper's 5 % unmodelled part and d11 = 2e4 N.m it
-        // needs 27.6 MPa, which 28 MPa would leave no margin to lift against.
+        // 31.5 MPa: the top of the usual 28-31.5 MPa
+        // (docs/modeling.md#seed-000-valves-supply-and-relief). Holding the boom at the initial
+        // pose needs P1 = 22.8 MPa; with the paper's 5 % unmodelled part and d11 = 2e4 N.m it needs
+        // 27.6 MPa, which 28 MPa would leave no margin to lift against.
         /// Supply pressure P_s, held by the pump's pressure compensator (Pa).
         p_supply = Var::real(31.5e6).parameter().unit(&units::PA).range(1e5, 1e8),
         // Tank at atmospheric pressure: all pressures are gauge.
         /// Tank pressure P_t (Pa, gauge).
         p_tank = Var::real(0.0).parameter().unit(&units::PA).range(-1e5, 1e7),
-        // 35 MPa: the Simscape excavator's 350 bar relief (MODELING-NOTES); ideal, on every
-        // chamber (the port reliefs a load can drive a closed chamber against).
+        // 35 MPa: the Simscape excavator's 350 bar relief
+        // (docs/modeling.md#seed-000-valves-supply-and-relief); ideal, on every chamber (the port
+        // reliefs a load can drive a closed chamber against).
         /// Relief pressure of every chamber: no chamber pressure exceeds it (Pa).
         p_relief = Var::real(35e6).parameter().unit(&units::PA).range(1e5, 1e8),
         // -1 bar gauge, i.e. about 0 Pa absolute: a liquid column holds no less; mineral oil's
@@ -513,7 +523,8 @@ variables! {
         // root to 1e-4; its laminar slope is the stiffest mode (module docs).
         /// Orifice regularisation pressure: laminar below about this drop (Pa).
         dp_reg = Var::real(1e5).parameter().unit(&units::PA).range(1e3, 1e6),
-        // MODELING-NOTES: 1e9 Pa (seeds 001 and 004 and Hopsan); the paper gives none.
+        // 1e9 Pa (seeds 001 and 004 and Hopsan, docs/modeling.md#shared-hydraulics); the paper
+        // gives none.
         /// Effective bulk modulus beta_e (Pa).
         beta_e = Var::real(1e9).parameter().unit(&units::PA).range(1e8, 2.5e9),
 
@@ -1641,8 +1652,9 @@ mod tests {
     }
 
     /// Table 2's angles with Table 1's lengths: the tip is Σ L_i (cos, sin)(θ_i), (6.77, −1.15)
-    /// for row 1 (MODELING-NOTES), and misses Table 2's own points by 0.33-0.47 m, as the notes
-    /// found: the plant keeps the angles as the reference, not the points.
+    /// for row 1, and misses Table 2's own points by 0.33-0.47 m
+    /// (docs/modeling.md#seed-000-table-2-angles-and-the-link-lengths): the plant keeps the angles
+    /// as the reference, not the points.
     #[test]
     fn tip_of_the_table2_angles_with_table1_lengths() {
         let r = Run::new(|_| {});

@@ -24,16 +24,18 @@
 //! bucket tip merged into the bucket link. Table 1 prints "M ∈ R^{3×3}" and three links and
 //! inertias, but the manipulator moves two joints: the bucket is a rigid part of the arm here.
 //!
-//! **Not in the paper (defaults from `MODELING-NOTES.md`, "Seed 001"; every one a parameter):**
+//! **Not in the paper (estimates, `docs/modeling.md#seed-001-cylinders-supply-and-relief` and the
+//! sections after it; every one a parameter):**
 //! - supply pressure: 10–12 MPa proposed (static holding needs 3.8–4.9 MPa on the boom cap side
 //!   and 0.7–4.6 MPa on the arm rod side); the default is the middle, 11 MPa;
 //! - hinge geometry (the paper's L_AE, L_AF, ∠EAN, … have no numbers): OpenHydraulics's
 //!   excavator hinges scaled (boom ×0.254, arm ×0.315): boom cylinder from the base point
 //!   (0.208, −0.184) m to (0.724, 0.300) m in the boom frame, J_ha1 ≈ 0.25–0.27 m/rad over the
 //!   reference; arm cylinder from (L1 − 0.910, 0.419) = (0.896, 0.419) m in the boom frame to
-//!   (−0.290, 0.068) m in the arm frame, J_ha2 ≈ −0.16…−0.30 m/rad (the notes give the boom pin
-//!   relative to the arm joint: only that reading reproduces their J_ha2 range);
-//! - dead volumes: V0 = A·x0 + 3e-4 m³ (the notes), i.e. 3e-4 m³ at each end of the stroke;
+//!   (−0.290, 0.068) m in the arm frame, J_ha2 ≈ −0.16…−0.30 m/rad (the estimate gives the boom pin
+//!   relative to the arm joint: only that reading reproduces that J_ha2 range);
+//! - dead volumes: V0 = A·x0 + 3e-4 m³ (`docs/modeling.md#shared-hydraulics`), i.e. 3e-4 m³ at each
+//!   end of the stroke;
 //! - bucket angle: −30° relative to the arm (not stated);
 //! - centres of mass at mid-link, viscous joint friction B (not in Table 1: an estimate);
 //! - strokes and retracted lengths chosen so the strokes cover the reference with margin.
@@ -156,23 +158,24 @@ variables! {
         // Not given: mid-link centres of mass, as the other plants.
         /// Centres of mass along each link as a fraction of its length (1).
         com_fraction = Var::real(0.5).parameter().unit(&units::ONE).range(0.0, 1.0),
-        // Not stated in the paper: the notes' -30 deg.
+        // Not stated in the paper: -30 deg (docs/modeling.md#seed-001-bucket-payload-and-friction).
         /// Bucket angle relative to the arm, held fixed (rad).
         q_bucket = Var::real(-30.0 * DEG).parameter().unit(&units::RAD).range(-3.2, 3.2),
         // Sec. 5: a 20 kg sandbag at the bucket teeth.
         /// Payload mass at the bucket tip (kg).
         m_payload = Var::real(20.0).parameter().unit(&units::KG).range(0.0, 1000.0),
-        // Not in Table 1 (the paper's B): an estimate, seals and pins (the notes' 5e3 N.s/m
+        // Not in Table 1 (the paper's B): an estimate, seals and pins (a 5e3 N.s/m seal friction
         // of cylinder friction times J_ha^2 is about 340 N.m.s/rad). Light: 0.3 % and 0.4 % of
         // critical damping of the oil-column modes at the start pose (boom 42.6 rad/s on
         // 709 kg.m2, arm 72.6 rad/s on 170 kg.m2); under the PI the boom's mode runs in a
-        // 7 Hz limit cycle (manip001_test.rs, README), B1 = 4000 halves the PI's error.
+        // 7 Hz limit cycle (manip001_test.rs), B1 = 4000 halves the PI's error
+        // (docs/modeling.md#seed-001-bucket-payload-and-friction).
         /// Viscous friction of the boom joint B1 (N.m.s/rad).
         b1 = Var::real(200.0).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
         /// Viscous friction of the arm joint B2 (N.m.s/rad).
         b2 = Var::real(100.0).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
 
-        // ----- parameters: cylinders (Table 1 areas; geometry from the notes) ----------------
+        // ----- parameters: cylinders (Table 1 areas; docs/modeling.md#seed-001-hinge-geometry) ---
         /// Boom cylinder cap-side area A11 (m2), Table 1 (63 mm bore).
         a11 = Var::real(3.12e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
         /// Boom cylinder rod-side area A12 (m2), Table 1 (printed 2.4e-3; 63/30 mm gives 2.41e-3).
@@ -224,12 +227,14 @@ variables! {
         kv1 = Var::real(3.3e-8).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(0.0, 1e-5),
         /// Arm valve flow gain k_v2 (m3/(s.V.Pa0.5)), Table 1.
         kv2 = Var::real(3.3e-8).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(0.0, 1e-5),
-        // Not given: MODELING-NOTES proposes 10-12 MPa; the middle.
+        // Not given: 10-12 MPa estimated; the middle
+        // (docs/modeling.md#seed-001-cylinders-supply-and-relief).
         /// Supply pressure P_s (Pa).
         p_supply = Var::real(11e6).parameter().unit(&units::PA).range(1e5, 1e8),
         /// Return pressure P_r (Pa, gauge), Table 1.
         p_tank = Var::real(0.0).parameter().unit(&units::PA).range(0.0, 1e7),
-        // Not given: the port relief of the mini-excavator script the notes cite (270 bar).
+        // Not given: the port relief of a public mini-excavator script (270 bar;
+        // docs/modeling.md#seed-001-cylinders-supply-and-relief).
         /// Chamber relief pressure (Pa): pressures stay at or below it.
         p_relief = Var::real(27e6).parameter().unit(&units::PA).range(1e5, 1e8),
         // Numerical: laminar below 1 bar, as the other plants.
@@ -637,7 +642,8 @@ mod tests {
         fmu_core::describe::check_declarations::<Manip001>().unwrap();
     }
 
-    /// The notes' levers over the Sec. 5 reference (boom 15..35 deg, arm -84.8..-34.8 deg):
+    /// The estimated levers (docs/modeling.md#seed-001-hinge-geometry) over the Sec. 5 reference
+    /// (boom 15..35 deg, arm -84.8..-34.8 deg):
     /// J_ha1 0.24..0.28 m/rad, J_ha2 -0.31..-0.15 m/rad, and both strokes at least 20 mm from
     /// their ends.
     #[test]

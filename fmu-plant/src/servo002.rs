@@ -15,8 +15,9 @@
 //!
 //! Parameter set: Table 1 of the paper cannot track its own references (the sine needs
 //! P_L ≈ 10 MPa against P_s = 4 MPa) and three entries are garbled; the defaults below follow
-//! `MODELING-NOTES.md` ("Seed 002") except where the paper's PID gains force a change, and each
-//! default says what the print says and why it is kept or changed.
+//! `docs/modeling.md#seed-002-table-1-cannot-track-its-references` and the sections after it,
+//! except where the paper's PID gains force a change, and each default says what the print says and
+//! why it is kept or changed.
 //!
 //! Numbers derived from the defaults (used in the comments below):
 //! - hydraulic natural frequency `ω_h = sqrt(4 βe A² / (V_t m)) = 139.5 rad/s` (22.2 Hz);
@@ -96,36 +97,38 @@ variables! {
         // Table 1 prints "K = 8e-7 m/V", a spool gain's unit on the spring's symbol: as a spool
         // gain ±10 V would move the spool 8 µm, as a lumped flow gain it gives 960 L/min; it is
         // neither. The paper's references are centred on 0 with no preload, so the load spring
-        // is taken as absent: K = 0 (MODELING-NOTES, seed 002).
+        // is taken as absent: K = 0 (docs/modeling.md#seed-002-garbled-entries-of-table-1).
         /// Load spring stiffness K (N/m).
         k_spring = Var::real(0.0).parameter().unit(&units::N_PER_M).range(0.0, 1e10),
-        // Table 1 prints "C_t = 5e-3" with no unit: an exponent is lost. The notes read it as
-        // 5e-13 m3/(s.Pa). CHANGED to 1e-11 (Hopsan's cylinder default, the top of the notes'
-        // plausible 1e-13..1e-11): with 5e-13 the hydraulic mode has ζ_h = 0.09 and the paper's
-        // PID (kp = 2 V/mm, kd = 0.021 V.s/mm) is unstable when linearised at rest (a 58 Hz
-        // pair at |z| = 1.08 with ts = 1 ms): it limit-cycles at ±2.7 V, P_L swinging ±P_s,
-        // whenever the reference is small; the large sine only hides it through the valve's
-        // flow-pressure damping. 1e-11 (6 L/min at 10 MPa) gives ζ_h = 1.45 and closed-loop
-        // damping 0.26 at rest; 5e-12 would leave the loop on the stability limit.
+        // Table 1 prints "C_t = 5e-3" with no unit: an exponent is lost; 5e-13 m3/(s.Pa) is one
+        // reading. CHANGED to 1e-11 (Hopsan's cylinder default, the top of the plausible
+        // 1e-13..1e-11, docs/modeling.md#seed-002-garbled-entries-of-table-1): with 5e-13 the
+        // hydraulic mode has ζ_h = 0.09 and the paper's PID (kp = 2 V/mm, kd = 0.021 V.s/mm) is
+        // unstable when linearised at rest (a 58 Hz pair at |z| = 1.08 with ts = 1 ms): it
+        // limit-cycles at ±2.7 V, P_L swinging ±P_s, whenever the reference is small; the large
+        // sine only hides it through the valve's flow-pressure damping. 1e-11 (6 L/min at 10 MPa)
+        // gives ζ_h = 1.45 and closed-loop damping 0.26 at rest; 5e-12 would leave the loop on the
+        // stability limit.
         /// Internal (cross-port) leakage coefficient C_t of eq. (2) (m3/(s.Pa)).
         c_t = Var::real(1e-11).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-8),
         // Table 1 prints "k_v = 3.12e-4 m2" (a copy of A). Sized from the flow: the 002 sine
         // needs 17.6 L/min at P_L = 3 MPa; k = 2e-8 gives 55 L/min at 10 V with no load and
         // 31.7 L/min at 70 bar valve drop (a common servo-valve rating), so the sine needs
-        // about 3.5 V and the PID keeps authority in reserve (MODELING-NOTES, seed 002).
+        // about 3.5 V and the PID keeps authority in reserve
+        // (docs/modeling.md#seed-002-garbled-entries-of-table-1).
         // Range: up to 1e-6, which passes 2700 L/min at 10 V and 21 MPa, more than the largest
         // servo valves; the former 1e-4 (10 m3/s at 10 V and 100 MPa) is no valve.
         /// Valve flow gain k of eq. (5), Q = k*u*sqrt(dp) (m3/(s.V.Pa0.5)).
         k_valve = Var::real(2e-8).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(0.0, 1e-6),
         // Table 1: P_s = 4 MPa. CHANGED to 21 MPa: the sine needs P_L up to 10 MPa (3.1 kN on
         // A), and flow must still pass when P_L is near its peak; 21 MPa is a standard
-        // industrial supply (MODELING-NOTES, seed 002).
+        // industrial supply (docs/modeling.md#seed-002-table-1-cannot-track-its-references).
         /// Supply pressure P_s (Pa); return at 0 Pa.
         p_s = Var::real(21e6).parameter().unit(&units::PA).range(1e5, 1e8),
-        // Not in the paper (static valve, x_v = k_i u). The notes allow a lag of up to 5 ms,
+        // Not in the paper (static valve, x_v = k_i u). A lag of up to 5 ms would be plausible,
         // but with the paper's PID this plant loses stability at rest above τ_v ≈ 2.5 ms
         // (closed-loop damping 0.26 at 0 ms, 0.11 at 1 ms, 0.03 at 2 ms), so the default is
-        // the paper's static valve.
+        // the paper's static valve (docs/modeling.md#seed-002-units-sampling-and-valve).
         /// Valve spool time constant tau_v (s); 0 = static valve as in the paper.
         tau_valve = Var::real(0.0).parameter().unit(&units::S).range(0.0, 1.0),
         // Numerical: laminar/turbulent transition of the orifice root (hydraulics::orifice).

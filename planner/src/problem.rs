@@ -6,8 +6,8 @@
 //! Table 2's joint angles (boom, stick, bucket) are the reference, in degrees, converted to rad.
 //! The end positions (x, y, z, ξ) are not used: with Table-1 lengths the tip misses them by
 //! 0.33–0.47 m and row 7's ξ is a typo (−53.39 printed, −156.21 = q1+q2+q3); see
-//! `shared/MODELING-NOTES.md`, "Seed 000". The joint angles are consistent (the initial state of
-//! Sec. V-B, 29°/−71.6°/−11°, matches row 1).
+//! `docs/modeling.md#seed-000-table-2-angles-and-the-link-lengths`. The joint angles are consistent
+//! (the initial state of Sec. V-B, 29°/−71.6°/−11°, matches row 1).
 //!
 //! # Limits (eq. (14)) — not given by the paper; our estimates
 //!
@@ -17,13 +17,14 @@
 //! | stick  | 0.35 | 1.0 | 5.0 |
 //! | bucket | 0.50 | 1.5 | 7.5 |
 //!
-//! Velocity: the flow-limited joint speed with the notes' valve saturation (≈150 L/min into the
-//! 8.6e-3 m² head side, 0.29 m/s of cylinder) over the notes' moment arms (boom J≈0.60–0.63 m,
+//! Velocity: the flow-limited joint speed with the estimated valve saturation (≈150 L/min into the
+//! 8.6e-3 m² head side, 0.29 m/s of cylinder) over the estimated moment arms (boom J≈0.60–0.63 m,
 //! stick 0.73–0.80 m, bucket up to 0.56 m) is ≈0.46 / 0.36–0.40 / ≥0.52 rad/s; the limits sit just
 //! below. Acceleration: about 1 rad/s², lower for the boom (it carries the whole arm: ≈6e4 kg·m²
 //! about its pivot, so 0.8 rad/s² already asks ≈50 kN·m on top of gravity), higher for the light
 //! bucket. Jerk: 5 × the acceleration limit, i.e. the full acceleration is built up in no less
-//! than 0.2 s, several times the 20–50 ms valve lag of the notes. All are parameters of the
+//! than 0.2 s, several times the usual 20–50 ms valve lag
+//! (`docs/modeling.md#seed-000-valves-supply-and-relief`). All are parameters of the
 //! command (`--vmax`, `--amax`, `--jmax`).
 //!
 //! # Combined objective — not given by the paper; our choice
