@@ -189,7 +189,8 @@ boom003_variables! {
         q2_min = Var::real(-2.0).parameter().unit(&units::RAD_PER_S2).range(-1e3, 1e3),
         /// Upper bound of q2 (rad/s2).
         q2_max = Var::real(2.0).parameter().unit(&units::RAD_PER_S2).range(-1e3, 1e3),
-        // Notes: beta_e 7e8; 0.3..1.5 GPa spans aerated to stiff oil.
+        // SWE85 estimate (docs/modeling.md#seed-003-swe85-estimates): beta_e 7e8; 0.3..1.5 GPa
+        // spans aerated to stiff oil.
         /// Lower bound of q3 = beta_e (Pa).
         q3_min = Var::real(3e8).parameter().unit(&units::PA).range(1e6, 1e10),
         /// Upper bound of q3 = beta_e (Pa).

@@ -265,7 +265,7 @@ fn show(name: &str, m: &Metrics) {
 /// C2 on the plant: no error outside k_a1(t) at any sample, and better than C1 on every
 /// metric of both joints (the paper's Table 2 ordering; the figures are printed); C1 tracks
 /// within a few degrees (Table 2: Me 1.61 deg). `MANIP001_STOP` sets the length (a tuning aid;
-/// the scenarios' 62.8 s gives the README's figures).
+/// the scenarios' 62.8 s gives the figures `scripts/family manip001_sine` reports).
 #[test]
 fn ppc_tracks_within_its_bounds_and_beats_pi() {
     let stop = std::env::var("MANIP001_STOP")
@@ -490,7 +490,8 @@ impl Loop for Ac {
 /// C3 with F_D held at zero (`fd_max` tiny, adaptation off) is C2: the same commands sample
 /// by sample (C2's code runs on C3's values). And C3 with the shipped weights, online and
 /// frozen, stays inside k_a1(t) over a short run (2 s, cheap in debug; `MANIP001_STOP` sets
-/// the length, the README's figures are the scenarios' 62.8 s through the FMUs).
+/// the length; `scripts/family manip001_sine` reports the scenarios' 62.8 s through the
+/// FMUs).
 #[test]
 fn ac_reduces_to_c2_and_holds_its_bounds() {
     use crate::manip001_ac::V as A;

@@ -136,14 +136,14 @@ variables! {
         /// Coulomb friction regularisation rate w_c (rad/s).
         w_coulomb = Var::real(0.01).parameter().unit(&units::RAD_PER_S).range(1e-4, 1.0),
 
-        // ----- parameters: boom cylinder ---------------------------------------------------
-        // Notes: 110 mm bore: pi/4 0.11^2 = 9.503e-3 m2.
+        // ----- parameters: boom cylinder (docs/modeling.md#seed-003-swe85-estimates) -----
+        // SWE85 estimate: 110 mm bore: pi/4 0.11^2 = 9.503e-3 m2.
         /// Cap-side area A1 (m2).
         a1 = Var::real(9.503e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
-        // Notes: 65 mm rod: 9.503e-3 - pi/4 0.065^2 = 6.185e-3 m2.
+        // SWE85 estimate: 65 mm rod: 9.503e-3 - pi/4 0.065^2 = 6.185e-3 m2.
         /// Rod-side annulus area A2 (m2).
         a2 = Var::real(6.185e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
-        // Notes: 0.85 m stroke.
+        // SWE85 estimate: 0.85 m stroke.
         /// Cylinder stroke (m).
         stroke = Var::real(0.85).parameter().unit(&units::M).range(0.01, 10.0),
         // Chosen with the pins below: the test's -42..+38 deg stay 49 and 27 mm from the ends.
@@ -164,10 +164,10 @@ variables! {
         v_dead1 = Var::real(1e-3).parameter().unit(&units::M3).range(1e-6, 1.0),
         /// Rod-side dead volume at full extension (m3).
         v_dead2 = Var::real(1e-3).parameter().unit(&units::M3).range(1e-6, 1.0),
-        // Notes: 1e-12..1e-11; the low end (a good piston seal: 0.6 L/min at 10 MPa).
+        // SWE85 estimate: 1e-12..1e-11; the low end (a good piston seal: 0.6 L/min at 10 MPa).
         /// Internal leakage coefficient C_ic (m3/(s.Pa)).
         c_ic = Var::real(1e-12).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-9),
-        // Notes: 7e8 Pa.
+        // SWE85 estimate: 7e8 Pa.
         /// Effective bulk modulus beta_e (Pa).
         beta_e = Var::real(7e8).parameter().unit(&units::PA).range(1e8, 2.5e9),
         // Stiff contact at the stroke ends: 1e8 N/m (against 2e7 N/m of oil stiffness).
@@ -176,13 +176,13 @@ variables! {
         /// End-stop damping (N.s/m).
         d_stop = Var::real(5e5).parameter().unit(&units::N_S_PER_M).range(0.0, 1e9),
 
-        // ----- parameters: LUDV valve and load-sensing pump --------------------------------
+        // ----- parameters: LUDV valve and pump (docs/modeling.md#seed-003-swe85-estimates) ---
         // Sized from the flow: the 20 s, 40 deg sine needs 0.22 rad/s x 0.6 m/rad x A1 =
         // 75 L/min; 120 L/min at full opening and the 2 MPa margin leaves reserve:
         // k = 2e-3 / sqrt(2e6).
         /// Orifice gain at full live opening, Q = k sqrt(dp) (m3/(s.Pa0.5)).
         k_valve = Var::real(1.414e-6).parameter().unit(&units::ORIFICE_GAIN).range(0.0, 1e-4),
-        // Notes: 20-30 % of the spool stroke; the middle.
+        // SWE85 estimate: 20-30 % of the spool stroke; the middle.
         /// Dead band x_d of eq. (14), fraction of the spool stroke (1).
         dead_band = Var::real(0.25).parameter().unit(&units::ONE).range(0.0, 0.9),
         // Fig. 6's two lines (no numbers printed; a choice,
@@ -192,16 +192,16 @@ variables! {
         knee_opening = Var::real(0.3).parameter().unit(&units::ONE).range(0.01, 0.99),
         /// Knee of the two-segment flow gain: area fraction there (1).
         knee_area = Var::real(0.15).parameter().unit(&units::ONE).range(0.01, 0.99),
-        // Notes: pilot lag 50-100 ms; the middle.
+        // SWE85 estimate: pilot lag 50-100 ms; the middle.
         /// Pilot-stage time constant tau_p (s); 0 = static spool.
         tau_pilot = Var::real(0.075).parameter().unit(&units::S).range(0.0, 1.0),
-        // Notes: 1.5-2.5 MPa; the middle.
+        // SWE85 estimate: 1.5-2.5 MPa; the middle.
         /// Load-sensing margin dP (Pa).
         margin = Var::real(2e6).parameter().unit(&units::PA).range(1e5, 1e7),
-        // Notes: 24.5-27 MPa.
+        // SWE85 estimate: 24.5-27 MPa.
         /// Pump relief (pressure cut-off) (Pa).
         p_relief = Var::real(25e6).parameter().unit(&units::PA).range(1e6, 1e8),
-        // Notes: A10VO 63 cm3/rev at an assumed 2000 rpm: 126 L/min.
+        // SWE85 estimate: A10VO 63 cm3/rev at an assumed 2000 rpm: 126 L/min.
         /// Largest pump flow (m3/s).
         q_pump_max = Var::real(2.1e-3).parameter().unit(&units::M3_PER_S).range(1e-6, 1.0),
         /// Return pressure P_r (Pa, gauge).
