@@ -1,0 +1,70 @@
+"""Batched transfers in the harness master (issue 25 item 3) leave every signal bit-identical.
+
+``tests/data/transfer_digests.json`` holds, per scenario, the SHA-256 of every recorded signal
+(all Real outputs and the axes' signals, float64 bytes, in recording order) as the master wrote
+them before the transfers were batched (one getReal per connection). The batched master must
+reproduce them bit for bit. Regenerate only when a physics change is intended:
+``python -m tests.test_transfer --write`` (and say why in the commit).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tests.conftest import REPO, dist_dir, require
+from tests.harness import master
+from tests.harness.result import SimResult
+from tests.harness.scenario import load_scenario
+from tests.harness.ssp import extracted_ssp
+
+DIGESTS = REPO / "tests" / "data" / "transfer_digests.json"
+# scenario id -> stop time (None: the sidecar's). Shortened so the test takes seconds; the
+# shortening is a stop-time change only, every step before it is the full run's.
+CASES: dict[str, float | None] = {
+    "excavator000_trench_tsblf_nominal": 2.0,
+    "servo_sine_pid": None,
+    "manip001_sine_ppc": 2.0,
+    "cyl004_sine_30c_fl_nn": 2.0,
+}
+
+
+def digest(result: SimResult) -> str:
+    h = hashlib.sha256()
+    for name, values in result.signals.items():
+        h.update(name.encode("utf-8") + b"\0")
+        h.update(np.ascontiguousarray(values, dtype="<f8").tobytes())
+    return h.hexdigest()
+
+
+def run_case(dist: Path, scenario_id: str, stop: float | None) -> SimResult:
+    sc = load_scenario(require(dist / f"{scenario_id}.json"))
+    if stop is not None:
+        sc = dataclasses.replace(sc, stop_time=stop)
+    with extracted_ssp(sc.ssp) as system:
+        return master.run(sc, system, master.all_outputs(system))
+
+
+@pytest.mark.parametrize("scenario_id", sorted(CASES))
+def test_signals_bit_identical_to_the_recorded_digests(dist: Path, scenario_id: str) -> None:
+    want = json.loads(DIGESTS.read_text())[scenario_id]
+    result = run_case(dist, scenario_id, CASES[scenario_id])
+    assert len(result.signals) == want["signals"]
+    assert len(result.time) == want["samples"]
+    assert digest(result) == want["sha256"]
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
+    out = {}
+    for sid, stop in CASES.items():
+        r = run_case(dist_dir(), sid, stop)
+        out[sid] = {"stop_time": stop, "signals": len(r.signals), "samples": len(r.time),
+                    "sha256": digest(r)}
+        print(sid, out[sid])
+    DIGESTS.write_text(json.dumps(out, indent=2) + "\n")
