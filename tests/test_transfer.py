@@ -14,6 +14,7 @@ import hashlib
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -58,6 +59,51 @@ def test_signals_bit_identical_to_the_recorded_digests(dist: Path, scenario_id: 
     assert len(result.signals) == want["signals"]
     assert len(result.time) == want["samples"]
     assert digest(result) == want["sha256"]
+
+
+class _FakeSlave:
+    """Stands in for fmpy's FMU2Slave: outputs ``value(vr)``, inputs recorded per call."""
+
+    def __init__(self, base: float) -> None:
+        self.base = base
+        self.component = None
+        self.set_calls: list[list[tuple[int, float]]] = []
+        self.get_calls = 0
+
+    def fmi2GetReal(self, _c: object, vrs: Any, n: int, out: Any) -> int:
+        self.get_calls += 1
+        for i in range(n):
+            out[i] = self.base + vrs[i]
+        return 0
+
+    def fmi2SetReal(self, _c: object, vrs: Any, n: int, vals: Any) -> int:
+        self.set_calls.append([(vrs[i], vals[i]) for i in range(n)])
+        return 0
+
+
+class _FakeInstance:
+    def __init__(self, base: float) -> None:
+        self.slave = _FakeSlave(base)
+
+
+def test_transfer_keeps_the_connection_order_with_one_get_per_source() -> None:
+    a, b, target = _FakeInstance(100.0), _FakeInstance(200.0), _FakeInstance(0.0)
+    # b's connections are consecutive (read in place); a's are not (read, then copied).
+    links = [master._Link(a, 1, 10), master._Link(b, 2, 11), master._Link(b, 3, 12),
+             master._Link(a, 4, 13)]
+    transfer = master._Transfer(target, links)  # type: ignore[arg-type]
+    transfer()
+    assert target.slave.set_calls == [[(10, 101.0), (11, 202.0), (12, 203.0), (13, 104.0)]]
+    assert (a.slave.get_calls, b.slave.get_calls) == (1, 1)
+    a.slave.base = 300.0
+    transfer()
+    assert target.slave.set_calls[-1] == [(10, 301.0), (11, 202.0), (12, 203.0), (13, 304.0)]
+
+
+def test_transfer_without_connections_calls_nothing() -> None:
+    target = _FakeInstance(0.0)
+    master._Transfer(target, [])()  # type: ignore[arg-type]
+    assert target.slave.set_calls == []
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--write"]:

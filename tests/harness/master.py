@@ -21,10 +21,13 @@ Instances are terminated and freed in ``finally``, also when a call fails.
 
 from __future__ import annotations
 
+import ctypes
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from fmpy.fmi2 import fmi2Real, fmi2ValueReference
 from tqdm import tqdm
 
 from .fmu import Instance, LogCollector, UnpackedFmu
@@ -38,6 +41,46 @@ class _Link:
     source: Instance
     source_vr: int
     target_vr: int
+
+
+class _Transfer:
+    """The connected inputs of one target component, set in one ``fmi2SetReal`` from one
+    ``fmi2GetReal`` per source component, on ctypes arrays allocated once.
+
+    The target's value references keep the order of its connections. A source whose
+    connections are consecutive in that order reads straight into its slice of the target's
+    value array; a source whose connections are not reads into its own array, copied after."""
+
+    def __init__(self, target: Instance, links: Sequence[_Link]) -> None:
+        self.target = target
+        self.n = len(links)
+        self.target_vrs = (fmi2ValueReference * self.n)(*(lk.target_vr for lk in links))
+        self.values = (fmi2Real * self.n)()
+        by_source: dict[int, tuple[Instance, list[int]]] = {}
+        for pos, lk in enumerate(links):
+            by_source.setdefault(id(lk.source), (lk.source, []))[1].append(pos)
+        # (source, value references, the array getReal writes, positions to copy or None)
+        self.reads: list[tuple[Instance, Any, Any, list[int] | None]] = []
+        for source, positions in by_source.values():
+            k = len(positions)
+            vrs = (fmi2ValueReference * k)(*(links[p].source_vr for p in positions))
+            if positions == list(range(positions[0], positions[0] + k)):
+                view = (fmi2Real * k).from_buffer(self.values,
+                                                  positions[0] * ctypes.sizeof(fmi2Real))
+                self.reads.append((source, vrs, view, None))
+            else:
+                self.reads.append((source, vrs, (fmi2Real * k)(), positions))
+
+    def __call__(self) -> None:
+        if not self.n:
+            return
+        for source, vrs, buf, positions in self.reads:
+            source.slave.fmi2GetReal(source.slave.component, vrs, len(vrs), buf)
+            if positions is not None:
+                for j, p in enumerate(positions):
+                    self.values[p] = buf[j]
+        slave = self.target.slave
+        slave.fmi2SetReal(slave.component, self.target_vrs, self.n, self.values)
 
 
 class MasterError(RuntimeError):
@@ -93,13 +136,6 @@ def _links(sc: Scenario, system: SystemStructure,
     return links
 
 
-def _transfer(inst: Instance, links: list[_Link]) -> None:
-    if not links:
-        return
-    values = [link.source.slave.getReal([link.source_vr])[0] for link in links]
-    inst.slave.setReal([link.target_vr for link in links], values)
-
-
 def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
         log: LogCollector | None = None,
         overrides: dict[str, dict[str, ParamValue]] | None = None,
@@ -133,8 +169,9 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
         links = _links(sc, system, insts)
         for inst in insts.values():
             inst.enter_init()
+        transfers = {nm: _Transfer(insts[nm], links[nm]) for nm in sc.coupling_order}
         for name in sc.coupling_order:
-            _transfer(insts[name], links[name])
+            transfers[name]()
         for inst in insts.values():
             inst.exit_init()
 
@@ -156,13 +193,13 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
                     data[k, col] = v
 
         sample(0)
-        order = [(insts[nm], links[nm]) for nm in sc.coupling_order]
+        order = [(insts[nm], transfers[nm]) for nm in sc.coupling_order]
         steps = tqdm(range(n), desc=sc.id, unit="step", disable=not progress,
                      mininterval=0.5, leave=False)
         for k in steps:
             t = float(time[k])
-            for inst, inst_links in order:
-                _transfer(inst, inst_links)
+            for inst, transfer in order:
+                transfer()
                 inst.do_step(t, h)
             sample(k + 1)
     except Exception as e:

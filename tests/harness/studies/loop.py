@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ..fmu import Instance, LogCollector, UnpackedFmu
-from ..master import MasterError, _Link, _links, _transfer, apply_parameters, recorded_signals
+from ..master import MasterError, _Link, _links, _Transfer, apply_parameters, recorded_signals
 from ..result import SimResult
 from ..scenario import ParamValue, Scenario, load_scenario, split_var
 from ..ssp import effective_parameters, read_ssp
@@ -46,6 +46,8 @@ class ReusableLoop:
                 if not inst.instantiate(logging_on=False):
                     raise MasterError(f"{name}: fmi2Instantiate returned NULL")
             self.links: dict[str, list[_Link]] = _links(sc, system, self.insts)
+            self.transfers = {nm: _Transfer(self.insts[nm], self.links[nm])
+                              for nm in sc.coupling_order}
         except Exception:
             self.close()
             raise
@@ -72,7 +74,7 @@ class ReusableLoop:
         for inst in self.insts.values():
             inst.enter_init()
         for name in sc.coupling_order:
-            _transfer(self.insts[name], self.links[name])
+            self.transfers[name]()
         for inst in self.insts.values():
             inst.exit_init()
         n, h = sc.n_steps, sc.step
@@ -85,11 +87,11 @@ class ReusableLoop:
                 data[k, col] = slave.getReal([vr])[0]
 
         sample(0)
-        order = [(self.insts[nm], self.links[nm]) for nm in sc.coupling_order]
+        order = [(self.insts[nm], self.transfers[nm]) for nm in sc.coupling_order]
         for k in range(n):
             t = float(time[k])
-            for inst, inst_links in order:
-                _transfer(inst, inst_links)
+            for inst, transfer in order:
+                transfer()
                 inst.do_step(t, h)
             sample(k + 1)
         return SimResult(master="fmpy-reuse", time=time,
