@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tests.harness.fmu import Instance, LogCollector, UnpackedFmu, status_of
+from excavator_fmu.fmu import Instance, LogCollector, UnpackedFmu, status_of
 
 H = 1e-3
 Drive = dict[str, Callable[[int], float]]

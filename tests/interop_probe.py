@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from tests.fmi_support import instance
-from tests.harness.fmu import UnpackedFmu
+from excavator_fmu.fmu import UnpackedFmu
 
 
 @dataclass

@@ -16,9 +16,9 @@ from typing import Any
 import pytest
 
 from tests.conftest import REPO, dist_dir
-from tests.harness import run
-from tests.harness.scenario import load_scenario
-from tests.harness.ssp import extracted_ssp
+from excavator_fmu import run
+from excavator_fmu.scenario import load_scenario
+from excavator_fmu.ssp import extracted_ssp
 
 VALID: dict[str, Any] = {
     "id": "cli_case",
@@ -116,7 +116,7 @@ def test_the_valid_sidecar_loads() -> None:
 
 
 def test_help_documents_the_exit_codes() -> None:
-    proc = subprocess.run([sys.executable, "-m", "tests.harness.run", "--help"], cwd=REPO,
+    proc = subprocess.run([sys.executable, "-m", "excavator_fmu.run", "--help"], cwd=REPO,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0
     text = proc.stdout

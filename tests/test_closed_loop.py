@@ -18,10 +18,10 @@ import numpy as np
 import pytest
 
 from tests.conftest import SCENARIO
-from tests.harness import checks, cosim, master, metrics
-from tests.harness.result import SimResult
-from tests.harness.scenario import Scenario, load_scenario
-from tests.harness.ssp import SystemStructure, consistency_problems, extracted_ssp
+from excavator_fmu import checks, cosim, master, metrics
+from excavator_fmu.result import SimResult
+from excavator_fmu.scenario import Scenario, load_scenario
+from excavator_fmu.ssp import SystemStructure, consistency_problems, extracted_ssp
 
 pytestmark = pytest.mark.fmu
 
@@ -83,7 +83,7 @@ def test_the_loop_really_tracks(scenario: Scenario, fmpy_run: SimResult) -> None
 
 def test_plots_show_the_control_input(scenario: Scenario, fmpy_run: SimResult,
                                       tmp_path: Path) -> None:
-    from tests.harness import plots
+    from excavator_fmu import plots
 
     assert plots.control_signal(scenario, fmpy_run) == "controller.u"
     [png] = plots.plot_all(scenario, fmpy_run, tmp_path)

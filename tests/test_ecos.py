@@ -21,10 +21,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.harness import cosim, ecos, metrics
-from tests.harness.result import SimResult
-from tests.harness.scenario import Scenario, load_scenario
-from tests.harness.ssp import extracted_ssp
+from excavator_fmu import cosim, ecos, metrics
+from excavator_fmu.result import SimResult
+from excavator_fmu.scenario import Scenario, load_scenario
+from excavator_fmu.ssp import extracted_ssp
 from tests.conftest import dist_dir
 
 pytestmark = pytest.mark.fmu

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from tests.harness import checks
-from tests.harness.checks import Check, Expect, judge
-from tests.harness.family import (
+from excavator_fmu import checks
+from excavator_fmu.checks import Check, Expect, judge
+from excavator_fmu.family import (
     Family,
     FamilyRun,
     Ordering,
@@ -24,7 +24,7 @@ from tests.harness.family import (
     ratio_checks,
     run_family,
 )
-from tests.harness.scenario import Band
+from excavator_fmu.scenario import Band
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -122,7 +122,7 @@ def test_t1_better_than_the_paper_cannot_hide_worse_than_the_paper() -> None:
 def test_t2_one_key_per_metric_and_axis() -> None:
     """T2: ``servo_multisine_ac:bands`` hid Me behind mu. Each band is its own check: with mu
     recorded as an expected failure, a failing Me is still reported."""
-    from tests.harness.scenario import Scenario
+    from excavator_fmu.scenario import Scenario
 
     bands = [Band("max_abs_error", "y", max=1.0),
              Band("mean_abs_error", "y", max=1.0, expect=fail("above", 2.0))]
@@ -139,7 +139,7 @@ def test_t3_no_whole_test_expected_failures_nor_hand_kept_lists() -> None:
     """T3: a whole-test xfail passed for any exception (a broken FMU, a KeyError). No test may
     mark itself as an expected failure; the expectations live with the checks."""
     offenders = []
-    for path in sorted((REPO / "tests").rglob("*.py")):
+    for path in sorted([*(REPO / "tests").rglob("*.py"), *(REPO / "python").rglob("*.py")]):
         text = path.read_text()
         for pattern in (r"pytest\.xfail\(", r"mark\.xfail", r"EXPECTED_FAILURES\s*[:=]",
                         r"LIBCOSIM_DIFFERENCES\s*[:=]"):

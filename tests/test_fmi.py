@@ -26,7 +26,7 @@ from tests.fmi_support import (
     real_inputs,
     real_outputs,
 )
-from tests.harness.fmu import Instance, LogCollector, UnpackedFmu, status_of
+from excavator_fmu.fmu import Instance, LogCollector, UnpackedFmu, status_of
 
 pytestmark = pytest.mark.fmu
 

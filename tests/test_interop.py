@@ -14,7 +14,7 @@ import pytest
 from fmpy.fmi2 import fmi2Error, fmi2OK, fmi2Warning
 
 from tests.fmi_support import instance
-from tests.harness.fmu import LogCollector, UnpackedFmu
+from excavator_fmu.fmu import LogCollector, UnpackedFmu
 from tests.interop_probe import declared, measure
 
 pytestmark = pytest.mark.fmu

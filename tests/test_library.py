@@ -19,7 +19,7 @@ from fmpy.fmi2 import fmi2Error
 
 from tests.conftest import REFERENCE
 from tests.fmi_support import instance
-from tests.harness.fmu import LogCollector, UnpackedFmu, status_of
+from excavator_fmu.fmu import LogCollector, UnpackedFmu, status_of
 
 pytestmark = pytest.mark.fmu
 

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.harness.family import FamilyRun, load_family, run_family
+from excavator_fmu.family import FamilyRun, load_family, run_family
 
 FAMILIES = ("manip001_sine", "manip001_rig")
 
@@ -170,7 +170,7 @@ def test_001_plots_show_the_papers_figures(dist: Path, tmp_path: Path) -> None:
     """Beside each joint's tracking (Figs. 9, 10) the plots show the valve command, C3's
     compensation F_D (Fig. 11) and C2's network estimate (Fig. 12), each recorded and each
     only where the controller has it; the family figure is written."""
-    from tests.harness.plots import plot_family, plotted_signals
+    from excavator_fmu.plots import plot_family, plotted_signals
 
     run = _run(dist, "fmpy", "manip001_rig")
     scs = {sc.id: sc for sc in run.family.scenarios}

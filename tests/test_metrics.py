@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from tests.harness import metrics as m
-from tests.harness.result import SimResult
-from tests.harness.scenario import Axis, Band
+from excavator_fmu import metrics as m
+from excavator_fmu.result import SimResult
+from excavator_fmu.scenario import Axis, Band
 
 
 def full_period_sine(a: float, n: int = 100_000) -> np.ndarray:

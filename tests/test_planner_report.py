@@ -1,4 +1,4 @@
-"""The planner's report section (tests/harness/planner_report.py): the committed convergence
+"""The planner's report section (python/excavator_fmu/planner_report.py): the committed convergence
 plots are referenced by paths that resolve from the report's folder, with captions, and the
 measured facts come from the committed studies."""
 
@@ -7,7 +7,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from tests.harness.planner_report import planner_markdown, planner_section
+from excavator_fmu.planner_report import planner_markdown, planner_section
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -1,4 +1,4 @@
-"""The generated report (tests/harness/studies/report.py), rendered in real headless Chromium:
+"""The generated report (python/excavator_fmu/studies/report.py), rendered in real headless Chromium:
 every image loads, every figure names a scenario in dist/, and the sections are there."""
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import in_ci
-from tests.harness.studies import browser, report
-from tests.harness.studies.html import to_html
+from excavator_fmu.studies import browser, report
+from excavator_fmu.studies.html import to_html
 
 
 @pytest.fixture(scope="module")

@@ -11,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.harness import checks, conditions, rig
-from tests.harness.checks import Expect
-from tests.harness.family import Family, Ordering, Ratio, load_family
+from excavator_fmu import checks, conditions, rig
+from excavator_fmu.checks import Expect
+from excavator_fmu.family import Family, Ordering, Ratio, load_family
 
 REPO = Path(__file__).resolve().parent.parent
 COMMITTED = REPO / "results" / "conditions"

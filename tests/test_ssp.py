@@ -9,8 +9,8 @@ from typing import Any
 
 import pytest
 
-from tests.harness.scenario import load_scenario, scenario_from_dict
-from tests.harness.ssp import (
+from excavator_fmu.scenario import load_scenario, scenario_from_dict
+from excavator_fmu.ssp import (
     SspError,
     consistency_problems,
     effective_parameters,

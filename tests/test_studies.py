@@ -1,4 +1,4 @@
-"""Robustness study (tests/harness/studies): seeded draws, the plan's check against the model
+"""Robustness study (python/excavator_fmu/studies): seeded draws, the plan's check against the model
 descriptions, instance reuse with fmi2Reset, and a small study on a Dask LocalCluster equal to
 a serial run's and to fresh-instance runs."""
 
@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 
 from tests.conftest import require
-from tests.harness import master, metrics
-from tests.harness.scenario import load_scenario
-from tests.harness.ssp import extracted_ssp
-from tests.harness.studies import montecarlo, plans, robustness
-from tests.harness.studies.distributions import ParamSpec, TruncNormal, Uniform, draw_table
-from tests.harness.studies.loop import ReusableLoop
+from excavator_fmu import master, metrics
+from excavator_fmu.scenario import load_scenario
+from excavator_fmu.ssp import extracted_ssp
+from excavator_fmu.studies import montecarlo, plans, robustness
+from excavator_fmu.studies.distributions import ParamSpec, TruncNormal, Uniform, draw_table
+from excavator_fmu.studies.loop import ReusableLoop
 
 SCENARIOS = ("servo_sine_pid", "servo_sine_blbac")
 

@@ -8,10 +8,10 @@ from pathlib import Path
 import numpy as np
 
 from tests.conftest import require
-from tests.harness import master
-from tests.harness.scenario import load_scenario
-from tests.harness.ssp import extracted_ssp
-from tests.harness.studies import montecarlo, swap
+from excavator_fmu import master
+from excavator_fmu.scenario import load_scenario
+from excavator_fmu.ssp import extracted_ssp
+from excavator_fmu.studies import montecarlo, swap
 
 
 def run_all_outputs(path: Path):

@@ -20,10 +20,10 @@ import numpy as np
 import pytest
 
 from tests.conftest import REPO, dist_dir, require
-from tests.harness import master
-from tests.harness.result import SimResult
-from tests.harness.scenario import load_scenario
-from tests.harness.ssp import extracted_ssp
+from excavator_fmu import master
+from excavator_fmu.result import SimResult
+from excavator_fmu.scenario import load_scenario
+from excavator_fmu.ssp import extracted_ssp
 
 DIGESTS = REPO / "tests" / "data" / "transfer_digests.json"
 # scenario id -> stop time (None: the sidecar's). Shortened so the test takes seconds; the

@@ -1,5 +1,5 @@
 """The third master (``tests/fmi-host/src/master.rs``, a Rust master on the ``fmi`` crate, run
-as ``fmi-master``) against the harness master (``tests/harness/master.py``, on fmpy) on every
+as ``fmi-master``) against the harness master (``python/excavator_fmu/master.py``, on fmpy) on every
 scenario in dist/: both run the same Gauss-Seidel coupling, so max|e|, mean|e| and RMSE must
 agree within ``AGREEMENT``, the tolerance ``tests/test_closed_loop.py`` allows between the
 harness and libcosim. A scenario that one master cannot run must fail in the other too."""
@@ -17,9 +17,9 @@ import pytest
 
 from tests.conformance.conftest import record
 from tests.conftest import REPO, dist_dir, in_ci
-from tests.harness import master, metrics
-from tests.harness.scenario import load_scenario
-from tests.harness.ssp import extracted_ssp
+from excavator_fmu import master, metrics
+from excavator_fmu.scenario import load_scenario
+from excavator_fmu.ssp import extracted_ssp
 from tests.test_closed_loop import AGREEMENT, COMPARED
 
 pytestmark = pytest.mark.fmu

@@ -299,7 +299,7 @@ class Loop:
     constants); ``close()`` removes the unpacked files."""
 
     def __init__(self, dist: Path) -> None:
-        from tests.harness.fmu import UnpackedFmu
+        from excavator_fmu.fmu import UnpackedFmu
 
         self.fmus: dict[str, Any] = {}
         for ident in ("manip001", "manip001_ppc", "manip001_ac"):
@@ -323,7 +323,7 @@ class Loop:
                 c3_weights: Path | None = None) -> Episode:
         """``length`` s of the excitation: C2 with ``comp`` (the JAX compensator, learning),
         or C3 with online adaptation from ``c3_weights`` (the FMU's own laws)."""
-        from tests.harness.fmu import Instance
+        from excavator_fmu.fmu import Instance
 
         t0 = time.monotonic()
         ident = "manip001_ppc" if comp is not None else "manip001_ac"

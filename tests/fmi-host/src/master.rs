@@ -1,7 +1,7 @@
 //! A third co-simulation master, on the `fmi` crate (rust-fmi 0.8, import side): it reads a
 //! scenario sidecar `dist/<id>.json`, loads the FMUs it names, applies the sidecar's
 //! `parameters` (typed by the model descriptions), and runs the loop with exactly the coupling
-//! of the harness master (`tests/harness/master.py`):
+//! of the harness master (`python/excavator_fmu/master.py`):
 //!
 //! 1. every component in `coupling_order`: instantiate, `fmi2SetupExperiment(start, stop)`,
 //!    parameters; then `fmi2EnterInitializationMode` for all;
@@ -12,7 +12,7 @@
 //!    from the *latest* outputs of their sources, then `fmi2DoStep(t, h)`; after all stepped,
 //!    record at `t + h` (Gauss-Seidel).
 //!
-//! The metrics are those of `tests/harness/metrics.py` over every recorded point, `t0`
+//! The metrics are those of `python/excavator_fmu/metrics.py` over every recorded point, `t0`
 //! included: `e = measured - reference`, max |e|, mean |e|, RMSE.
 
 use fmi::fmi2::import::Fmi2Import;

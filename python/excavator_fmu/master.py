@@ -22,13 +22,12 @@ Instances are terminated and freed in ``finally``, also when a call fails.
 from __future__ import annotations
 
 import ctypes
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from fmpy.fmi2 import fmi2Real, fmi2ValueReference
-from tqdm import tqdm
 
 from .fmu import Instance, LogCollector, UnpackedFmu
 from .result import SimResult
@@ -136,6 +135,15 @@ def _links(sc: Scenario, system: SystemStructure,
     return links
 
 
+def _progress(steps: range, desc: str) -> Iterable[int]:
+    """A progress bar on stderr over ``steps`` when tqdm is installed, else ``steps``."""
+    try:
+        from tqdm import tqdm
+    except ModuleNotFoundError:
+        return steps
+    return tqdm(steps, desc=desc, unit="step", mininterval=0.5, leave=False)
+
+
 def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
         log: LogCollector | None = None,
         overrides: dict[str, dict[str, ParamValue]] | None = None,
@@ -194,8 +202,7 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
 
         sample(0)
         order = [(insts[nm], transfers[nm]) for nm in sc.coupling_order]
-        steps = tqdm(range(n), desc=sc.id, unit="step", disable=not progress,
-                     mininterval=0.5, leave=False)
+        steps = _progress(range(n), sc.id) if progress else range(n)
         for k in steps:
             t = float(time[k])
             for inst, transfer in order:

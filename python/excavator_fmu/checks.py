@@ -162,7 +162,7 @@ def band_key(scenario: str, axis: str, metric: str) -> str:
 
 
 def band_check(scenario: str, band: Any, metrics: Mapping[str, Mapping[str, float]]) -> Check:
-    """The check of one :class:`~tests.harness.scenario.Band` on a scenario's metrics."""
+    """The check of one :class:`~excavator_fmu.scenario.Band` on a scenario's metrics."""
     key = band_key(scenario, band.axis, band.metric)
     value = metrics.get(band.axis, {}).get(band.metric)
     if value is None:

@@ -5,6 +5,6 @@ Modules:
     plans          the stated distributions per plant, checked against the model descriptions
     loop           one closed loop whose FMU instances are reused across runs (fmi2Reset)
     montecarlo     the Monte Carlo runs, serial or on a Dask cluster, and their summary
-    robustness     command line: ``python -m tests.harness.studies.robustness <family|scenario>``
+    robustness     command line: ``excavator-fmu study <family|scenario>``
     figures        box plots of the robustness distributions
 """

@@ -5,7 +5,7 @@ Self-contained (standard library only): reads the planner's committed studies in
 and returns an HTML fragment with the convergence plots, their captions and the measured answer
 to "does ISSA beat SSA, and at what budget".
 
-Hook: ``from tests.harness.planner_report import planner_section`` and append
+Hook: ``from excavator_fmu.planner_report import planner_section`` and append
 ``planner_section(root, relative_to=<the report's folder>)`` to the HTML page (or
 ``planner_markdown(...)`` to the markdown before it is converted).
 """

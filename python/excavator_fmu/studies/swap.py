@@ -1,7 +1,7 @@
 """The controller swap matrix: every controller on every plant condition whose interface it
 fits, as one table of metrics per pairing.
 
-    python -m tests.harness.studies.swap [--dist dist] [--results results]
+    excavator-fmu swap [--dist dist] [--results results]
         [--workers 2 | --scheduler ADDRESS | --serial] [--conditions servo_sine ...]
 
 Pairings: within a plant family they are the family's own scenarios (``dist/<family>.family
@@ -156,7 +156,7 @@ def matrix(dist: Path, out: Path, conditions: Sequence[str] = CONDITIONS,
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tests.harness.studies.swap", description=__doc__,
+    ap = argparse.ArgumentParser(prog="excavator-fmu swap", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dist", type=Path, default=Path("dist"))
     ap.add_argument("--results", type=Path, default=Path("results"))

@@ -1,10 +1,10 @@
 """Command line: the engineering report, ``results/report.md`` and ``results/report.html``.
 
-    python -m tests.harness.studies.report [--quick] [--dist dist] [--results results]
+    excavator-fmu report [--quick] [--dist dist] [--results results]
         [--draws 16] [--workers 2 | --scheduler ADDRESS]
 
 Sections: per family the paper's table beside ours with its checks and plots (the family
-runner, tests/harness/family.py); the controller swap matrix (swap.py); the robustness studies
+runner, python/excavator_fmu/family.py); the controller swap matrix (swap.py); the robustness studies
 (robustness.py) with their box plots; the benchmark table when ``<results>/bench.md`` exists
 (scripts/bench); the two conditions side by side (the committed ``results/conditions/``, rig
 families over their draws: scripts/conditions); the planner study (planner/data). Every
@@ -108,7 +108,7 @@ def build(dist: Path, out: Path, quick: bool, draws: int, workers: int,
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tests.harness.studies.report",
+    ap = argparse.ArgumentParser(prog="excavator-fmu report",
                                  description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dist", type=Path, default=Path("dist"))

@@ -9,5 +9,5 @@ Modules:
     metrics   tracking-error metrics and band checks
     plots     PNG plots (matplotlib, Agg)
     report    Markdown/JSON result files
-    run       command line: ``python -m tests.harness.run <scenario.json>``
+    run       command line: ``excavator-fmu run <scenario.json>``
 """

@@ -1,7 +1,7 @@
 """Command line: Monte Carlo robustness study of the controllers of one family (or of named
 scenarios) under drawn plant parameters.
 
-    python -m tests.harness.studies.robustness servo_sine [more families or scenario ids]
+    excavator-fmu study servo_sine [more families or scenario ids]
         [--draws 64] [--seed 11] [--workers 2 | --scheduler tcp://host:8786 | --serial]
         [--quick] [--dist dist] [--results results] [--no-plot] [--no-progress]
 
@@ -156,7 +156,7 @@ def study(names: list[str], dist: Path, out: Path, draws: int, seed: int,
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tests.harness.studies.robustness",
+    ap = argparse.ArgumentParser(prog="excavator-fmu study",
                                  description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("names", nargs="+", help="family or scenario ids in --dist")

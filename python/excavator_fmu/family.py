@@ -1,7 +1,7 @@
 """Scenario families: run every scenario of one paper comparison, print our table next to the
 paper's, check the orderings and ratio bands, and write plots.
 
-    python -m tests.harness.family dist/servo_sine.family.json [more.family.json ...]
+    excavator-fmu family dist/servo_sine.family.json [more.family.json ...]
         [--master fmpy|libcosim] [--results results/] [--no-plot] [--check]
 
 Writes ``<results>/<family>.md`` (the table, the checks, links to the plots), ``<family>.json``
@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from . import checks, cosim, master, metrics, plots, report
+from . import checks, cosim, master, metrics, optional, report
 from .checks import Check, Expectations, Verdict
 from .result import SimResult
 from .scenario import Scenario, load_scenario
@@ -255,6 +255,7 @@ def write(run: FamilyRun, out_dir: Path, plot: bool = True) -> list[Path]:
     written: list[Path] = []
     pngs: list[Path] = []
     if plot:
+        plots = optional.plots()
         for sc in fam.scenarios:
             pngs += plots.plot_all(sc, run.results[sc.id], out_dir, suffix)
         pngs += plots.plot_family(fam.id + suffix, fam.scenarios, run.results,
@@ -277,7 +278,7 @@ def write(run: FamilyRun, out_dir: Path, plot: bool = True) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tests.harness.family", description=__doc__,
+    ap = argparse.ArgumentParser(prog="excavator-fmu family", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("families", type=Path, nargs="+", help="dist/<family>.family.json")
     ap.add_argument("--master", choices=("fmpy", "libcosim"), default="fmpy")
@@ -293,6 +294,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scheduler", default=None,
                     help="rig families: the address of a running Dask scheduler")
     args = ap.parse_args(argv)
+    if not args.no_plot:
+        try:
+            optional.plots()
+        except optional.MissingExtra as e:
+            print(f"error: {e} (or --no-plot)", file=sys.stderr)
+            return 2
     failed = False
     for path in args.families:
         fam = load_family(path)

@@ -3,7 +3,7 @@ scenario in the native Rust master (``tests/fmi-host``'s ``fmi-master``, on the 
 and in the fmpy harness master, measured side by side in one run; and the Dask speed-up of a
 robustness study from one to two LocalCluster workers.
 
-    python -m tests.harness.studies.bench [scenario ids ...] [--dist dist] [--results results]
+    excavator-fmu bench [scenario ids ...] [--dist dist] [--results results]
         [--master-bin target/release/fmi-master] [--draws 16] [--no-dask]
 
 Both masters' times are wall times of the whole run: unpacking and loading the FMUs,
@@ -82,7 +82,7 @@ def markdown(rows: list[dict[str, Any]], dask: dict[str, Any] | None) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tests.harness.studies.bench",
+    ap = argparse.ArgumentParser(prog="excavator-fmu bench",
                                  description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenarios", nargs="*", help="scenario ids (default: every dist/*.json)")

@@ -2,7 +2,7 @@
 the ends of its range (every other quantity at the scenario's nominal value), every controller,
 one metric.
 
-    python -m tests.harness.attribution dist/servo_sine_rig.family.json
+    excavator-fmu attribution dist/servo_sine_rig.family.json
         [--metric y.mean_abs_error] [--results results/conditions]
 
 Writes ``<results>/<family>_attribution.md`` and ``.json``. Seeds (e.g. of sensor noise) are
@@ -56,7 +56,7 @@ def markdown(fam: Family, a: dict[str, Any], unit_scale: tuple[str, float]) -> s
     ids = [sc.id for sc in fam.scenarios]
     lines = [f"# Which uncertainty decides `{fam.id}`", "",
              f"`{a['metric']}` ({unit}) with each uncertain quantity alone at an end of its "
-             f"range, every other at its nominal value (`python -m tests.harness.attribution "
+             f"range, every other at its nominal value (`excavator-fmu attribution "
              f"dist/{fam.id}.family.json --metric {a['metric']}`).", "",
              "| quantity | at | " + " | ".join(f"`{i}`" for i in ids) + " |",
              "|---|---|" + "---|" * len(ids),
@@ -68,7 +68,7 @@ def markdown(fam: Family, a: dict[str, Any], unit_scale: tuple[str, float]) -> s
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tests.harness.attribution", description=__doc__,
+    ap = argparse.ArgumentParser(prog="excavator-fmu attribution", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("family", type=Path)
     ap.add_argument("--metric", default=None, help="axis.metric (default: first axis, mean |e|)")

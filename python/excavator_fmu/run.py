@@ -1,6 +1,6 @@
 """Command line: run one scenario, print its metrics table, check its bands, write results.
 
-    python -m tests.harness.run dist/servo_sine_pid.json [--master fmpy|libcosim]
+    excavator-fmu run dist/servo_sine_pid.json [--master fmpy|libcosim]
         [--results results/] [--plot] [--check]
 
 Writes ``<results>/<id>.md`` and ``<id>.json`` (``<id>-libcosim.*`` for libcosim) and, with
@@ -23,14 +23,14 @@ import json
 import sys
 from pathlib import Path
 
-from . import checks, cosim, master, metrics, plots, report
+from . import checks, cosim, master, metrics, optional, report
 from .result import SimResult
 from .scenario import load_scenario
 from .ssp import consistency_problems, extracted_ssp
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tests.harness.run", description=__doc__,
+    ap = argparse.ArgumentParser(prog="excavator-fmu run", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", type=Path, help="scenario sidecar JSON (dist/<id>.json)")
     ap.add_argument("--master", choices=("fmpy", "libcosim"), default="fmpy")
@@ -41,6 +41,11 @@ def main(argv: list[str] | None = None) -> int:
                     help="settling band as a fraction of the reference range (default 0.02)")
     args = ap.parse_args(argv)
 
+    try:
+        plots = optional.plots() if args.plot else None
+    except optional.MissingExtra as e:
+        print(f"error: --plot: {e}", file=sys.stderr)
+        return 2
     try:
         sc = load_scenario(args.scenario)
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, ValueError) as e:
@@ -64,7 +69,7 @@ def main(argv: list[str] | None = None) -> int:
     verdicts = checks.verdicts(checks.scenario_checks(sc, m), args.master)
     failures = checks.problems(verdicts)
     suffix = "" if args.master == "fmpy" else f"-{args.master}"
-    pngs = plots.plot_all(sc, result, args.results, suffix) if args.plot else []
+    pngs = plots.plot_all(sc, result, args.results, suffix) if plots else []
     md, js = report.write_reports(sc, result, m, failures, args.results, suffix, pngs)
     print(f"## {sc.id} ({result.master})\n")
     print(report.markdown_table(sc, m, result.master))
