@@ -3,6 +3,7 @@ paper's, check the orderings and ratio bands, and write plots.
 
     excavator-fmu family dist/servo_sine.family.json [more.family.json ...]
         [--master fmpy|libcosim] [--results results/] [--no-plot] [--check]
+        [--set comp.var=value ...]
 
 Writes ``<results>/<family>.md`` (the table, the checks, links to the plots), ``<family>.json``
 (all metrics), per scenario ``<scenario>_<axis>.png`` (reference and response, error with the
@@ -10,7 +11,9 @@ barrier bounds, control input) and ``<family>_<axis>.png`` (every controller's e
 command on one figure). Every check is held to its recorded expectation (checks.py): an
 expected failure is reported with its side, figure and reason. Exit code 0, or 1 with
 ``--check`` when a check is not as recorded (an unexpected failure, or an expected failure that
-passed, went the other way or moved); 2 when a run fails.
+passed, went the other way or moved); 2 when a run fails; 3 for a bad ``--set`` (checked against
+every scenario's components before any run; paper families on the fmpy master only). The
+overrides are printed with the table and recorded in ``<family>.json`` (``"set"``).
 """
 
 from __future__ import annotations
@@ -19,11 +22,13 @@ import argparse
 import json
 import math
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from . import checks, cosim, master, metrics, optional, report
+from . import overrides as ov
 from .checks import Check, Expectations, Verdict
 from .result import SimResult
 from .scenario import Scenario, load_scenario
@@ -153,6 +158,7 @@ class FamilyRun:
     results: dict[str, SimResult]
     metrics: Metrics
     checks: list[Check]
+    overrides: ov.Overrides = field(default_factory=dict)
 
     @property
     def verdicts(self) -> list[Verdict]:
@@ -168,17 +174,37 @@ class FamilyRun:
                 if c.kind == "band" and c.key.startswith(f"{scenario}:{axis}.")]
 
 
-def run_scenario(sc: Scenario, which: str) -> SimResult:
+def run_scenario(sc: Scenario, which: str,
+                 settings: Sequence[ov.Setting] = ()) -> SimResult:
     with extracted_ssp(sc.ssp) as system:
         record = master.all_outputs(system)
-        return master.run(sc, system, record) if which == "fmpy" else \
-            cosim.run(sc, system, record)
+        if which != "fmpy":
+            if settings:
+                raise ov.OverrideError("--set: only the fmpy master takes overrides")
+            return cosim.run(sc, system, record)
+        overrides = ov.check(settings, system)
+        return master.run(sc, system, record, overrides=overrides)
 
 
-def run_family(fam: Family, which: str = "fmpy") -> FamilyRun:
-    results = {sc.id: run_scenario(sc, which) for sc in fam.scenarios}
+def check_settings(fam: Family, settings: Sequence[ov.Setting]) -> ov.Overrides:
+    """``settings`` checked against every scenario of ``fam`` (raises ``OverrideError``
+    naming the scenario); the overrides, the same for every scenario."""
+    out: ov.Overrides = {}
+    for sc in fam.scenarios:
+        with extracted_ssp(sc.ssp) as system:
+            try:
+                out = ov.check(settings, system)
+            except ov.OverrideError as e:
+                raise ov.OverrideError(f"{sc.id}: {e}") from None
+    return out
+
+
+def run_family(fam: Family, which: str = "fmpy",
+               settings: Sequence[ov.Setting] = ()) -> FamilyRun:
+    overrides = check_settings(fam, settings) if settings else {}
+    results = {sc.id: run_scenario(sc, which, settings) for sc in fam.scenarios}
     m = {sc.id: metrics.compute_metrics(results[sc.id], sc) for sc in fam.scenarios}
-    return FamilyRun(fam, which, results, m, family_checks(fam, m))
+    return FamilyRun(fam, which, results, m, family_checks(fam, m), overrides)
 
 
 TABLE_METRICS = ("max_abs_error", "mean_abs_error", "std_abs_error", "rmse")
@@ -194,6 +220,9 @@ def markdown(run: FamilyRun) -> str:
     axes = [a.name for a in fam.scenarios[0].axes]
     lines = [f"# {fam.title}", "", f"family `{fam.id}`, master {run.master}; paper: "
              f"{fam.paper_source}", ""]
+    if run.overrides:
+        lines += [f"Set on the command line (--set), in every scenario: "
+                  f"{ov.describe(run.overrides)}", ""]
     for axis in axes:
         unit = next(a.unit for a in fam.scenarios[0].axes if a.name == axis)
         scale, shown = (1e3, "mm") if unit == "m" else (1.0, unit)
@@ -272,6 +301,7 @@ def write(run: FamilyRun, out_dir: Path, plot: bool = True) -> list[Path]:
                     "reason": (e.reason if (e := v.check.expected(run.master)) else None)}
                    for v in run.verdicts],
         "failures": run.failures,
+        **({"set": ov.as_json(run.overrides)} if run.overrides else {}),
     }, indent=2, allow_nan=True) + "\n")
     written += [md_path, js_path] + pngs
     return written
@@ -293,7 +323,17 @@ def main(argv: list[str] | None = None) -> int:
                     help="rig families: Dask workers on this machine (1: serial)")
     ap.add_argument("--scheduler", default=None,
                     help="rig families: the address of a running Dask scheduler")
+    ap.add_argument("--set", action="append", default=[], metavar="COMP.VAR=VALUE",
+                    help="override a parameter or input of a component in every scenario "
+                         "(repeatable; paper families, fmpy master); exit 3 when not valid")
     args = ap.parse_args(argv)
+    try:
+        settings = ov.parse_all(args.set)
+        if settings and args.master != "fmpy":
+            raise ov.OverrideError("--set: only the fmpy master takes overrides")
+    except ov.OverrideError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return ov.EXIT_BAD_OVERRIDE
     if not args.no_plot:
         try:
             optional.plots()
@@ -304,10 +344,19 @@ def main(argv: list[str] | None = None) -> int:
     for path in args.families:
         fam = load_family(path)
         if fam.condition == "rig":
+            if settings:
+                print(f"error: family {fam.id}: --set is for paper families (a rig family "
+                      f"draws its plant parameters)", file=sys.stderr)
+                return ov.EXIT_BAD_OVERRIDE
             failed = _run_rig(fam, args) or failed
             continue
         try:
-            run = run_family(fam, args.master)
+            check_settings(fam, settings)
+        except ov.OverrideError as e:
+            print(f"error: family {fam.id}: {e}", file=sys.stderr)
+            return ov.EXIT_BAD_OVERRIDE
+        try:
+            run = run_family(fam, args.master, settings)
         except Exception as e:  # noqa: BLE001 - the CLI reports any failure of a run
             print(f"error: family {fam.id} ({args.master}): {e}", file=sys.stderr)
             return 2

@@ -1,10 +1,12 @@
 """Command line: run one scenario, print its metrics table, check its bands, write results.
 
     excavator-fmu run dist/servo_sine_pid.json [--master fmpy|libcosim]
-        [--results results/] [--plot] [--check]
+        [--results results/] [--plot] [--check] [--set comp.var=value ...]
 
 Writes ``<results>/<id>.md`` and ``<id>.json`` (``<id>-libcosim.*`` for libcosim) and, with
-``--plot``, ``<id>_<axis>.png``. Each band is held to its recorded expectation (checks.py): a
+``--plot``, ``<id>_<axis>.png``. ``--set plant.p_s=2.0e7`` (repeatable) overrides a parameter
+or input of a component for this run (checked against its modelDescription.xml; recorded as a
+note in the result files). Each band is held to its recorded expectation (checks.py): a
 band known to miss is printed with its side, figure and reason.
 
 Exit codes:
@@ -14,6 +16,8 @@ Exit codes:
      non-finite or non-positive times and steps, start_time not before stop_time, a
      non-finite band limit, an unknown metric), reported in one line naming the file and the
      field; or the run itself failed
+  3  a bad --set: unknown component or variable, not a settable parameter or input, a value
+     that does not parse as the variable's type or lies outside its min/max (one line)
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ import sys
 from pathlib import Path
 
 from . import checks, cosim, master, metrics, optional, report
+from . import overrides as ov
 from .result import SimResult
 from .scenario import load_scenario
 from .ssp import consistency_problems, extracted_ssp
@@ -39,6 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--check", action="store_true", help="exit 1 when a band fails")
     ap.add_argument("--settle-fraction", type=float, default=0.02,
                     help="settling band as a fraction of the reference range (default 0.02)")
+    add_set_argument(ap)
     args = ap.parse_args(argv)
 
     try:
@@ -53,15 +59,30 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {args.scenario}: {text}", file=sys.stderr)
         return 2
     try:
+        settings = ov.parse_all(args.set)
+        if settings and args.master != "fmpy":
+            raise ov.OverrideError("--set: only the fmpy master takes overrides")
+    except ov.OverrideError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return ov.EXIT_BAD_OVERRIDE
+    try:
         with extracted_ssp(sc.ssp) as system:
+            try:
+                overrides = ov.check(settings, system)
+            except ov.OverrideError as e:
+                print(f"error: {sc.id}: {e}", file=sys.stderr)
+                return ov.EXIT_BAD_OVERRIDE
             for p in consistency_problems(sc, system):
                 print(f"warning: sidecar and SSD differ: {p}", file=sys.stderr)
             record = master.all_outputs(system)
             result: SimResult
             if args.master == "fmpy":
-                result = master.run(sc, system, record, progress=True)
+                result = master.run(sc, system, record, overrides=overrides, progress=True)
             else:
                 result = cosim.run(sc, system, record)
+            if overrides:
+                result.notes.append(f"set on the command line (--set): "
+                                    f"{ov.describe(overrides)}")
     except Exception as e:  # noqa: BLE001 - the CLI reports any failure of the run
         print(f"error: {sc.id} ({args.master}): {e}", file=sys.stderr)
         return 2
@@ -94,6 +115,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"note: {n}")
     print(f"wrote {md}, {js}" + "".join(f", {p}" for p in pngs))
     return 1 if failures and args.check else 0
+
+
+def add_set_argument(ap: argparse.ArgumentParser) -> None:
+    ap.add_argument("--set", action="append", default=[], metavar="COMP.VAR=VALUE",
+                    help="override a parameter or input of a component (repeatable); checked "
+                         "against its modelDescription.xml, exit 3 when it is not valid")
 
 
 if __name__ == "__main__":

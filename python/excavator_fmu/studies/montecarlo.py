@@ -15,7 +15,7 @@ import logging
 import math
 import os
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -36,11 +36,16 @@ class Task:
     scenario: str
     draw: int
     values: Draw
+    # Fixed for every draw (``--set``), set before the draw's values; not part of the row.
+    fixed: Draw = field(default_factory=dict)
 
 
-def make_tasks(scenarios: Sequence[Scenario], draws: Sequence[Draw]) -> list[Task]:
-    """Every scenario with every draw (the same draws for every controller)."""
-    return [Task(str(sc.path), sc.id, i, d) for sc in scenarios for i, d in enumerate(draws)]
+def make_tasks(scenarios: Sequence[Scenario], draws: Sequence[Draw],
+               fixed: Draw | None = None) -> list[Task]:
+    """Every scenario with every draw (the same draws for every controller), each with the
+    ``fixed`` values (``comp.var`` -> value)."""
+    return [Task(str(sc.path), sc.id, i, d, dict(fixed or {}))
+            for sc in scenarios for i, d in enumerate(draws)]
 
 
 def overrides_of(values: Draw) -> Overrides:
@@ -60,7 +65,7 @@ def run_task(task: Task) -> Row:
     row["instance_run"] = loop.runs + 1
     sc = loop.sc
     try:
-        result = loop.run(overrides_of(task.values))
+        result = loop.run(overrides_of({**task.fixed, **task.values}))
     except Exception as e:  # noqa: BLE001 - a failed run is a result of the study
         drop_loop(task.scenario_json)
         row["status"] = f"failed: {e}".replace("\n", " ")[:300]

@@ -4,11 +4,13 @@ scenarios) under drawn plant parameters.
     excavator-fmu study servo_sine [more families or scenario ids]
         [--draws 64] [--seed 11] [--workers 2 | --scheduler tcp://host:8786 | --serial]
         [--quick] [--dist dist] [--results results] [--no-plot] [--no-progress]
+        [--set comp.var=value ...]
 
 Every controller gets the same draws (common random numbers). Writes
 ``<results>/study_<name>.csv`` (one row per run), ``study_<name>.json`` (the plan, the
 seed and the summary), ``study_<name>.md`` and one box plot per metric. ``--quick``: 4 draws.
-Exit code 0; 2 when the study cannot start.
+``--set`` fixes a parameter or input in every run (not a drawn one; recorded as ``"set"``).
+Exit code 0; 2 when the study cannot start; 3 for a bad ``--set``.
 """
 
 from __future__ import annotations
@@ -22,8 +24,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from .. import overrides as ov
 from ..family import load_family
-from ..scenario import Scenario, load_scenario
+from ..scenario import ParamValue, Scenario, load_scenario
 from ..ssp import extracted_ssp
 from . import figures, montecarlo
 from .distributions import ParamSpec, draw_table
@@ -115,15 +118,37 @@ class StudyOutput:
     summary: list[montecarlo.ControllerSummary]
 
 
+def check_settings(scenarios: list[Scenario], plan: list[ParamSpec],
+                   settings: list[ov.Setting]) -> dict[str, ParamValue]:
+    """``settings`` checked against every scenario (``OverrideError`` naming the scenario)
+    and against the plan: a drawn quantity cannot also be fixed. ``comp.var`` -> value."""
+    fixed: dict[str, ParamValue] = {}
+    for sc in scenarios:
+        with extracted_ssp(sc.ssp) as system:
+            try:
+                fixed = ov.as_json(ov.check(settings, system))
+            except ov.OverrideError as e:
+                raise ov.OverrideError(f"{sc.id}: {e}") from None
+    drawn = {p.target for p in plan}
+    for s in settings:
+        if f"{s.component}.{s.variable}" in drawn:
+            raise ov.OverrideError(f"--set {s.spec}: {s.component}.{s.variable} is drawn by "
+                                   f"the study")
+    return fixed
+
+
 def study(names: list[str], dist: Path, out: Path, draws: int, seed: int,
           scheduler: str | None = None, workers: int = 2, serial: bool = False,
-          plot: bool = True, progress: bool = False, name: str | None = None) -> StudyOutput:
-    """Run the study and write its CSV, JSON, Markdown and box plots into ``out``."""
+          plot: bool = True, progress: bool = False, name: str | None = None,
+          settings: list[ov.Setting] | None = None) -> StudyOutput:
+    """Run the study and write its CSV, JSON, Markdown and box plots into ``out``.
+    ``settings`` (``--set``) fix parameters for every draw; raises ``OverrideError``."""
     name = name or names[0]
     scenarios = resolve(names, dist)
     plan = study_plan(scenarios)
+    fixed = check_settings(scenarios, plan, settings) if settings else {}
     table = draw_table(plan, draws, seed)
-    tasks = montecarlo.make_tasks(scenarios, table)
+    tasks = montecarlo.make_tasks(scenarios, table, fixed)
     t0 = time.perf_counter()
     if serial:
         rows, where = montecarlo.run_serial(tasks, progress), "serial"
@@ -137,6 +162,9 @@ def study(names: list[str], dist: Path, out: Path, draws: int, seed: int,
     pngs = [figures.box_plot(name, rows, m, *_unit(scenarios, m), out)
             for m in metric_list] if plot else []
     md = markdown(name, scenarios, plan, seed, draws, summary, where, wall, pngs)
+    if fixed:
+        md += ("\nSet on the command line (--set), in every run: "
+               + ", ".join(f"`{k}` = {v!r}" for k, v in fixed.items()) + "\n")
     md_path = out / f"study_{name}.md"
     md_path.write_text(md, encoding="utf-8")
     payload: dict[str, Any] = {
@@ -149,6 +177,7 @@ def study(names: list[str], dist: Path, out: Path, draws: int, seed: int,
                      "metrics": {m: asdict(st) for m, st in s.metrics.items()}}
                     for s in summary],
         "plots": [p.name for p in pngs],
+        **({"set": fixed} if fixed else {}),
     }
     js_path = out / f"study_{name}.json"
     js_path.write_text(json.dumps(payload, indent=2) + "\n", encoding="utf-8")
@@ -171,11 +200,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--name", help="output name (default: the first name)")
     ap.add_argument("--no-plot", action="store_true")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--set", action="append", default=[], metavar="COMP.VAR=VALUE",
+                    help="fix a parameter or input of a component in every run (repeatable; "
+                         "not a drawn one); exit 3 when not valid")
     args = ap.parse_args(argv)
     try:
         res = study(args.names, args.dist, args.results, 4 if args.quick else args.draws,
                     args.seed, args.scheduler, args.workers, args.serial, not args.no_plot,
-                    not args.no_progress, args.name)
+                    not args.no_progress, args.name, ov.parse_all(args.set))
+    except ov.OverrideError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return ov.EXIT_BAD_OVERRIDE
     except (OSError, ValueError, KeyError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
