@@ -22,7 +22,7 @@ from typing import Any
 from . import metrics, rig
 from .family import Family, load_family
 from .scenario import split_var
-from .studies.loop import cached_loop
+from .studies.loop import Overrides, cached_loop
 
 
 def attribution(fam: Family, metric: str) -> dict[str, Any]:
@@ -30,7 +30,7 @@ def attribution(fam: Family, metric: str) -> dict[str, Any]:
     axis, name = metric.split(".", 1)
     specs = [s for s in rig.uncertainty(fam) if s.support is not None]
 
-    def run(sc_json: str, overrides: dict[str, dict[str, float]]) -> float:
+    def run(sc_json: str, overrides: Overrides) -> float:
         loop = cached_loop(sc_json)
         try:
             res = loop.run(overrides)

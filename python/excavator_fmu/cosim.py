@@ -118,11 +118,10 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
     the effective parameters are also set as initial values through the API. After the run every
     effective parameter is read back; with ``strict`` a mismatch raises ``CosimError``.
     """
-    from libcosimpy.CosimEnums import CosimExecutionState
+    from libcosimpy.CosimEnums import CosimExecutionState, CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
-    from libcosimpy.CosimEnums import CosimVariableType
 
     names = recorded_signals(sc, record)
     n = sc.n_steps
@@ -138,7 +137,8 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
         except AssertionError:
             from libcosimpy._internal import get_last_error_message
 
-            raise CosimError(f"libcosim could not load {sc.ssp}: {get_last_error_message()}")
+            raise CosimError(
+                f"libcosim could not load {sc.ssp}: {get_last_error_message()}") from None
         slaves = {i.name.decode(): i.index for i in exe.slave_infos()}
         variables = {
             name: {v.name.decode(): (int(v.reference), int(v.type)) for v in exe.slave_variables(i)}

@@ -24,6 +24,7 @@ import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any, cast
 
 import numpy as np
 
@@ -38,7 +39,7 @@ class EcosError(RuntimeError):
     pass
 
 
-def load() -> object:
+def load() -> Any:
     """The ``ecospy`` module, with its ``libtbb.so.12`` dependency loaded from the venv."""
     for lib in sorted(Path(sys.prefix).glob("lib/libtbb.so.12*")):
         ctypes.CDLL(str(lib), mode=ctypes.RTLD_GLOBAL)
@@ -54,14 +55,14 @@ def version() -> str:
     return v("ecospy")
 
 
-def _get(sim: object, ident: str, value: ParamValue) -> ParamValue:
+def _get(sim: Any, ident: str, value: ParamValue) -> ParamValue:
     if isinstance(value, bool):
-        return sim.get_bool(ident)  # type: ignore[attr-defined]
+        return cast(ParamValue, sim.get_bool(ident))
     if isinstance(value, int):
-        return sim.get_integer(ident)  # type: ignore[attr-defined]
+        return cast(ParamValue, sim.get_integer(ident))
     if isinstance(value, float):
-        return sim.get_real(ident)  # type: ignore[attr-defined]
-    return sim.get_string(ident)  # type: ignore[attr-defined]
+        return cast(ParamValue, sim.get_real(ident))
+    return cast(ParamValue, sim.get_string(ident))
 
 
 def _set(sim: object, ident: str, value: ParamValue) -> None:
@@ -87,7 +88,7 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
     with capture_stderr() as err:
         try:
             sim = ecospy.EcosSimulation(ssp_path=str(sc.ssp), step_size=sc.step)
-        except Exception as e:
+        except Exception as e:  # noqa: BLE001 - ecospy raises bare Exception; reported as one
             raise EcosError(f"ecos could not load {sc.ssp}: {e}") from None
         try:
             for comp, values in sc.jacobi_parameters.items():
@@ -108,8 +109,9 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
             for comp, values in params.items():
                 for var, value in values.items():
                     got = _get(sim, f"{comp}::{var}", value)
-                    same = got == value or (isinstance(value, float) and math.isclose(
-                        got, value, rel_tol=1e-15))
+                    same = got == value or (
+                        isinstance(value, float) and not isinstance(got, str)
+                        and math.isclose(got, value, rel_tol=1e-15))
                     if not same:
                         mismatched.append(f"{comp}.{var}: expected {value!r}, ecos has {got!r}")
             if mismatched:

@@ -98,7 +98,8 @@ def load_family(path: str | Path) -> Family:
                     checks.parse_expectations(r, f"{path}: ratio"))
               for r in d["ratios"]]
     # The packager writes each check's key; ours must be the same (one key per check).
-    for c, raw in zip([*orderings, *ratios], [*d["orderings"], *d["ratios"]]):
+    parsed: list[Ordering | Ratio] = [*orderings, *ratios]
+    for c, raw in zip(parsed, [*d["orderings"], *d["ratios"]]):
         if raw.get("key", c.key) != c.key:
             raise ValueError(f"{path}: check key {raw['key']!r}, expected {c.key!r}")
     return Family(

@@ -106,7 +106,7 @@ def make_callbacks(collector: LogCollector) -> fmi2CallbackFunctions:
         from fmpy.logging import addLoggerProxy
 
         addLoggerProxy(ctypes.byref(cb))
-    except Exception:  # pragma: no cover - the proxy ships with fmpy on linux64
+    except Exception:  # noqa: BLE001  # pragma: no cover - the proxy ships with fmpy on linux64
         pass
     return cb
 

@@ -141,7 +141,8 @@ def _progress(steps: range, desc: str) -> Iterable[int]:
         from tqdm import tqdm
     except ModuleNotFoundError:
         return steps
-    return tqdm(steps, desc=desc, unit="step", mininterval=0.5, leave=False)
+    bar: Iterable[int] = tqdm(steps, desc=desc, unit="step", mininterval=0.5, leave=False)
+    return bar
 
 
 def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
@@ -154,8 +155,8 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
     ``progress`` shows a progress bar of the communication steps on stderr."""
     log = log if log is not None else LogCollector()
     params = effective_parameters(sc, system)
-    for comp, values in (overrides or {}).items():
-        params.setdefault(comp, {}).update(values)
+    for cname, values in (overrides or {}).items():
+        params.setdefault(cname, {}).update(values)
     names = recorded_signals(sc, record)
     n = sc.n_steps
     h = sc.step

@@ -44,8 +44,9 @@ from .result import SimResult
 from .scenario import Axis, Band, Scenario
 
 METRICS = (
-    "max_abs_error", "mean_abs_error", "error_range", "std_error", "std_abs_error", "rmse", "relative_rmse",
-    "overshoot", "settling_time", "barrier_violations", "command_variation", "command_reversals",
+    "max_abs_error", "mean_abs_error", "error_range", "std_error", "std_abs_error", "rmse",
+    "relative_rmse", "overshoot", "settling_time", "barrier_violations", "command_variation",
+    "command_reversals",
 )
 # Dead band of a direction reversal, in command units (commands are fractions of the stroke).
 REVERSAL_DEADBAND = 0.02

@@ -18,9 +18,11 @@ import os
 from pathlib import Path
 from typing import Any
 
-WEIGHTINGS = (("default", "default weighting (0.6, 0.2, 0.2): interior optimum, no limit active"),
-              ("time-dominant", "time-dominant weighting (1, 0, 0): stick velocity, bucket velocity "
-                                "and bucket jerk at their limits"))
+WEIGHTINGS = (("default",
+               "default weighting (0.6, 0.2, 0.2): interior optimum, no limit active"),
+              ("time-dominant",
+               "time-dominant weighting (1, 0, 0): stick velocity, bucket velocity "
+               "and bucket jerk at their limits"))
 
 
 def _load(path: Path) -> Any:
@@ -49,7 +51,8 @@ def _facts(data: Path) -> list[str]:
                 o = w["optimum"]
                 out.append(f"Reference optimum, {name} weighting: f* = {o['f_star']:.7f}, "
                            f"T* = {o['T_s']:.4f} s (multi-start Nelder-Mead, "
-                           f"{o['solver']['starts_within_1e-6']} of {o['solver']['starts']} starts agree).")
+                           f"{o['solver']['starts_within_1e-6']} of {o['solver']['starts']} "
+                           f"starts agree).")
     if sweep:
         for name, _ in WEIGHTINGS:
             w = _by_name(sweep.get("weightings"), name)
@@ -62,7 +65,8 @@ def _facts(data: Path) -> list[str]:
                         f"200 x 50 (the paper's budget), {name}: median gap SSA {g['ssa']:.3g} %, "
                         f"ISSA {g['issa']:.3g} %; Mann-Whitney p(ISSA lower) = "
                         f"{c['equal_iterations']['p_issa_lower']:.3f} at equal iterations, "
-                        f"{c['equal_evaluations_truncated']['p_issa_lower']:.3f} at equal evaluations; "
+                        f"{c['equal_evaluations_truncated']['p_issa_lower']:.3f} at equal "
+                        f"evaluations; "
                         f"ISSA/SSA mean T {c['T_change_pct']['of_means']:+.2f} % (paper -9.1 %); "
                         f"odds that one pair shows <= -9.1 %: "
                         f"{c['pair_odds']['T_change_le_minus_9.1_pct']:.3f}.")
@@ -104,8 +108,8 @@ def planner_section(root: Path, relative_to: Path | None = None) -> str:
         parts.append(f'<figure><img src="{html.escape(_src(png, rel))}" '
                      f'alt="planner convergence, {html.escape(name)} weighting" '
                      f'style="max-width:100%"><figcaption>{html.escape(caption)}</figcaption></figure>')
-    parts.append("<p>Tables: planner/data/reference_optima.md, convergence.md, sweep.md, readings.md, "
-                 "ablation.md; discussion: docs/planner.md.</p>")
+    parts.append("<p>Tables: planner/data/reference_optima.md, convergence.md, sweep.md, "
+                 "readings.md, ablation.md; discussion: docs/planner.md.</p>")
     parts.append("</section>")
     return "\n".join(parts) + "\n"
 

@@ -26,13 +26,13 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import fmpy
 import numpy as np
 
 from . import checks
-from .checks import Check
+from .checks import Check, Verdict
 from .family import Family, FamilyRun, run_family
 from .scenario import Scenario, split_var
 from .ssp import extracted_ssp
@@ -168,14 +168,15 @@ class Spread:
                 "p95": self.p95}
 
 
-def spread(values: Sequence[float]) -> Spread:
+def spread(values: Sequence[float] | np.ndarray) -> Spread:
     a = np.asarray(values, dtype=float)
     if a.size == 0:
         return Spread(0, math.nan, math.nan, math.nan, math.nan)
     fin = a[np.isfinite(a)]
     mean = float(fin.mean()) if fin.size == a.size else math.inf
     # Linear interpolation, except across a failed run's inf (no interpolation there).
-    method = "linear" if fin.size == a.size else "inverted_cdf"
+    method: Literal["linear", "inverted_cdf"] = \
+        "linear" if fin.size == a.size else "inverted_cdf"
     p05, p50, p95 = (float(v) for v in np.percentile(a, [5, 50, 95], method=method))
     return Spread(int(a.size), mean, p05, p50, p95)
 
@@ -284,7 +285,7 @@ class RigRun:
     band_shares: dict[str, float] = field(default_factory=dict)
 
     @property
-    def verdicts(self) -> list[checks.Verdict]:
+    def verdicts(self) -> list[Verdict]:
         return checks.verdicts(self.checks, self.master)
 
     @property
@@ -308,7 +309,7 @@ def run_rig(fam: Family, n: int | None = None, workers: int = 1, scheduler: str 
         raise ValueError(f"family {fam.id}: " + "; ".join(problems))
     n = fam.draws if n is None else n
     table = draw_table(specs, n, fam.draw_seed)
-    tasks = montecarlo.make_tasks(fam.scenarios, table)  # type: ignore[arg-type]
+    tasks = montecarlo.make_tasks(fam.scenarios, table)
     if workers <= 1 and scheduler is None:
         rows = montecarlo.run_serial(tasks, progress)
     else:

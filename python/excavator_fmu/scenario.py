@@ -282,15 +282,15 @@ def validate_scenario(sc: Scenario) -> None:
         for q in (ax.reference, ax.measured, *ax.plot, *ax.commands):
             if split_var(q)[0] not in comps:
                 raise ValueError(f"{sc.id}: axis {ax.name} names unknown component in {q}")
-    for b in sc.bands:
-        if b.axis not in names:
-            raise ValueError(f"{sc.id}: band on unknown axis {b.axis!r}")
+    for band in sc.bands:
+        if band.axis not in names:
+            raise ValueError(f"{sc.id}: band on unknown axis {band.axis!r}")
     from .metrics import METRICS  # here: metrics imports this module
 
-    for i, b in enumerate(sc.bands):
-        if b.metric not in METRICS:
-            raise ValueError(
-                f"{sc.id}: bands[{i}]: unknown metric {b.metric!r} (known: {', '.join(METRICS)})")
+    for i, band in enumerate(sc.bands):
+        if band.metric not in METRICS:
+            raise ValueError(f"{sc.id}: bands[{i}]: unknown metric {band.metric!r} "
+                             f"(known: {', '.join(METRICS)})")
     if sc.step <= 0:
         raise ValueError(f"{sc.id}: step = {sc.step} must be positive")
     if not sc.start_time < sc.stop_time:

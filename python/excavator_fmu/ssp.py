@@ -313,17 +313,17 @@ def consistency_problems(sc: Scenario, system: SystemStructure) -> list[str]:
             f"connections differ: sidecar {sorted(sc.connections)} vs SSD "
             f"{sorted(system.connection_pairs())}")
     ssd_params = system.parameter_values()
-    for comp, values in sc.parameters.items():
+    for cname, values in sc.parameters.items():
         for var, val in values.items():
-            got = ssd_params.get(comp, {}).get(var)
+            got = ssd_params.get(cname, {}).get(var)
             if got is None:
-                problems.append(f"parameter {comp}.{var}: in sidecar, not in SSD")
+                problems.append(f"parameter {cname}.{var}: in sidecar, not in SSD")
             elif not _same_value(got, val):
-                problems.append(f"parameter {comp}.{var}: sidecar {val!r} vs SSD {got!r}")
-    for comp, values in ssd_params.items():
+                problems.append(f"parameter {cname}.{var}: sidecar {val!r} vs SSD {got!r}")
+    for cname, values in ssd_params.items():
         for var in values:
-            if var not in sc.parameters.get(comp, {}):
-                problems.append(f"parameter {comp}.{var}: in SSD, not in sidecar")
+            if var not in sc.parameters.get(cname, {}):
+                problems.append(f"parameter {cname}.{var}: in SSD, not in sidecar")
     de = system.default_experiment
     if de.start_time is not None and abs(de.start_time - sc.start_time) > 1e-12:
         problems.append(f"start_time: sidecar {sc.start_time} vs SSD {de.start_time}")

@@ -14,7 +14,7 @@ import csv
 import logging
 import math
 import os
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from .. import metrics
-from ..scenario import Scenario, split_var
+from ..scenario import ParamValue, Scenario, split_var
 from .distributions import Draw
 from .loop import Overrides, cached_loop, drop_loop
 
@@ -37,18 +37,18 @@ class Task:
     draw: int
     values: Draw
     # Fixed for every draw (``--set``), set before the draw's values; not part of the row.
-    fixed: Draw = field(default_factory=dict)
+    fixed: dict[str, ParamValue] = field(default_factory=dict)
 
 
 def make_tasks(scenarios: Sequence[Scenario], draws: Sequence[Draw],
-               fixed: Draw | None = None) -> list[Task]:
+               fixed: dict[str, ParamValue] | None = None) -> list[Task]:
     """Every scenario with every draw (the same draws for every controller), each with the
     ``fixed`` values (``comp.var`` -> value)."""
     return [Task(str(sc.path), sc.id, i, d, dict(fixed or {}))
             for sc in scenarios for i, d in enumerate(draws)]
 
 
-def overrides_of(values: Draw) -> Overrides:
+def overrides_of(values: Mapping[str, ParamValue]) -> Overrides:
     out: Overrides = {}
     for target, v in values.items():
         comp, var = split_var(target)

@@ -4,10 +4,11 @@
         [--draws 16] [--workers 2 | --scheduler ADDRESS]
 
 Sections: per family the paper's table beside ours with its checks and plots (the family
-runner, python/excavator_fmu/family.py); the controller swap matrix (swap.py); the robustness studies
-(robustness.py) with their box plots; the benchmark table when ``<results>/bench.md`` exists
-(scripts/bench); the two conditions side by side (the committed ``results/conditions/``, rig
-families over their draws: scripts/conditions); the planner study (planner/data). Every
+runner, python/excavator_fmu/family.py); the controller swap matrix (swap.py); the
+robustness studies (robustness.py) with their box plots; the benchmark table when
+``<results>/bench.md`` exists (scripts/bench); the two conditions side by side (the committed
+``results/conditions/``, rig families over their draws: scripts/conditions); the planner study
+(planner/data). Every
 figure's caption names its scenario ids and the command that re-runs it. ``--quick`` (for
 tests): the servo sine family, its swap column and a 4-draw study only.
 """
@@ -19,9 +20,8 @@ import sys
 import time
 from pathlib import Path
 
-from .. import conditions
+from .. import conditions, plots
 from .. import family as fam_mod
-from .. import plots
 from ..planner_report import planner_markdown
 from . import robustness, swap
 from .html import to_html
@@ -83,8 +83,8 @@ def build(dist: Path, out: Path, quick: bool, draws: int, workers: int,
                 "", "## Families: the papers' tables beside ours", ""]
     for path in families:
         sections.append(_demote(family_section(path, out)))
-    conditions = ["servo_sine"] if quick else list(swap.CONDITIONS)
-    md, _ = swap.matrix(dist, out, conditions, scheduler, workers)
+    swap_conditions = ["servo_sine"] if quick else list(swap.CONDITIONS)
+    md, _ = swap.matrix(dist, out, swap_conditions, scheduler, workers)
     sections += [_demote(md), "## Robustness (Monte Carlo on Dask)", ""]
     for names in (QUICK_STUDIES if quick else STUDIES):
         res = robustness.study(list(names), dist, out, 4 if quick else draws, 11, scheduler,
