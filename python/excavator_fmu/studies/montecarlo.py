@@ -14,15 +14,15 @@ import csv
 import logging
 import math
 import os
-from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from .. import metrics
-from ..scenario import Scenario, split_var
+from ..scenario import ParamValue, Scenario, split_var
 from .distributions import Draw
 from .loop import Overrides, cached_loop, drop_loop
 
@@ -36,14 +36,19 @@ class Task:
     scenario: str
     draw: int
     values: Draw
+    # Fixed for every draw (``--set``), set before the draw's values; not part of the row.
+    fixed: dict[str, ParamValue] = field(default_factory=dict)
 
 
-def make_tasks(scenarios: Sequence[Scenario], draws: Sequence[Draw]) -> list[Task]:
-    """Every scenario with every draw (the same draws for every controller)."""
-    return [Task(str(sc.path), sc.id, i, d) for sc in scenarios for i, d in enumerate(draws)]
+def make_tasks(scenarios: Sequence[Scenario], draws: Sequence[Draw],
+               fixed: dict[str, ParamValue] | None = None) -> list[Task]:
+    """Every scenario with every draw (the same draws for every controller), each with the
+    ``fixed`` values (``comp.var`` -> value)."""
+    return [Task(str(sc.path), sc.id, i, d, dict(fixed or {}))
+            for sc in scenarios for i, d in enumerate(draws)]
 
 
-def overrides_of(values: Draw) -> Overrides:
+def overrides_of(values: Mapping[str, ParamValue]) -> Overrides:
     out: Overrides = {}
     for target, v in values.items():
         comp, var = split_var(target)
@@ -60,7 +65,7 @@ def run_task(task: Task) -> Row:
     row["instance_run"] = loop.runs + 1
     sc = loop.sc
     try:
-        result = loop.run(overrides_of(task.values))
+        result = loop.run(overrides_of({**task.fixed, **task.values}))
     except Exception as e:  # noqa: BLE001 - a failed run is a result of the study
         drop_loop(task.scenario_json)
         row["status"] = f"failed: {e}".replace("\n", " ")[:300]
