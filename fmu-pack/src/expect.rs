@@ -2,7 +2,7 @@
 //! hold on our plant, recorded where the check is declared, with the side it misses on, the
 //! figure it was measured at, a relative tolerance on that figure and the reason.
 //!
-//! The test suite (`tests/harness/checks.py`) holds every check to its record: a check without
+//! The test suite (`python/excavator_fmu/checks.py`) holds every check to its record: a check without
 //! an expectation must hold; an expected failure must fail on the stated side with its figure
 //! within the tolerance of the recorded one, and is reported as "passed", "went the other way"
 //! or "moved" otherwise. An expectation applies in every master unless a master has its own

@@ -119,7 +119,7 @@ fn trench_family(id: &str, title: &str, ids: &[String]) -> Family {
 }
 
 /// The paper's figures as (max |e|, mean |e|, sigma) in metres; sigma is the spread of |e|
-/// (`std_abs_error`, see tests/harness/metrics.py).
+/// (`std_abs_error`, see python/excavator_fmu/metrics.py).
 fn me_mu_sigma(scale: f64, me_mm: f64, mu_mm: f64, sigma_mm: f64) -> [(Metric, f64); 3] {
     [
         (Metric::MaxAbsError, scale * me_mm * 1e-3),

@@ -3,7 +3,7 @@
 //! across scenarios — orderings ("BLBAC < AC < PID on mean |e|") and ratios to a baseline
 //! controller ("mean |e| of BLBAC / PID within [a, b]").
 //!
-//! A family is written to `dist/<family>.family.json`; the harness (`tests/harness/family.py`)
+//! A family is written to `dist/<family>.family.json`; the harness (`python/excavator_fmu/family.py`)
 //! runs its scenarios, prints the table next to the paper's and checks the comparisons.
 
 use crate::expect::{Expect, Expectations, Side};

@@ -5,7 +5,7 @@
 //! really miss it on its side) and written with each check into the sidecar and family JSON.
 //!
 //! The figures were measured with the FMUs of this tree in the harness master (`fmpy`) and in
-//! libcosim; the tests (`tests/harness/checks.py`) fail when a check passes, misses on the
+//! libcosim; the tests (`python/excavator_fmu/checks.py`) fail when a check passes, misses on the
 //! other side, or moves by more than [`crate::expect::TOLERANCE`] of its figure. A record
 //! never widens a band: the band stays the paper's, and the record states how far we are.
 

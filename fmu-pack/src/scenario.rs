@@ -134,7 +134,7 @@ pub enum Metric {
     CommandVariation,
     /// Direction reversals of the axis's commands per second: max over its commands of the
     /// number of turning points beyond a dead band, divided by the duration (1/s; see
-    /// tests/harness/metrics.py).
+    /// python/excavator_fmu/metrics.py).
     CommandReversals,
 }
 
@@ -1235,7 +1235,7 @@ mod tests {
             .is_err());
     }
 
-    /// The names must be exactly the harness's `METRICS` (tests/harness/metrics.py), read from
+    /// The names must be exactly the harness's `METRICS` (python/excavator_fmu/metrics.py), read from
     /// that file so that the two lists cannot drift apart.
     #[test]
     fn jacobi_parameters_are_checked_and_written() {
@@ -1267,7 +1267,7 @@ mod tests {
 
     #[test]
     fn metric_names_are_the_harness_names() {
-        let path = crate::default_root().join("tests/harness/metrics.py");
+        let path = crate::default_root().join("python/excavator_fmu/metrics.py");
         let py = std::fs::read_to_string(&path).unwrap();
         let start = py.find("METRICS = (").expect("METRICS tuple") + "METRICS = (".len();
         let end = start + py[start..].find(')').unwrap();

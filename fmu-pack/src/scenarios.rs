@@ -50,7 +50,7 @@ pub const SERVO002_P0: f64 = 1000.0 * SERVO002_V0 / 3.12e-4;
 pub fn servo_sine() -> Vec<Scenario> {
     let sine = [(SERVO002_AMPLITUDE, SERVO002_OMEGA)];
     // Table 2 of seed 002 (sine). The paper's sigma is the spread of |e| (see
-    // tests/harness/metrics.py), hence std_abs_error. The plant here is not the paper's (Table 1
+    // python/excavator_fmu/metrics.py), hence std_abs_error. The plant here is not the paper's (Table 1
     // cannot follow its own sine; see fmu-plant/src/servo002.rs), so the table's figures are
     // upper bounds: each controller on this plant must do at least as well as the paper reports.
     let row = |s: Scenario, i: usize| servo002_paper_bands(s, 2, SERVO002_TABLE2[i], 0);

@@ -2,7 +2,7 @@
 //! seed-004 cylinder and every seed-004 cylinder controller on the seed-002 servo, each pairing
 //! one scenario on the other family's references, through the `pressure_adapter` FMU (one load
 //! pressure <-> two chamber pressures). The within-family pairings are the families' own
-//! scenarios (`scenarios.rs`, `scenarios004.rs`); `tests/harness/studies/swap.py` puts both in
+//! scenarios (`scenarios.rs`, `scenarios004.rs`); `python/excavator_fmu/studies/swap.py` puts both in
 //! one table.
 //!
 //! Ids: `swap_<controller>_on_<condition>`, condition one of `servo_sine`, `servo_multisine`
