@@ -24,7 +24,7 @@ use crate::ffi::*;
 use crate::model::{Ctx, Model, StepError};
 use crate::resource::resource_path;
 use crate::state;
-use crate::vars::{guid, Accepted, Kind, Phase, Value, Values, Var, VariableSet};
+use crate::vars::{guid, Accepted, Causality, Kind, Phase, Value, Values, Var, VariableSet};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::ffi::{CStr, CString};
@@ -228,15 +228,51 @@ pub struct Instance<M: Model> {
     strings: Vec<CString>,
     /// Inputs already reported as clamped to their range (one warning per input and instance).
     range_warned: HashSet<&'static str>,
+    /// [`feedthrough_inputs`] of the model.
+    feeds: Box<[bool]>,
+    /// Reused buffer of the values a set stages before applying them, so that a get/set cycle
+    /// allocates nothing after its first call.
+    staged: Vec<(usize, Value)>,
 }
 
-/// A per-model tag at the start of every instance: FNV-1a of the model identifier.
-fn tag<M: Model>() -> u64 {
+/// FNV-1a of `identifier` followed by `/fmu-core-instance`, never zero (zero marks a freed
+/// instance). A `const fn`, so that [`tag`] is a constant of each model.
+const fn fnv1a_tag(identifier: &str) -> u64 {
+    const SUFFIX: &[u8] = b"/fmu-core-instance";
+    let id = identifier.as_bytes();
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in M::INFO.identifier.bytes().chain(*b"/fmu-core-instance") {
-        h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+    let mut i = 0;
+    while i < id.len() + SUFFIX.len() {
+        let b = if i < id.len() {
+            id[i]
+        } else {
+            SUFFIX[i - id.len()]
+        };
+        h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        i += 1;
     }
-    h | 1 // never zero: zero marks a freed instance
+    h | 1
+}
+
+/// A per-model tag at the start of every instance: FNV-1a of the model identifier, evaluated
+/// at compile time (every FMI call compares it, so it must not be hashed per call).
+fn tag<M: Model>() -> u64 {
+    const { fnv1a_tag(M::INFO.identifier) }
+}
+
+/// For each variable (by value reference): true for an input that some output is direct
+/// feedthrough of ([`Var::depends_on`]). Computed once per instance, read on every set.
+fn feedthrough_inputs<M: Model>() -> Box<[bool]> {
+    let decls = decls::<M>();
+    decls
+        .iter()
+        .map(|input| {
+            input.causality == Causality::Input
+                && decls
+                    .iter()
+                    .any(|d| d.depends_on.iter().any(|(n, _)| *n == input.name))
+        })
+        .collect()
 }
 
 fn model_guid<M: Model>() -> String {
@@ -458,19 +494,40 @@ impl<M: Model> Instance<M> {
         Ok(fmi2OK)
     }
 
-    /// Validates all values first (each against its own declaration), then applies them; after
-    /// initialisation also the model's cross-checks. On any failure the previous values are
-    /// restored.
+    /// Validates all values first (each against its own declaration), then applies them. After
+    /// initialisation a set that includes a parameter also runs the model's cross-checks, and on
+    /// their failure the previous values are restored; inputs are checked against their own
+    /// declaration only (the cross-checks relate parameters and start values). Allocates
+    /// nothing for scalar values: the staging buffer is the instance's.
     fn set<T: Copy>(
         &mut self,
         vrs: &[fmi2ValueReference],
         vals: &[T],
         kind: Kind,
-        conv: impl Fn(&Var, T) -> Result<Value, String>,
+        mut conv: impl FnMut(&Var, T) -> Result<Value, String>,
     ) -> Result<fmi2Status, String> {
         Self::check_refs(vrs, kind)?;
         let phase = self.phase();
-        let mut new = Vec::with_capacity(vrs.len());
+        let mut staged = std::mem::take(&mut self.staged);
+        staged.clear();
+        let result = self.stage(vrs, vals, phase, &mut conv, &mut staged);
+        let result = result.and_then(|cross_checked| self.apply(&mut staged, phase, cross_checked));
+        staged.clear();
+        self.staged = staged;
+        result.map(|()| fmi2OK)
+    }
+
+    /// Converts and checks every value into `staged`; true when one of them is a parameter
+    /// (the model's cross-checks must then run after initialisation).
+    fn stage<T: Copy>(
+        &self,
+        vrs: &[fmi2ValueReference],
+        vals: &[T],
+        phase: Phase,
+        conv: &mut impl FnMut(&Var, T) -> Result<Value, String>,
+        staged: &mut Vec<(usize, Value)>,
+    ) -> Result<bool, String> {
+        let mut parameter = false;
         for (&vr, &x) in vrs.iter().zip(vals) {
             let d = &decls::<M>()[vr as usize];
             if !d.settable(phase) {
@@ -484,31 +541,48 @@ impl<M: Model> Instance<M> {
                     d.name, d.causality, d.variability
                 ));
             }
-            new.push((vr as usize, conv(d, x)?));
+            parameter |= d.causality != Causality::Input;
+            staged.push((vr as usize, conv(d, x)?));
         }
-        let mut old = Vec::with_capacity(new.len());
-        for (i, v) in new {
-            if let Some(slot) = self.core.values.get_mut(i) {
-                old.push((i, std::mem::replace(slot, v)));
-            }
-        }
-        // Before the end of initialisation a set of parameters is not complete yet (a master
-        // sets one value per call, an SSP parameter set has no order): the cross-variable
-        // checks wait for the model's initialisation. After it, a set that breaks them is
-        // refused at once.
-        if phase == Phase::Run {
-            if let Err(e) = M::validate(&self.core.values) {
-                for (i, v) in old.into_iter().rev() {
-                    if let Some(slot) = self.core.values.get_mut(i) {
-                        *slot = v;
-                    }
-                }
-                return Err(e);
-            }
-        } else {
+        Ok(parameter)
+    }
+
+    /// Applies staged values. Before the end of initialisation a set of parameters is not
+    /// complete yet (a master sets one value per call, an SSP parameter set has no order): the
+    /// cross-variable checks wait for the model's initialisation. After it, a set of parameters
+    /// that breaks them is refused at once and rolled back.
+    fn apply(
+        &mut self,
+        staged: &mut Vec<(usize, Value)>,
+        phase: Phase,
+        parameter: bool,
+    ) -> Result<(), String> {
+        if phase != Phase::Run {
             self.core.dirty = true;
         }
-        Ok(fmi2OK)
+        if phase != Phase::Run || !parameter {
+            for (i, v) in staged.drain(..) {
+                if let Some(slot) = self.core.values.get_mut(i) {
+                    *slot = v;
+                }
+            }
+            return Ok(());
+        }
+        // Swapped in place: `staged` then holds the previous values, for the rollback.
+        for (i, v) in staged.iter_mut() {
+            if let Some(slot) = self.core.values.get_mut(*i) {
+                std::mem::swap(slot, v);
+            }
+        }
+        if let Err(e) = M::validate(&self.core.values) {
+            for (i, v) in staged.iter_mut().rev() {
+                if let Some(slot) = self.core.values.get_mut(*i) {
+                    std::mem::swap(slot, v);
+                }
+            }
+            return Err(e);
+        }
+        Ok(())
     }
 
     /// After inputs were set between communication steps: if an output is direct feedthrough
@@ -518,14 +592,7 @@ impl<M: Model> Instance<M> {
         if self.phase() != Phase::Run {
             return Ok(());
         }
-        let decls = decls::<M>();
-        let feeds = vrs.iter().any(|&vr| {
-            let name = decls[vr as usize].name;
-            decls
-                .iter()
-                .any(|d| d.depends_on.iter().any(|(n, _)| *n == name))
-        });
-        if feeds {
+        if vrs.iter().any(|&vr| self.feeds[vr as usize]) {
             self.core.model.feedthrough(&mut self.core.values)?;
         }
         Ok(())
@@ -717,6 +784,8 @@ pub unsafe fn instantiate<M: Model>(
             snapshots: HashSet::new(),
             strings: Vec::new(),
             range_warned: HashSet::new(),
+            feeds: feedthrough_inputs::<M>(),
+            staged: Vec::new(),
         };
         inst.flush(events);
         Box::into_raw(Box::new(inst)).cast()
@@ -973,16 +1042,16 @@ pub unsafe fn set_real<M: Model>(
         with_instance::<M>(c, "fmi2SetReal", ALLOW_SET, |inst| {
             let vrs = c_slice(vr, nvr, "the value-reference array")?;
             let vals = c_slice(value, nvr, "the value array")?;
-            let clamped = std::cell::RefCell::new(Vec::new());
+            // Empty unless an input is clamped: no allocation on the usual path.
+            let mut clamped = Vec::new();
             let status = inst.set(vrs, vals, Kind::Real, |d: &Var, x: f64| {
                 let accepted = d.accept_real(x)?;
                 if let Accepted::Clamped { warning, .. } = &accepted {
-                    clamped.borrow_mut().push((d.name, warning.clone()));
+                    clamped.push((d.name, warning.clone()));
                 }
                 Ok(Value::Real(accepted.value()))
             })?;
             inst.refresh_feedthrough(vrs)?;
-            let clamped = clamped.into_inner();
             for (name, warning) in &clamped {
                 if inst.range_warned.insert(name) {
                     inst.log

@@ -2470,3 +2470,75 @@ fn memory_callbacks_are_never_needed_nor_used() {
     assert_eq!(CALLS.load(Ordering::SeqCst), 0);
     assert!(sink.take().iter().all(|e| e.status == fmi2OK));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Allocation on the get/set path
+// ---------------------------------------------------------------------------------------------
+
+/// The system allocator, counting the allocations made by each thread (the tests of this binary
+/// run in parallel threads; each counts only its own).
+struct CountingAllocator;
+
+thread_local! {
+    static ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+// SAFETY: every call is forwarded unchanged to the system allocator, which upholds the
+// `GlobalAlloc` contract; the counter is a const-initialised thread-local `Cell` without a
+// destructor, whose access never allocates.
+unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        // SAFETY: the caller's guarantees are passed on unchanged.
+        unsafe { std::alloc::System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        // SAFETY: `ptr` was allocated by `System` with `layout` (every allocation goes there).
+        unsafe { std::alloc::System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        // SAFETY: as for `dealloc`; the caller guarantees `size` is valid for `layout.align()`.
+        unsafe { std::alloc::System.realloc(ptr, layout, size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAllocator = CountingAllocator;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|n| n.get())
+}
+
+#[test]
+fn set_and_get_of_reals_allocate_nothing_after_initialisation() {
+    let f = started("no_alloc");
+    let set_vrs = [vr(V::u), vr(V::k)];
+    let get_vrs = [vr(V::y), vr(V::u), vr(V::k)];
+    let mut out = [0.0; 3];
+    let mut t = 0.0;
+    let mut counted = 0;
+    for i in 0..200 {
+        let vals = [0.01 * i as f64, 2.0 + 1e-3 * i as f64];
+        let before = allocations();
+        // SAFETY: `f.c` is a live instance; the arrays hold the announced number of elements.
+        let (set, get) = unsafe {
+            (
+                fmi2SetReal(f.c, set_vrs.as_ptr(), set_vrs.len(), vals.as_ptr()),
+                fmi2GetReal(f.c, get_vrs.as_ptr(), get_vrs.len(), out.as_mut_ptr()),
+            )
+        };
+        // The first cycle may size the instance's staging buffer.
+        if i > 0 {
+            counted += allocations() - before;
+        }
+        assert_eq!((set, get), (fmi2OK, fmi2OK), "{:#?}", f.log());
+        assert_eq!(out[1..], vals);
+        assert_eq!(f.step(t, 1e-3), fmi2OK);
+        t += 1e-3;
+    }
+    assert_eq!(
+        counted, 0,
+        "allocations in 199 set/get cycles of an input and a tunable"
+    );
+}
