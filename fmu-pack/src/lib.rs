@@ -13,12 +13,16 @@
 
 pub mod descriptions;
 pub mod expect;
+#[cfg(test)]
+mod export;
 pub mod families;
 pub mod family;
 pub mod fmu;
+pub mod functions;
 pub mod known;
 pub mod registry;
 pub mod scenario;
+pub mod scenario_file;
 pub mod scenarios;
 pub mod scenarios000;
 pub mod scenarios001;

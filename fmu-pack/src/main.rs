@@ -132,7 +132,7 @@ fn cmd_descriptions(args: &[String]) -> Result<bool> {
 fn validate_scenarios(
     models: &[registry::Entry],
 ) -> fmu_pack::Result<Vec<fmu_pack::scenario::Scenario>> {
-    let all = scenarios::all();
+    let all = scenarios::load(models)?;
     let errors: Vec<String> = all
         .iter()
         .filter_map(|s| s.validate(models).err())
@@ -212,7 +212,7 @@ fn cmd_list(args: &[String]) -> Result<bool> {
         );
     }
     println!("scenarios:");
-    for s in scenarios::all() {
+    for s in scenarios::load(&models)? {
         let status = match s.validate(&models) {
             Ok(()) => "ok".to_owned(),
             Err(e) => format!("INVALID: {e}"),

@@ -11,8 +11,19 @@
 use crate::scenario::{integer, real, Bound, Limit, Metric, Param, Scenario};
 use std::f64::consts::PI;
 
-/// Every scenario.
+/// Every scenario: the files under `scenarios/`, read and checked against the registry.
+pub fn load(models: &[crate::registry::Entry]) -> crate::Result<Vec<Scenario>> {
+    crate::scenario_file::load_dir(&crate::scenario_file::default_dir(), models)
+}
+
+/// Every scenario (tests: the files must load).
+#[cfg(test)]
 pub fn all() -> Vec<Scenario> {
+    load(&crate::registry::models()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Every scenario as the Rust builders make it (what the files were exported from).
+pub fn built() -> Vec<Scenario> {
     let mut v = Vec::new();
     v.extend(servo_sine());
     v.extend(servo_multisine());
@@ -402,6 +413,18 @@ mod tests {
                 s.axes[0].upper,
                 Some(Bound::Signal("controller.kcu".into()))
             );
+        }
+    }
+
+    /// The files are the builders' scenarios, field for field.
+    #[test]
+    fn the_files_are_the_built_scenarios() {
+        let files = all();
+        let built = built();
+        assert_eq!(files.len(), built.len());
+        for b in &built {
+            let f = files.iter().find(|f| f.id == b.id).unwrap();
+            assert_eq!(f, b, "{}", b.id);
         }
     }
 
