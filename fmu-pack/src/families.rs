@@ -20,7 +20,7 @@ pub fn all() -> Vec<Family> {
 /// disturbances on, ranked as the paper ranks them: the mean over the joints of the error's
 /// range (max - min) in the transient and in the steady phase, TSBLF < TLBLF < SMC (paper
 /// 0.01 / 0.026 / 0.06 and 0.001 / 0.01 / 0.04, printed "mm" for angles; the phases split at
-/// [`crate::scenarios000::TRANSIENT_END`]), and per joint the TSBLF's overshoot and time to
+/// [`crate::papers::seed000::TRANSIENT_END`]), and per joint the TSBLF's overshoot and time to
 /// settle below the TLBLF's (paper: -28.6 / -93.8 / -85.7 % and -28.3 / -39.4 / -85.5 %).
 /// Stated before the controllers were run on the trench in the harness.
 ///
@@ -30,7 +30,7 @@ pub fn all() -> Vec<Family> {
 /// (static valves, 0.1 ms), with the same bands and orderings, and
 /// `excavator000_trench_paper_pose2` confirms it from a start pose not used before.
 fn excavator000() -> Vec<Family> {
-    use crate::scenarios000::{paper_id, trench_id, CONTROLLERS};
+    use crate::papers::seed000::{paper_id, trench_id, CONTROLLERS};
     let per_controller = |id: fn(&str, bool) -> String, flag: bool| -> Vec<String> {
         CONTROLLERS.iter().map(|(c, _)| id(c, flag)).collect()
     };
@@ -82,7 +82,7 @@ fn excavator000() -> Vec<Family> {
 fn trench_family(id: &str, title: &str, ids: &[String]) -> Family {
     let all: Vec<&str> = ids.iter().map(String::as_str).collect();
     let all = all.as_slice();
-    use crate::scenarios000::{CONTROLLERS, JOINTS};
+    use crate::papers::seed000::{CONTROLLERS, JOINTS};
     let mut f = Family::new(id, "000", title).paper_source(
         "seed 000, Sec. V-B (mean error extremum: transient 0.01 / 0.026 / 0.06, steady \
          0.001 / 0.01 / 0.04; TSBLF overshoot -28.6 / -93.8 / -85.7 % and settling time \
@@ -372,7 +372,7 @@ fn boom003_rig(paper: &[Family]) -> Vec<Family> {
 /// The paper reports only the ARC's peak error (below 4 degrees); the orderings are the issue's:
 /// the ARC's peak error below the PID's and below the ablation's.
 fn boom003() -> Vec<Family> {
-    use crate::scenarios003::PEAK_ERROR;
+    use crate::papers::seed003::PEAK_ERROR;
     let (arc, nodbi, pid) = (
         "boom003_sine_arc",
         "boom003_sine_arc_nodbi",
@@ -408,7 +408,7 @@ fn boom003() -> Vec<Family> {
 /// PID+FF < FL-analytic); the ratio bands to the PID are the paper's within a factor 1.5, as
 /// for seed 002, stated before the controllers were run.
 fn cyl004() -> Vec<Family> {
-    use crate::scenarios004::{TABLE7, TABLE8};
+    use crate::papers::seed004::{TABLE7, TABLE8};
     // (scenario suffix, paper label, column of Tables 7/8).
     const COLUMNS: [(&str, &str, usize); 4] = [
         ("pid", "PID", 0),
@@ -499,7 +499,7 @@ fn manip001() -> Vec<Family> {
 }
 
 fn manip001_family(noise: bool) -> Family {
-    use crate::scenarios001::{scenario_id, JOINTS, TABLE2};
+    use crate::papers::seed001::{scenario_id, JOINTS, TABLE2};
     let id = |suffix: &str| scenario_id(suffix, noise);
     let (pi, ppc) = (id("pi"), id("ppc"));
     let (ac, frozen) = (id("ac"), id("ac_frozen"));

@@ -5,7 +5,8 @@
 //! - [`descriptions`]: the committed `modelDescription/<identifier>.xml` files and their check.
 //! - [`fmu`] writes `dist/<identifier>.fmu`.
 //! - [`scenario`]: what a scenario is, its validation against the model declarations, and its
-//!   JSON sidecar; [`scenarios`]: the scenario definitions.
+//!   JSON sidecar; [`scenario_file`]: the scenario files `scenarios/<seed>/<id>.toml` and
+//!   their named functions ([`functions`]); [`scenarios`]: loads them all.
 //! - [`ssp`] writes `dist/<scenario>.ssp`.
 //! - [`family`]: comparisons across scenarios (orderings, ratio bands, the paper's table);
 //!   [`families`]: their definitions, written to `dist/<family>.family.json`.
@@ -13,22 +14,16 @@
 
 pub mod descriptions;
 pub mod expect;
-#[cfg(test)]
-mod export;
 pub mod families;
 pub mod family;
 pub mod fmu;
 pub mod functions;
 pub mod known;
+pub mod papers;
 pub mod registry;
 pub mod scenario;
 pub mod scenario_file;
 pub mod scenarios;
-pub mod scenarios000;
-pub mod scenarios001;
-pub mod scenarios003;
-pub mod scenarios004;
-pub mod scenarios_swap;
 pub mod ssp;
 
 #[cfg(test)]
