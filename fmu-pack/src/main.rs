@@ -6,10 +6,11 @@
 //! fmu-pack build --lib-dir target/release/examples --dist dist [--root .]
 //!                                                  dist/<identifier>.fmu, then the scenarios
 //! fmu-pack scenarios --dist dist                   dist/<scenario>.ssp and .json
+//! fmu-pack scenario FILE.toml --dist dist          one scenario file, checked, to dist/
 //! fmu-pack list                                    models and scenarios
 //! ```
 
-use fmu_pack::{descriptions, families, fmu, registry, scenarios, ssp, Error};
+use fmu_pack::{descriptions, families, fmu, registry, scenario_file, scenarios, ssp, Error};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -18,6 +19,7 @@ usage:
   fmu-pack descriptions (--out DIR | --check DIR)
   fmu-pack build --lib-dir DIR --dist DIR [--root DIR]
   fmu-pack scenarios --dist DIR
+  fmu-pack scenario FILE.toml --dist DIR
   fmu-pack list
 
   descriptions --out    writes DIR/<identifier>.xml for every registered model
@@ -25,6 +27,9 @@ usage:
   build                 zips DIR/lib<identifier>.so with its description, resources and
                         documentation into dist/<identifier>.fmu, then writes the scenarios
   scenarios             writes dist/<scenario>.ssp and dist/<scenario>.json from the FMUs in dist
+  scenario              checks one scenario file (any path; format: docs/scenarios.md) against
+                        the model declarations and writes its .ssp and .json next to the FMUs
+                        in DIR, which must hold every FMU it names
   --root                the workspace root holding fmu-plant/resources etc. (default: the
                         source tree fmu-pack was built from)";
 
@@ -198,6 +203,24 @@ fn cmd_scenarios(args: &[String]) -> Result<bool> {
     Ok(true)
 }
 
+fn cmd_scenario(args: &[String]) -> Result<bool> {
+    let Some((file, rest)) = args.split_first().filter(|(f, _)| !f.starts_with("--")) else {
+        return usage("scenario needs a FILE.toml".to_owned());
+    };
+    let opts = Options::parse(rest, &["dist"])?;
+    let dist = opts.require("dist")?;
+    let models = registry::models();
+    let s = scenario_file::load(Path::new(file), &models)?;
+    s.validate(&models)?;
+    ssp::write_scenario(&s, &models, &dist)?;
+    println!(
+        "wrote {} and {}",
+        dist.join(s.ssp_file()).display(),
+        dist.join(format!("{}.json", s.id)).display()
+    );
+    Ok(true)
+}
+
 fn cmd_list(args: &[String]) -> Result<bool> {
     Options::parse(args, &[])?;
     let models = registry::models();
@@ -232,6 +255,7 @@ fn main() -> ExitCode {
         "descriptions" => cmd_descriptions(rest),
         "build" => cmd_build(rest),
         "scenarios" => cmd_scenarios(rest),
+        "scenario" => cmd_scenario(rest),
         "list" => cmd_list(rest),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
