@@ -250,6 +250,16 @@ pub fn find(name: &str) -> Option<&'static Function> {
     FUNCTIONS.iter().find(|f| f.name == name)
 }
 
+/// The functions as a Markdown table, as `docs/scenarios.md` lists them (a test holds the doc to
+/// it; `fmu-pack functions` prints it).
+pub fn markdown_table() -> String {
+    let mut out = String::from("| function | arguments | value |\n|---|---|---|\n");
+    for f in FUNCTIONS {
+        out.push_str(&format!("| `{}` | {} | {} |\n", f.name, f.args, f.doc));
+    }
+    out
+}
+
 /// The names, for error messages.
 pub fn names() -> String {
     FUNCTIONS
@@ -257,4 +267,56 @@ pub fn names() -> String {
         .map(|f| f.name)
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ctx<'a>(models: &'a [Entry], components: &'a [Component]) -> Context<'a> {
+        Context {
+            models,
+            components,
+            own: "plant",
+            step: 0.001,
+            pending: &[],
+        }
+    }
+
+    #[test]
+    fn docs_list_every_function() {
+        let path = crate::default_root().join("docs/scenarios.md");
+        let doc = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            doc.contains(&markdown_table()),
+            "{} lacks the current table of functions; paste `cargo run -p fmu-pack -- functions`",
+            path.display()
+        );
+    }
+
+    #[test]
+    fn functions_compute_what_they_say_and_reject_wrong_arguments() {
+        let models = registry::models();
+        let c = ctx(&models, &[]);
+        let call = |name: &str, args: &[Arg]| find(name).unwrap().eval(args, &c);
+        assert_eq!(call("deg", &[Arg::Number(180.0)]), Ok(PI));
+        assert_eq!(
+            call("ratio", &[Arg::Number(3.0), Arg::Number(4.0)]),
+            Ok(0.75)
+        );
+        assert_eq!(call("step", &[]), Ok(0.001));
+        assert!(call("deg", &[]).is_err());
+        assert!(call("deg", &[Arg::Text("x".into())]).is_err());
+        let mass = call(
+            "declared",
+            &[Arg::Text("servo002".into()), Arg::Text("m".into())],
+        );
+        assert_eq!(mass, Ok(200.0));
+        assert!(call(
+            "declared",
+            &[Arg::Text("servo002".into()), Arg::Text("no_such".into())]
+        )
+        .is_err());
+        assert!(find("no_such").is_none());
+    }
 }

@@ -7,6 +7,7 @@
 //!                                                  dist/<identifier>.fmu, then the scenarios
 //! fmu-pack scenarios --dist dist                   dist/<scenario>.ssp and .json
 //! fmu-pack scenario FILE.toml --dist dist          one scenario file, checked, to dist/
+//! fmu-pack functions                               the scenario files' named functions
 //! fmu-pack list                                    models and scenarios
 //! ```
 
@@ -20,6 +21,7 @@ usage:
   fmu-pack build --lib-dir DIR --dist DIR [--root DIR]
   fmu-pack scenarios --dist DIR
   fmu-pack scenario FILE.toml --dist DIR
+  fmu-pack functions
   fmu-pack list
 
   descriptions --out    writes DIR/<identifier>.xml for every registered model
@@ -30,6 +32,7 @@ usage:
   scenario              checks one scenario file (any path; format: docs/scenarios.md) against
                         the model declarations and writes its .ssp and .json next to the FMUs
                         in DIR, which must hold every FMU it names
+  functions             prints the named functions a scenario file may use (Markdown)
   --root                the workspace root holding fmu-plant/resources etc. (default: the
                         source tree fmu-pack was built from)";
 
@@ -256,6 +259,10 @@ fn main() -> ExitCode {
         "build" => cmd_build(rest),
         "scenarios" => cmd_scenarios(rest),
         "scenario" => cmd_scenario(rest),
+        "functions" => Options::parse(rest, &[]).map(|_| {
+            print!("{}", fmu_pack::functions::markdown_table());
+            true
+        }),
         "list" => cmd_list(rest),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
