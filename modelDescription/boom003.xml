@@ -122,22 +122,22 @@
     <ScalarVariable name="m_payload" valueReference="13" description="Payload m_L at the bucket tip (kg)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" max="5000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="l_boom" valueReference="14" description="Boom length l2, boom foot to stick joint (m). Notes: about 3.7 m." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_boom" valueReference="14" description="Boom length l2, boom foot to stick joint (m). SWE85 estimate: about 3.7 m." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="20.0" start="3.7"/>
     </ScalarVariable>
-    <ScalarVariable name="l_stick" valueReference="15" description="Stick length l3 (m). Notes: about 1.7 m." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_stick" valueReference="15" description="Stick length l3 (m). SWE85 estimate: about 1.7 m." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="20.0" start="1.7"/>
     </ScalarVariable>
-    <ScalarVariable name="l_bucket" valueReference="16" description="Bucket length l4, bucket joint to tip (m). Notes: about 0.85 m." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_bucket" valueReference="16" description="Bucket length l4, bucket joint to tip (m). SWE85 estimate: about 0.85 m." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="10.0" start="0.85"/>
     </ScalarVariable>
-    <ScalarVariable name="m_boom" valueReference="17" description="Boom mass m2 (kg). Notes: about 420 kg." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_boom" valueReference="17" description="Boom mass m2 (kg). SWE85 estimate: about 420 kg." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1.0" max="100000.0" start="420.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_stick" valueReference="18" description="Stick mass m3 (kg). Notes: about 200 kg." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_stick" valueReference="18" description="Stick mass m3 (kg). SWE85 estimate: about 200 kg." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1.0" max="100000.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_bucket" valueReference="19" description="Bucket mass m4 (kg). Notes: about 180 kg." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_bucket" valueReference="19" description="Bucket mass m4 (kg). SWE85 estimate: about 180 kg." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1.0" max="100000.0" start="180.0"/>
     </ScalarVariable>
     <ScalarVariable name="i_boom" valueReference="20" description="Boom inertia I2 about its centre of mass (kg.m2)." causality="parameter" variability="fixed" initial="exact">

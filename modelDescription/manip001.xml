@@ -214,7 +214,7 @@
     <ScalarVariable name="stroke2" valueReference="45" description="Arm cylinder stroke (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="10.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="pin1_base_x" valueReference="46" description="Boom cylinder cap pin x in the base frame (m). Notes: OpenHydraulics x0.254." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pin1_base_x" valueReference="46" description="Boom cylinder cap pin x in the base frame (m). Estimate: OpenHydraulics x0.254." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-10.0" max="10.0" start="0.208"/>
     </ScalarVariable>
     <ScalarVariable name="pin1_base_z" valueReference="47" description="Boom cylinder cap pin z in the base frame (m)." causality="parameter" variability="fixed" initial="exact">
@@ -226,7 +226,7 @@
     <ScalarVariable name="pin1_rod_z" valueReference="49" description="Boom cylinder rod pin across the boom (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-10.0" max="10.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="pin2_base_x" valueReference="50" description="Arm cylinder cap pin along the boom (m). Notes: L1 - 0.910 (OpenHydraulics x0.315)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pin2_base_x" valueReference="50" description="Arm cylinder cap pin along the boom (m). Estimate: L1 - 0.910 (OpenHydraulics x0.315)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-10.0" max="10.0" start="0.896"/>
     </ScalarVariable>
     <ScalarVariable name="pin2_base_z" valueReference="51" description="Arm cylinder cap pin across the boom (m)." causality="parameter" variability="fixed" initial="exact">
@@ -238,7 +238,7 @@
     <ScalarVariable name="pin2_rod_z" valueReference="53" description="Arm cylinder rod pin across the arm (m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-10.0" max="10.0" start="0.068"/>
     </ScalarVariable>
-    <ScalarVariable name="v_dead" valueReference="54" description="Dead volume at each end of either cylinder, hoses included (m3). Notes: 3e-4." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_dead" valueReference="54" description="Dead volume at each end of either cylinder, hoses included (m3). Estimate: 3e-4." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-6" max="1.0" start="0.0003"/>
     </ScalarVariable>
     <ScalarVariable name="beta_e" valueReference="55" description="Effective bulk modulus beta_e (Pa), Table 1." causality="parameter" variability="fixed" initial="exact">

@@ -1,9 +1,8 @@
 //! The scenarios: the files `scenarios/<seed>/<id>.toml` (format: `docs/scenarios.md`), read
 //! and checked against the model declarations by [`crate::scenario_file`].
 //!
-//! They were exported once from the Rust builders that defined them before (the exporter,
-//! `fmu-pack/src/export.rs`, is in the history of issue 18), the SSPs and sidecars staying
-//! byte-identical. The tests below hold the files to what the builders' tests held them to.
+//! They were exported once from the Rust builders that defined them before (the builders and
+//! the exporter are in the history of issue 18), the SSPs and sidecars staying byte-identical. The tests below hold the files to what the builders' tests held them to.
 //!
 //! Conventions: component `reference` produces the reference signal and its derivatives,
 //! `controller` the command, `plant` the measurements. The coupling order is the one the papers'

@@ -98,17 +98,17 @@ variables! {
         m_payload = Var::real(0.0).parameter().unit(&units::KG).range(0.0, 5000.0),
 
         // ----- parameters: links (SWE85 estimates, docs/modeling.md#seed-003-swe85-estimates) ---
-        /// Boom length l2, boom foot to stick joint (m). Notes: about 3.7 m.
+        /// Boom length l2, boom foot to stick joint (m). SWE85 estimate: about 3.7 m.
         l_boom = Var::real(3.7).parameter().unit(&units::M).range(0.1, 20.0),
-        /// Stick length l3 (m). Notes: about 1.7 m.
+        /// Stick length l3 (m). SWE85 estimate: about 1.7 m.
         l_stick = Var::real(1.7).parameter().unit(&units::M).range(0.1, 20.0),
-        /// Bucket length l4, bucket joint to tip (m). Notes: about 0.85 m.
+        /// Bucket length l4, bucket joint to tip (m). SWE85 estimate: about 0.85 m.
         l_bucket = Var::real(0.85).parameter().unit(&units::M).range(0.05, 10.0),
-        /// Boom mass m2 (kg). Notes: about 420 kg.
+        /// Boom mass m2 (kg). SWE85 estimate: about 420 kg.
         m_boom = Var::real(420.0).parameter().unit(&units::KG).range(1.0, 1e5),
-        /// Stick mass m3 (kg). Notes: about 200 kg.
+        /// Stick mass m3 (kg). SWE85 estimate: about 200 kg.
         m_stick = Var::real(200.0).parameter().unit(&units::KG).range(1.0, 1e5),
-        /// Bucket mass m4 (kg). Notes: about 180 kg.
+        /// Bucket mass m4 (kg). SWE85 estimate: about 180 kg.
         m_bucket = Var::real(180.0).parameter().unit(&units::KG).range(1.0, 1e5),
         // Not given: slender rods about their centres, m L^2 / 12 (479, 48, 10.8 kg.m2).
         /// Boom inertia I2 about its centre of mass (kg.m2).
@@ -487,7 +487,7 @@ impl Model for Boom003 {
             leaves less, the meter-out edge Q = k a sqrt(P - P_r) (12)-(13); the pump flow is \
             capped at q_pump_max. Port reliefs bleed above p_port_relief, anti-cavitation \
             keeps the chambers above P_r, end stops at both ends of the stroke. No numbers are \
-            given in the paper: the defaults are the SWE85 estimates of the project's notes \
+            given in the paper: the defaults are SWE85-class estimates of docs/modeling.md, seed 003 \
             (boom 3.7 m / 420 kg, stick 1.7 m / 200 kg, bucket 0.85 m / 180 kg, cylinder \
             110/65 mm x 0.85 m, margin 2 MPa, relief 25 MPa, dead band 25 %, pilot lag 75 ms, \
             C_ic 1e-12 m3/(s.Pa), beta 0.7 GPa). P1 starts at the holding pressure for \

@@ -196,7 +196,7 @@ variables! {
         retracted2 = Var::real(0.68).parameter().unit(&units::M).range(0.01, 20.0),
         /// Arm cylinder stroke (m).
         stroke2 = Var::real(0.50).parameter().unit(&units::M).range(0.01, 10.0),
-        /// Boom cylinder cap pin x in the base frame (m). Notes: OpenHydraulics x0.254.
+        /// Boom cylinder cap pin x in the base frame (m). Estimate: OpenHydraulics x0.254.
         pin1_base_x = Var::real(0.208).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Boom cylinder cap pin z in the base frame (m).
         pin1_base_z = Var::real(-0.184).parameter().unit(&units::M).range(-10.0, 10.0),
@@ -204,7 +204,7 @@ variables! {
         pin1_rod_x = Var::real(0.724).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Boom cylinder rod pin across the boom (m).
         pin1_rod_z = Var::real(0.300).parameter().unit(&units::M).range(-10.0, 10.0),
-        /// Arm cylinder cap pin along the boom (m). Notes: L1 - 0.910 (OpenHydraulics x0.315).
+        /// Arm cylinder cap pin along the boom (m). Estimate: L1 - 0.910 (OpenHydraulics x0.315).
         pin2_base_x = Var::real(0.896).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Arm cylinder cap pin across the boom (m).
         pin2_base_z = Var::real(0.419).parameter().unit(&units::M).range(-10.0, 10.0),
@@ -212,7 +212,7 @@ variables! {
         pin2_rod_x = Var::real(-0.290).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Arm cylinder rod pin across the arm (m).
         pin2_rod_z = Var::real(0.068).parameter().unit(&units::M).range(-10.0, 10.0),
-        /// Dead volume at each end of either cylinder, hoses included (m3). Notes: 3e-4.
+        /// Dead volume at each end of either cylinder, hoses included (m3). Estimate: 3e-4.
         v_dead = Var::real(3e-4).parameter().unit(&units::M3).range(1e-6, 1.0),
         /// Effective bulk modulus beta_e (Pa), Table 1.
         beta_e = Var::real(1e9).parameter().unit(&units::PA).range(1e7, 1e10),
@@ -532,7 +532,7 @@ impl Model for Manip001 {
             point mass at the teeth. Per cylinder P1' = beta (Q1 - A1 x') / V1, P2' = beta \
             (A2 x' - Q2) / V2 (4) and Q1 = kv u [s(u) sqrt(Ps - P1) + s(-u) sqrt(P1 - Pr)], Q2 = \
             kv u [s(u) sqrt(P2 - Pr) + s(-u) sqrt(Ps - P2)] (5), u in V (+/-10 V), kv = 3.3e-8. \
-            Not in the paper (defaults from the project's notes, all parameters): supply 11 MPa, \
+            Not in the paper (estimates, all parameters; docs/modeling.md, seed 001): supply 11 MPa, \
             hinge pins scaled from OpenHydraulics (J_ha 0.25-0.27 and -0.16..-0.30 m/rad), dead \
             volumes 3e-4 m3, bucket at -30 deg, viscous joint friction, strokes. Internal \
             irregular disturbance (four seeded sines, peak dist_amp, off by default) plus the \

@@ -261,7 +261,7 @@ pub fn problem_json(problem: &Problem) -> Value {
     json!({
         "joints": JOINTS,
         "key_points_rad": c.key_points,
-        "key_points_source": "Table 2 joint angles (deg -> rad); the (x, y, z, xi) columns are not used (MODELING-NOTES, Seed 000)",
+        "key_points_source": "Table 2 joint angles (deg -> rad); the (x, y, z, xi) columns are not used (docs/modeling.md, seed 000: Table 2 angles and the link lengths)",
         "limits": {
             "velocity_rad_s": c.limits.velocity,
             "acceleration_rad_s2": c.limits.acceleration,

@@ -6,7 +6,7 @@ fits, as one table of metrics per pairing.
 
 Pairings: within a plant family they are the family's own scenarios (``dist/<family>.family
 .json``); across families they are the generated ``dist/swap_<controller>_on_<condition>.json``
-(through the pressure adapter, ``fmu-pack/src/scenarios_swap.rs``). A controller with no
+(through the pressure adapter, ``scenarios/00{2,4}/swap_*.toml``). A controller with no
 scenario on a condition gets the reason from the model descriptions: the measurements it needs
 that the plant does not give. Writes ``<results>/swap_matrix.md`` and ``swap_matrix.json``.
 """
