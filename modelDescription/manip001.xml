@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 two-joint hydraulic manipulator" guid="{6c46d798-8a65-eaaf-650b-25f38f6928d1}" description="Boom and arm of the excavator-derived manipulator of seed 001, eqs. (1)-(6) with Table 1: Lagrange mechanics with the bucket locked and a payload at the teeth, two differential cylinders on proportional valves (eq. (5)), irregular disturbance torques, seeded sensor noise" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 two-joint hydraulic manipulator" guid="{8164d2df-53e4-2d4e-0a0e-58c0bf283efe}" description="Boom and arm of the excavator-derived manipulator of seed 001, eqs. (1)-(6) with Table 1: Lagrange mechanics with the bucket locked and a payload at the teeth, two differential cylinders on proportional valves (eq. (5)), irregular disturbance torques, seeded sensor noise" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="manip001" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -289,16 +289,19 @@
     <ScalarVariable name="noise_p" valueReference="70" description="Half-width of the uniform pressure-sensor noise (Pa). Sec. 5: about 0.07 MPa." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="10000000.0" start="70000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="q1_start" valueReference="71" description="Initial boom angle (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_period" valueReference="71" description="Sample period of the sensors (s): one noise draw per period, held. Sec. 5: 10 ms." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="q1_start" valueReference="72" description="Initial boom angle (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-1.6" max="1.6" start="0.6090151891909014"/>
     </ScalarVariable>
-    <ScalarVariable name="q2_start" valueReference="72" description="Initial arm angle (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q2_start" valueReference="73" description="Initial arm angle (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-3.2" max="3.2" start="-1.427557155083722"/>
     </ScalarVariable>
-    <ScalarVariable name="p_low_start" valueReference="73" description="Initial pressure of the unloaded chamber of each cylinder (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_low_start" valueReference="74" description="Initial pressure of the unloaded chamber of each cylinder (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="100000000.0" start="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substep" valueReference="74" description="Largest internal RK4 sub-step (s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_substep" valueReference="75" description="Largest internal RK4 sub-step (s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -326,26 +329,26 @@
       <Unknown index="24" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="6" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="7" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="8" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="9" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="10" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="11" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="12" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="13" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="14" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="15" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="16" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="17" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="18" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="19" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="20" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="21" dependencies="3 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="22" dependencies="4 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="23" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
-      <Unknown index="24" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75"/>
+      <Unknown index="5" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="6" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="7" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="8" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="9" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="10" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="11" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="12" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="13" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="14" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="15" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="16" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="17" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="18" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="19" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="20" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="21" dependencies="3 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="22" dependencies="4 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="23" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
+      <Unknown index="24" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

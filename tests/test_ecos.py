@@ -40,11 +40,6 @@ COMPARED = ("max_abs_error", "mean_abs_error", "rmse")
 BLF_TRENCH = ("the barrier-Lyapunov trench controllers (TSBLF, TLBLF) are on the edge of "
               "stability in a Jacobi master: the two masters' runs part in the steady phase "
               "(see test_tsblf_trench_agrees_only_before_libcosims_oscillation)")
-RIG_NOISE = ("the seed-001 rig's sensor noise is keyed by the bits of the communication time "
-             "(t.to_bits() in fmu-plant/src/manip001.rs); ecos sums its time, libcosim counts "
-             "steps, so 6261 of the 6281 times of manip001_rig_pi differ (by up to 4e-12 s) and "
-             "the two masters draw different noise: the runs part by 1 to 5 % (the noise-free "
-             "manip001_sine_* scenarios agree to 1e-9)")
 # (reason, measured worst relative difference). A scenario here must still part, by about its
 # recorded figure (within a factor FACTOR: the parting is an amplified last-bit difference,
 # so its size is known to an order of magnitude, not to a digit).
@@ -59,10 +54,6 @@ DISAGREE: dict[str, tuple[str, float]] = {
     "excavator000_trench_paper_tsblf": (BLF_TRENCH, 0.65),
     "excavator000_trench_paper_pose2_tlblf": (BLF_TRENCH, 0.098),
     "excavator000_trench_paper_pose2_tsblf": (BLF_TRENCH, 0.10),
-    "manip001_rig_ac": (RIG_NOISE, 0.013),
-    "manip001_rig_ac_frozen": (RIG_NOISE, 0.053),
-    "manip001_rig_pi": (RIG_NOISE, 0.040),
-    "manip001_rig_ppc": (RIG_NOISE, 0.039),
 }
 FACTOR = 3.0
 

@@ -128,7 +128,7 @@ const C3_BOOM_SIGMA: &str =
     "noise-free, C3's boom spread is within about 1 % of C2's: below 1, but \
     above the cap (1 + paper) / 2 that tells an improvement (paper 0.918) from none";
 const C3_NO_GAIN_RIG: &str =
-    "with the rig's noise C3 is within 0.3-1.7 % of C2 (paper 7.5-9.6 %): \
+    "with the rig's noise C3 is within 0.2-2.5 % of C2 (noise sampled every 10 ms) (paper 7.5-9.6 %): \
     below 1 but above the cap (1 + paper) / 2; its trained F_D sits on its +/-0.02 V bound, a \
     constant bias (issue 21)";
 const C3_MEAN_LIBCOSIM: &str = "in libcosim C3's mean error is far above C2's: its compensator \
@@ -312,28 +312,28 @@ pub const CHECKS: &[KnownCheck] = &[
         "manip001_rig",
         "ratio:manip001_rig_ac/manip001_rig_ppc:q1.mean_abs_error",
         None,
-        Known::Fail(Side::Above, 0.997939),
+        Known::Fail(Side::Above, 0.99823),
         C3_NO_GAIN_RIG,
     ),
     (
         "manip001_rig",
         "ratio:manip001_rig_ac/manip001_rig_ppc:q1.std_abs_error",
         None,
-        Known::Fail(Side::Above, 0.996936),
+        Known::Fail(Side::Above, 0.993858),
         C3_NO_GAIN_RIG,
     ),
     (
         "manip001_rig",
         "ratio:manip001_rig_ac/manip001_rig_ppc:q2.mean_abs_error",
         None,
-        Known::Fail(Side::Above, 0.993185),
+        Known::Fail(Side::Above, 0.98874),
         C3_NO_GAIN_RIG,
     ),
     (
         "manip001_rig",
         "ratio:manip001_rig_ac/manip001_rig_ppc:q2.std_abs_error",
         None,
-        Known::Fail(Side::Above, 0.983635),
+        Known::Fail(Side::Above, 0.974782),
         C3_NO_GAIN_RIG,
     ),
     (

@@ -45,8 +45,11 @@
 //! phases, peak `dist_amp*`, off by default) stands for the paper's Fig. 6, which the text
 //! copy lacks. Sensor noise (off by default, `noise_on`): uniform ±`noise_x` (0.5 mm) on each
 //! cylinder displacement sensor and ±`noise_p` (0.07 MPa) on each pressure sensor, from a
-//! counter-based generator keyed by (`noise_seed`, communication point, channel), so a
-//! restored FMU state gives the same noise. The joint angles are what the paper's controller
+//! counter-based generator keyed by (`noise_seed`, sensor sample, channel), so a restored FMU
+//! state gives the same noise. The sensors sample every `noise_period` (10 ms, Sec. 5's
+//! sampling) and hold each reading until the next sample; the sample is the index
+//! `floor(t / noise_period + 1e-6)`, not the bits of `t`, so that a master that sums its
+//! steps (ecos) and one that counts them (libcosim) draw the same noise. The joint angles are what the paper's controller
 //! computes from the cylinder lengths (Sec. 5's conversion), so the position noise reaches
 //! `q` as `n_x / J_ha` (the first-order inverse of the hinge). The 10 ms sampling belongs to
 //! the controllers.
@@ -256,6 +259,8 @@ variables! {
         noise_x = Var::real(0.5e-3).parameter().unit(&units::M).range(0.0, 0.1),
         /// Half-width of the uniform pressure-sensor noise (Pa). Sec. 5: about 0.07 MPa.
         noise_p = Var::real(0.07e6).parameter().unit(&units::PA).range(0.0, 1e7),
+        /// Sample period of the sensors (s): one noise draw per period, held. Sec. 5: 10 ms.
+        noise_period = Var::real(0.01).parameter().unit(&units::S).range(1e-6, 10.0),
 
         // ----- parameters: start and numerics ----------------------------------------------
         // Default: the Sec. 5 reference at t = 0, 25 + 10 sin 8 = 34.894 deg and
@@ -454,6 +459,16 @@ impl Plant {
     }
 }
 
+/// The index of the sensor sample that holds at time `t` (s) for a sample period `period` (s):
+/// `floor(t / period + 1e-6)`. The 1e-6 of a period absorbs the rounding of a time that a master
+/// sums step by step (a few 1e-12 s after an hour of 10 ms steps), so every master that reaches
+/// the same communication point gets the same sample.
+fn sample_index(t: f64, period: f64) -> u64 {
+    // Negative times (a start before 0) wrap to distinct keys; the key only has to be a function
+    // of the sample.
+    (t / period + 1e-6).floor() as i64 as u64
+}
+
 /// The seed-001 manipulator plant. The state array is the whole model state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Manip001 {
@@ -471,13 +486,14 @@ impl Manip001 {
         let x = self.x;
         let k = p.man.kinematics([x[0], x[1]], [x[2], x[3]])?;
         let d = p.disturbance(t);
-        // Sensor noise, keyed by the communication point's bits (stateless, see the module
-        // docs); channels 0-1 positions, 2-5 pressures.
+        // Sensor noise, keyed by the sensor sample's index (stateless, see the module docs);
+        // channels 0-1 positions, 2-5 pressures.
         let noise = values.boolean(V::noise_on);
         let seed = values.integer(V::noise_seed) as u64;
+        let sample = sample_index(t, values.real(V::noise_period));
         let n = |ch: u64, amp: f64| {
             if noise {
-                amp * uniform_noise(seed, t.to_bits(), ch)
+                amp * uniform_noise(seed, sample, ch)
             } else {
                 0.0
             }
@@ -758,7 +774,7 @@ mod tests {
             let mut out = Vec::new();
             let (mut max_x, mut max_p) = (0.0f64, 0.0f64);
             for _ in 0..500 {
-                r.step(1e-3);
+                r.step(1e-2);
                 let ex = (r.get(V::q1) - r.get(V::q1_true)) * r.get(V::j_ha1);
                 let ep = r.get(V::p11) - r.model.state()[4];
                 max_x = max_x.max(ex.abs());
@@ -776,6 +792,52 @@ mod tests {
         assert_eq!(a, b);
         let (c, _, _) = run(4);
         assert_ne!(a, c);
+    }
+
+    /// One noise draw per sensor sample, held between samples, and the same draw at a time
+    /// that a master reached by summing its steps as at the one it reached by counting them.
+    #[test]
+    fn sensor_noise_is_sampled_by_index_not_by_the_bits_of_time() {
+        let period = 0.01;
+        let mut summed = 0.0f64;
+        let mut differing_bits = 0;
+        for k in 0..6281u32 {
+            let counted = f64::from(k) * period;
+            differing_bits += usize::from(summed.to_bits() != counted.to_bits());
+            assert_eq!(
+                sample_index(summed, period),
+                u64::from(k),
+                "{summed} vs {counted}"
+            );
+            assert_eq!(sample_index(counted, period), u64::from(k));
+            // Held between samples.
+            assert_eq!(sample_index(counted + 0.4 * period, period), u64::from(k));
+            assert_eq!(sample_index(counted + 0.999 * period, period), u64::from(k));
+            summed += period;
+        }
+        // The case this guards against: summed and counted times do differ in their bits.
+        assert!(differing_bits > 1000, "{differing_bits}");
+        let run = |h: f64, steps: usize| {
+            let mut r = Run::new(|v| v.set_boolean(V::noise_on, true));
+            let mut out = Vec::new();
+            for _ in 0..steps {
+                r.step(h);
+                out.push(r.get(V::p11) - r.model.state()[4]);
+            }
+            out
+        };
+        // At 1 ms the reading changes every tenth step (0.01, 0.02, ..., 0.1 s); at 10 ms,
+        // every step. (A held reading minus the true pressure is the same draw up to the
+        // pressure's last bits.)
+        let changed = |w: &[f64]| (w[0] - w[1]).abs() > 1e-3;
+        let fine = run(1e-3, 100);
+        assert_eq!(
+            fine.windows(2).filter(|w| changed(w)).count(),
+            10,
+            "{fine:?}"
+        );
+        let coarse = run(1e-2, 10);
+        assert!(coarse.windows(2).all(changed), "{coarse:?}");
     }
 
     /// The internal disturbance stays within its peak, reaches a good part of it, and moves
