@@ -23,54 +23,18 @@
 #![deny(clippy::undocumented_unsafe_blocks)]
 
 use criterion::Criterion;
+use fmi_host::cabi::{Instance, Library};
 use fmi_host::example_library;
 use fmu_controller::pressure_adapter::{PressureAdapter, V};
 use fmu_core::describe;
 use fmu_core::ffi::*;
-use libloading::Library;
-use std::ffi::CString;
 use std::hint::black_box;
 use std::path::Path;
-use std::ptr;
 use std::time::{Duration, Instant};
 
 const REPETITIONS: usize = 15;
 const CYCLES_PER_REPETITION: u32 = 200_000;
 const H: f64 = 1e-3;
-
-/// The function-pointer type inside one of the layer's `Option<unsafe extern "C" fn ..>`
-/// typedefs, which `tests/abi-check` proves equal to the standard header's.
-trait FnPointer {
-    type F: Copy;
-}
-impl<F: Copy> FnPointer for Option<F> {
-    type F = F;
-}
-type Fp<T> = <T as FnPointer>::F;
-
-struct Functions {
-    instantiate: Fp<fmi2InstantiateTYPE>,
-    free_instance: Fp<fmi2FreeInstanceTYPE>,
-    setup_experiment: Fp<fmi2SetupExperimentTYPE>,
-    enter_initialization_mode: Fp<fmi2EnterInitializationModeTYPE>,
-    exit_initialization_mode: Fp<fmi2ExitInitializationModeTYPE>,
-    set_real: Fp<fmi2SetRealTYPE>,
-    get_real: Fp<fmi2GetRealTYPE>,
-    do_step: Fp<fmi2DoStepTYPE>,
-}
-
-macro_rules! resolve {
-    ($lib:expr, $name:ident : $ty:ty) => {{
-        let symbol = concat!(stringify!($name), "\0");
-        // SAFETY: `$ty` is the layer's typedef of this FMI function (the header's signature,
-        // checked by tests/abi-check); both libraries export it with that signature (the C one
-        // declares it with the header's types). The library outlives the pointer (`Fmu::_lib`).
-        let f: $ty = unsafe { $lib.get::<$ty>(symbol.as_bytes()) }
-            .map(|s| *s)
-            .map_err(|e| format!("{}: {e}", stringify!($name)))?;
-        f.ok_or_else(|| format!("{} resolved to NULL", stringify!($name)))?
-    }};
-}
 
 const VR_P1: fmi2ValueReference = V::p1 as fmi2ValueReference;
 const VR_P2: fmi2ValueReference = V::p2 as fmi2ValueReference;
@@ -80,96 +44,22 @@ const VR_OUT: [fmi2ValueReference; 3] = [
     V::pb as fmi2ValueReference,
 ];
 
-/// One initialised instance of a library.
-struct Fmu {
-    f: Functions,
-    c: fmi2Component,
+/// One initialised instance of a library, loaded and instantiated by the host's one C-ABI
+/// loader ([`fmi_host::cabi`]); the cycle calls its function pointers directly.
+struct Fmu<'l> {
+    inst: Instance<'l>,
     t: f64,
-    _callbacks: Box<fmi2CallbackFunctions>,
-    _lib: Library,
 }
 
-fn check(what: &str, status: fmi2Status) -> Result<(), String> {
-    if status == fmi2OK {
-        Ok(())
-    } else {
-        Err(format!("{what} returned status {status}"))
-    }
+fn load(path: &Path) -> Result<Library, String> {
+    Library::load(path, &describe::model_guid::<PressureAdapter>(), None)
 }
 
-impl Fmu {
-    fn load(path: &Path) -> Result<Fmu, String> {
-        // SAFETY: loading runs the library's initialisers: either this workspace's FMU library
-        // (Rust statics only) or the minimal C FMU built by build.rs (no constructors).
-        let lib = unsafe { Library::new(path) }.map_err(|e| format!("{}: {e}", path.display()))?;
-        let f = Functions {
-            instantiate: resolve!(lib, fmi2Instantiate: fmi2InstantiateTYPE),
-            free_instance: resolve!(lib, fmi2FreeInstance: fmi2FreeInstanceTYPE),
-            setup_experiment: resolve!(lib, fmi2SetupExperiment: fmi2SetupExperimentTYPE),
-            enter_initialization_mode: resolve!(
-                lib,
-                fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE
-            ),
-            exit_initialization_mode: resolve!(
-                lib,
-                fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE
-            ),
-            set_real: resolve!(lib, fmi2SetReal: fmi2SetRealTYPE),
-            get_real: resolve!(lib, fmi2GetReal: fmi2GetRealTYPE),
-            do_step: resolve!(lib, fmi2DoStep: fmi2DoStepTYPE),
-        };
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            // A real variadic C logger (from `fmi-sys`): the layer refuses a NULL logger.
-            logger: Some(fmi::fmi2::binding::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        });
-        let name = CString::new("call_cycle_bench").expect("no NUL");
-        let guid = CString::new(describe::model_guid::<PressureAdapter>()).expect("no NUL");
-        // SAFETY: NUL-terminated strings that outlive the call; NULL resources (none needed);
-        // `callbacks` is valid and lives in `Fmu` as long as the instance.
-        let c = unsafe {
-            (f.instantiate)(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                ptr::null(),
-                &*callbacks,
-                fmi2False,
-                fmi2False,
-            )
-        };
-        if c.is_null() {
-            return Err(format!(
-                "fmi2Instantiate of {} returned NULL",
-                path.display()
-            ));
-        }
-        let fmu = Fmu {
-            f,
-            c,
-            t: 0.0,
-            _callbacks: callbacks,
-            _lib: lib,
-        };
-        // SAFETY: a live instance, called from this thread in the standard's order.
-        unsafe {
-            check(
-                "fmi2SetupExperiment",
-                (fmu.f.setup_experiment)(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
-            )?;
-            check(
-                "fmi2EnterInitializationMode",
-                (fmu.f.enter_initialization_mode)(fmu.c),
-            )?;
-            check(
-                "fmi2ExitInitializationMode",
-                (fmu.f.exit_initialization_mode)(fmu.c),
-            )?;
-        }
-        Ok(fmu)
+impl<'l> Fmu<'l> {
+    fn new(lib: &'l Library) -> Result<Fmu<'l>, String> {
+        let mut inst = Instance::new(lib, "call_cycle_bench")?;
+        inst.init()?;
+        Ok(Fmu { inst, t: 0.0 })
     }
 
     /// One call cycle; returns the three outputs. Statuses are summed so that a failure cannot
@@ -177,15 +67,17 @@ impl Fmu {
     #[inline]
     fn cycle(&mut self, p1: f64, p2: f64) -> ([f64; 3], fmi2Status) {
         let mut out = [0.0; 3];
-        // SAFETY: `self.c` is a live, initialised instance used from one thread; every value
-        // reference and value pointer points to one valid element, matching `nvr = 1`.
+        let (f, c) = (&self.inst.lib.f, self.inst.c);
+        // SAFETY: `c` is a live, initialised instance of the library `f` was resolved from,
+        // used from one thread (`&mut self`); every value reference and value pointer points to
+        // one valid element, matching `nvr = 1`.
         let status = unsafe {
-            (self.f.set_real)(self.c, &VR_P1, 1, &p1)
-                + (self.f.set_real)(self.c, &VR_P2, 1, &p2)
-                + (self.f.do_step)(self.c, self.t, H, fmi2True)
-                + (self.f.get_real)(self.c, &VR_OUT[0], 1, &mut out[0])
-                + (self.f.get_real)(self.c, &VR_OUT[1], 1, &mut out[1])
-                + (self.f.get_real)(self.c, &VR_OUT[2], 1, &mut out[2])
+            (f.set_real)(c, &VR_P1, 1, &p1)
+                + (f.set_real)(c, &VR_P2, 1, &p2)
+                + (f.do_step)(c, self.t, H, fmi2True)
+                + (f.get_real)(c, &VR_OUT[0], 1, &mut out[0])
+                + (f.get_real)(c, &VR_OUT[1], 1, &mut out[1])
+                + (f.get_real)(c, &VR_OUT[2], 1, &mut out[2])
         };
         self.t += H;
         (out, status)
@@ -202,13 +94,6 @@ impl Fmu {
         let elapsed = start.elapsed();
         assert_eq!(bad, fmi2OK, "a call failed in the timing loop");
         elapsed
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        // SAFETY: `self.c` is a live instance of `self._lib`, freed once here.
-        unsafe { (self.f.free_instance)(self.c) };
     }
 }
 
@@ -235,9 +120,13 @@ fn main() {
             return;
         }
     }
-    let (mut layer, mut c) = match (Fmu::load(&layer_path), Fmu::load(c_path)) {
+    let (layer_lib, c_lib) = match (load(&layer_path), load(c_path)) {
         (Ok(a), Ok(b)) => (a, b),
         (a, b) => panic!("loading failed: {:?} / {:?}", a.err(), b.err()),
+    };
+    let (mut layer, mut c) = match (Fmu::new(&layer_lib), Fmu::new(&c_lib)) {
+        (Ok(a), Ok(b)) => (a, b),
+        (a, b) => panic!("instantiating failed: {:?} / {:?}", a.err(), b.err()),
     };
     // Both compute the same outputs (checked also when run as a test).
     for i in 0..100 {

@@ -80,3 +80,36 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean no_se
     outputs(c);
     return 0;
 }
+
+/* The rest of the FMI 2.0 co-simulation API, so that the host's one loader
+ * (tests/fmi-host/src/cabi.rs) resolves this library like any FMU: not supported, fmi2Error. */
+fmi2Status fmi2Terminate(fmi2Component c) { return c ? 0 : 3; }
+fmi2Status fmi2Reset(fmi2Component c) { (void)c; return 3; }
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, int v[]) {
+    (void)c; (void)vr; (void)n; (void)v; return 3;
+}
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                          const int v[]) {
+    (void)c; (void)vr; (void)n; (void)v; return 3;
+}
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                          fmi2Boolean v[]) {
+    (void)c; (void)vr; (void)n; (void)v; return 3;
+}
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                          const fmi2Boolean v[]) {
+    (void)c; (void)vr; (void)n; (void)v; return 3;
+}
+fmi2Status fmi2GetFMUstate(fmi2Component c, void **s) { (void)c; (void)s; return 3; }
+fmi2Status fmi2SetFMUstate(fmi2Component c, void *s) { (void)c; (void)s; return 3; }
+fmi2Status fmi2FreeFMUstate(fmi2Component c, void **s) { (void)c; (void)s; return 3; }
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, void *s, size_t *n) {
+    (void)c; (void)s; (void)n; return 3;
+}
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, void *s, char b[], size_t n) {
+    (void)c; (void)s; (void)b; (void)n; return 3;
+}
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const char b[], size_t n, void **s) {
+    (void)c; (void)b; (void)n; (void)s; return 3;
+}
+fmi2Status fmi2CancelStep(fmi2Component c) { (void)c; return 3; }

@@ -94,7 +94,8 @@ impl Library {
     pub fn load(path: &Path, guid: &str, resource_uri: Option<&str>) -> Result<Library, String> {
         // SAFETY: loading runs the library's initialisers. It is one of this workspace's own
         // FMU libraries (the fmu-core export layer: Rust statics only, no constructors with
-        // side effects), built for this platform.
+        // side effects) or the minimal C FMU of benches/call_cycle.rs (no constructors), built
+        // for this platform.
         let lib = unsafe { DyLib::new(path) }.map_err(|e| format!("{}: {e}", path.display()))?;
         Ok(Library {
             f: Functions::resolve(&lib)?,
