@@ -181,7 +181,7 @@ def run_scenario(sc: Scenario, which: str,
         record = master.all_outputs(system)
         if which != "fmpy":
             if settings:
-                raise ov.OverrideError("--set: only the fmpy master takes overrides")
+                raise ov.OverrideError(ov.ONLY_FMPY)
             return cosim.run(sc, system, record)
         overrides = ov.check(settings, system)
         return master.run(sc, system, record, overrides=overrides)
@@ -329,9 +329,7 @@ def main(argv: list[str] | None = None) -> int:
                          "(repeatable; paper families, fmpy master); exit 3 when not valid")
     args = ap.parse_args(argv)
     try:
-        settings = ov.parse_all(args.set)
-        if settings and args.master != "fmpy":
-            raise ov.OverrideError("--set: only the fmpy master takes overrides")
+        settings = ov.from_command_line(args.set, args.master)
     except ov.OverrideError as e:
         print(f"error: {e}", file=sys.stderr)
         return ov.EXIT_BAD_OVERRIDE

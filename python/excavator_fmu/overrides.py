@@ -65,6 +65,19 @@ def parse_all(specs: Iterable[str]) -> list[Setting]:
     return out
 
 
+ONLY_FMPY = "--set: only the fmpy master takes overrides"
+
+
+def from_command_line(specs: Iterable[str], master_name: str) -> list[Setting]:
+    """The ``--set`` options of a command run in ``master_name``: parsed, and refused for a
+    master other than fmpy (the other masters read the SSP's values only)."""
+    settings = parse_all(specs)
+    if settings and master_name != "fmpy":
+        raise OverrideError(ONLY_FMPY)
+    return settings
+
+
+
 def _value(s: Setting, vtype: str) -> ParamValue:
     t = s.text
     if vtype == "Real":

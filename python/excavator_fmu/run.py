@@ -59,9 +59,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {args.scenario}: {text}", file=sys.stderr)
         return 2
     try:
-        settings = ov.parse_all(args.set)
-        if settings and args.master != "fmpy":
-            raise ov.OverrideError("--set: only the fmpy master takes overrides")
+        settings = ov.from_command_line(args.set, args.master)
     except ov.OverrideError as e:
         print(f"error: {e}", file=sys.stderr)
         return ov.EXIT_BAD_OVERRIDE
