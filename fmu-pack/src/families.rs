@@ -5,6 +5,11 @@ use crate::scenario::{Limit, Metric};
 
 /// Every family.
 pub fn all() -> Vec<Family> {
+    built()
+}
+
+/// Every family, as built by the Rust builders below.
+pub fn built() -> Vec<Family> {
     let mut v = servo002();
     v.extend(servo002_rig(&v));
     v.extend(boom003());

@@ -16,6 +16,9 @@ pub mod descriptions;
 pub mod expect;
 pub mod families;
 pub mod family;
+#[cfg(test)]
+mod family_export;
+pub mod family_file;
 pub mod fmu;
 pub mod functions;
 pub mod known;

@@ -62,16 +62,16 @@ struct ComponentFile {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct FnCall {
+pub(crate) struct FnCall {
     #[serde(rename = "fn")]
-    name: String,
+    pub(crate) name: String,
     #[serde(default)]
-    args: Vec<ArgFile>,
+    pub(crate) args: Vec<ArgFile>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(untagged)]
-enum ArgFile {
+pub(crate) enum ArgFile {
     Number(f64),
     Text(String),
 }
@@ -79,7 +79,7 @@ enum ArgFile {
 /// A number, or a named function of numbers (see [`crate::functions`]).
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
-enum Number {
+pub(crate) enum Number {
     Plain(f64),
     Call(FnCall),
 }
@@ -124,7 +124,7 @@ struct BandFile {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct ExpectFile {
+pub(crate) struct ExpectFile {
     /// Only in `expect_by_master`.
     master: Option<String>,
     outcome: String,
@@ -151,12 +151,12 @@ struct TotalFile {
 }
 
 /// The line (1-based) of byte offset `at` in `text`.
-fn line_of(text: &str, at: usize) -> usize {
+pub(crate) fn line_of(text: &str, at: usize) -> usize {
     text[..at.min(text.len())].matches('\n').count() + 1
 }
 
 /// `file:line: message` or `file: message`.
-fn at_line(path: &Path, line: Option<usize>, message: &str) -> String {
+pub(crate) fn at_line(path: &Path, line: Option<usize>, message: &str) -> String {
     match line {
         Some(l) => format!("{}:{l}: {message}", path.display()),
         None => format!("{}: {message}", path.display()),
@@ -169,7 +169,7 @@ enum Raw {
     Call(String, Vec<Arg>),
 }
 
-fn to_args(args: Vec<ArgFile>) -> Vec<Arg> {
+pub(crate) fn to_args(args: Vec<ArgFile>) -> Vec<Arg> {
     args.into_iter()
         .map(|a| match a {
             ArgFile::Number(x) => Arg::Number(x),
@@ -204,13 +204,13 @@ fn raw_value(v: &toml::Value, declared: Option<Kind>) -> std::result::Result<Raw
     })
 }
 
-fn eval(name: &str, args: &[Arg], ctx: &Context) -> std::result::Result<f64, String> {
+pub(crate) fn eval(name: &str, args: &[Arg], ctx: &Context) -> std::result::Result<f64, String> {
     let f = functions::find(name)
         .ok_or_else(|| format!("unknown function {name:?} (known: {})", functions::names()))?;
     f.eval(args, ctx)
 }
 
-fn metric_named(name: &str) -> std::result::Result<Metric, String> {
+pub(crate) fn metric_named(name: &str) -> std::result::Result<Metric, String> {
     Metric::ALL
         .into_iter()
         .find(|m| m.name() == name)
@@ -220,6 +220,39 @@ fn metric_named(name: &str) -> std::result::Result<Metric, String> {
                 Metric::ALL.map(Metric::name).join(", ")
             )
         })
+}
+
+/// The records of one check: `expect` (every master) and `expect_by_master` (one each);
+/// errors start with `what`.
+pub(crate) fn expectations(
+    what: &str,
+    any: Option<&ExpectFile>,
+    by_master: &[ExpectFile],
+) -> std::result::Result<Expectations, String> {
+    let mut expect = Expectations::default();
+    if let Some(e) = any {
+        if e.master.is_some() {
+            return Err(format!(
+                "{what}: `expect` is for every master; name a master in `expect_by_master`"
+            ));
+        }
+        expect.set(None, expectation(e).map_err(|m| format!("{what}: {m}"))?);
+    }
+    for e in by_master {
+        let Some(master) = &e.master else {
+            return Err(format!(
+                "{what}: an `expect_by_master` entry needs `master`"
+            ));
+        };
+        if expect.by_master.iter().any(|(m, _)| m == master) {
+            return Err(format!("{what}: two expectations for master {master:?}"));
+        }
+        expect.set(
+            Some(master),
+            expectation(e).map_err(|m| format!("{what} ({master}): {m}"))?,
+        );
+    }
+    Ok(expect)
 }
 
 fn expectation(e: &ExpectFile) -> std::result::Result<Expect, String> {
@@ -458,39 +491,8 @@ pub fn parse(path: &Path, text: &str, models: &[Entry]) -> Result<Scenario> {
                 ))
             }
         };
-        let mut expect = Expectations::default();
-        if let Some(e) = &b.expect {
-            if e.master.is_some() {
-                return Err(fail(
-                    None,
-                    format!(
-                        "{what}: `expect` is for every master; name a master in `expect_by_master`"
-                    ),
-                ));
-            }
-            expect.set(
-                None,
-                expectation(e).map_err(|m| fail(None, format!("{what}: {m}")))?,
-            );
-        }
-        for e in &b.expect_by_master {
-            let Some(master) = &e.master else {
-                return Err(fail(
-                    None,
-                    format!("{what}: an `expect_by_master` entry needs `master`"),
-                ));
-            };
-            if expect.by_master.iter().any(|(m, _)| m == master) {
-                return Err(fail(
-                    None,
-                    format!("{what}: two expectations for master {master:?}"),
-                ));
-            }
-            expect.set(
-                Some(master),
-                expectation(e).map_err(|m| fail(None, format!("{what} ({master}): {m}")))?,
-            );
-        }
+        let expect = expectations(&what, b.expect.as_ref(), &b.expect_by_master)
+            .map_err(|m| fail(None, m))?;
         s.bands.push(Band {
             metric,
             axis: b.axis,
@@ -604,7 +606,7 @@ pub fn default_dir() -> PathBuf {
 
 /// A TOML basic string; a long one as a multi-line string wrapped at spaces with line-ending
 /// backslashes (which read back as the one-line text).
-fn string(s: &str, indent: usize) -> String {
+pub(crate) fn string(s: &str, indent: usize) -> String {
     let mut e = String::new();
     for c in s.chars() {
         match c {
@@ -641,7 +643,7 @@ fn string(s: &str, indent: usize) -> String {
 }
 
 /// A TOML float that reads back as the same f64.
-fn float(x: f64) -> String {
+pub(crate) fn float(x: f64) -> String {
     let s = format!("{x:?}");
     if s.contains(['.', 'e', 'n', 'i']) {
         s
@@ -669,7 +671,7 @@ fn param(p: &Param, key: &str, numbers: Numbers) -> String {
     }
 }
 
-fn write_expect(out: &mut String, e: &Expect, master: Option<&str>) {
+pub(crate) fn write_expect(out: &mut String, e: &Expect, master: Option<&str>) {
     if let Some(m) = master {
         let _ = writeln!(out, "master = {}", string(m, 0));
     }
