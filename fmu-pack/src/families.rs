@@ -3,9 +3,16 @@
 use crate::family::{Dist, Family};
 use crate::scenario::{Limit, Metric};
 
-/// Every family.
+/// Every family: the files `scenarios/<seed>/families/<id>.toml`, read and checked against
+/// `scenarios`.
+pub fn load(scenarios: &[crate::scenario::Scenario]) -> crate::Result<Vec<Family>> {
+    crate::family_file::load_dir(&crate::scenario_file::default_dir(), scenarios)
+}
+
+/// Every family (tests: the files must load).
+#[cfg(test)]
 pub fn all() -> Vec<Family> {
-    built()
+    load(&crate::scenarios::all()).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Every family, as built by the Rust builders below.

@@ -155,7 +155,7 @@ fn validate_scenarios(
 
 fn write_scenarios(models: &[registry::Entry], dist: &Path) -> fmu_pack::Result<()> {
     let all = validate_scenarios(models)?;
-    let families = families::all();
+    let families = families::load(&all)?;
     // Fail on a broken family before writing anything.
     for f in &families {
         f.validate(&all)?;
