@@ -257,23 +257,6 @@ impl Family {
         self.margin = margin;
         self
     }
-    /// The same comparison (scenarios, paper rows, orderings, ratios) as a new family `id`
-    /// for another condition: no expectations are carried over (each condition has its own
-    /// records) and the notes are replaced.
-    pub fn variant(&self, id: &str, title: &str, notes: &str) -> Family {
-        let mut f = self.clone();
-        f.id = id.to_owned();
-        f.title = title.to_owned();
-        f.notes = notes.to_owned();
-        f.orphan_expectations.clear();
-        for o in &mut f.orderings {
-            o.expect = Expectations::default();
-        }
-        for r in &mut f.ratios {
-            r.expect = Expectations::default();
-        }
-        f
-    }
     /// Adds an uncertain quantity of a `rig` family.
     pub fn uncertain(mut self, target: &str, dist: Dist, source: &str) -> Family {
         self.uncertainty.push(Uncertain {

@@ -132,12 +132,41 @@ pub fn within_factor(paper: f64, factor: f64) -> Limit {
     Limit::Range(paper / factor, (paper * factor).min(0.5 * (1.0 + paper)))
 }
 
-/// The first line (1-based) that quotes one of the names `message` quotes.
+/// The line (1-based) a problem is about: the check it starts with (`ordering:<axis>.<metric>:`,
+/// the line of the first such ordering's metric; `ratio:<scenario>/<baseline>:`, the line of
+/// the ratio's scenario), else the first line quoting one
+/// of the names the message quotes.
 fn problem_line(text: &str, message: &str) -> Option<usize> {
+    let lines: Vec<&str> = text.lines().collect();
+    let pair = |a: String, b: String| {
+        lines
+            .windows(2)
+            .position(|w| w[0].trim() == a && w[1].trim() == b)
+    };
+    let key = message.split(' ').next().unwrap_or("");
+    let check = if let Some(rest) = key.strip_prefix("ordering:") {
+        rest.split(':').next().and_then(|am| {
+            let (axis, metric) = am.rsplit_once('.')?;
+            pair(
+                format!("metric = \"{metric}\""),
+                format!("axis = \"{axis}\""),
+            )
+        })
+    } else if let Some(rest) = key.strip_prefix("ratio:") {
+        rest.split(':').next().and_then(|sb| {
+            let (s, b) = sb.split_once('/')?;
+            pair(format!("scenario = \"{s}\""), format!("baseline = \"{b}\""))
+        })
+    } else {
+        None
+    };
+    if let Some(i) = check {
+        return Some(i + 1);
+    }
     let quoted: Vec<&str> = message.split('"').skip(1).step_by(2).collect();
     quoted.iter().find_map(|q| {
         let q = format!("\"{q}\"");
-        text.lines().position(|l| l.contains(&q)).map(|i| i + 1)
+        lines.iter().position(|l| l.contains(&q)).map(|i| i + 1)
     })
 }
 
@@ -432,5 +461,170 @@ pub fn load_dir(dir: &Path, scenarios: &[Scenario]) -> Result<Vec<Family>> {
         Ok(out)
     } else {
         Err(Error(errors.join("\n")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expect::{Outcome, Side};
+
+    const GOOD: &str = r#"id = "f"
+seed = "002"
+title = "test"
+
+[paper]
+source = "paper, Table 1"
+unit = "mm"
+scale = 0.1
+
+[[scenario]]
+id = "a"
+label = "A"
+paper = { mean_abs_error = 2.0, rmse = 1.0 }
+
+[[scenario]]
+id = "b"
+label = "B"
+paper = { mean_abs_error = 4.0, rmse = 1.0 }
+
+[[ordering]]
+metric = "mean_abs_error"
+axis = "y"
+by_paper = ["b", "a"]
+source = "paper: A < B"
+
+[[ordering]]
+metric = "rmse"
+axis = "y"
+by_paper = ["b", "a"]
+source = "paper: a tie keeps the listed order"
+
+[[ratio]]
+metric = "mean_abs_error"
+axis = "y"
+scenario = "a"
+baseline = "b"
+paper = { fn = "ratio", args = [2.0, 4.0] }
+factor = 1.5
+source = "paper: 2 / 4"
+[[ratio.expect_by_master]]
+master = "libcosim"
+outcome = "fail"
+side = "above"
+value = 0.9
+reason = "why"
+"#;
+
+    fn scenarios() -> Vec<Scenario> {
+        ["a", "b"]
+            .iter()
+            .map(|id| {
+                Scenario::new(id, "002")
+                    .axis("y", "r.r", "p.y", "m")
+                    .component("r", "reference", [("gain", crate::scenario::real(1.0))])
+            })
+            .collect()
+    }
+
+    fn err(text: &str) -> String {
+        parse(Path::new("x.toml"), text).unwrap_err().0
+    }
+
+    #[test]
+    fn a_file_states_figures_and_rules() {
+        let f = parse(Path::new("f.toml"), GOOD).unwrap();
+        assert_eq!(f.scenarios, ["a", "b"]);
+        assert_eq!(
+            f.paper[0].values,
+            [
+                (Metric::MeanAbsError, 0.1 * 2.0 * 1e-3),
+                (Metric::Rmse, 0.1 * 1.0 * 1e-3)
+            ]
+        );
+        assert_eq!(f.orderings[0].ascending, ["a", "b"]);
+        assert_eq!(f.orderings[1].ascending, ["b", "a"]);
+        assert_eq!(f.ratios[0].paper, 0.5);
+        assert_eq!(f.ratios[0].limit, Limit::Range(0.5 / 1.5, 0.75));
+        assert!(f.ratios[0].expect.any.is_none());
+        let (m, e) = &f.ratios[0].expect.by_master[0];
+        assert_eq!(m, "libcosim");
+        assert!(matches!(
+            e.outcome,
+            Outcome::Fail {
+                side: Side::Above,
+                tolerance: crate::expect::TOLERANCE,
+                ..
+            }
+        ));
+        assert_eq!(f.condition, Condition::Paper);
+        assert_eq!(f.problems(&scenarios()), Vec::<String>::new());
+    }
+
+    #[test]
+    fn within_factor_caps_an_improvement_below_one() {
+        assert_eq!(within_factor(0.2, 1.5), Limit::Range(0.2 / 1.5, 0.2 * 1.5));
+        assert_eq!(within_factor(0.9, 1.5), Limit::Range(0.9 / 1.5, 0.95));
+    }
+
+    #[test]
+    fn errors_name_the_file_and_line() {
+        let e = err(&GOOD.replace("label = \"B\"", "label = \"B\"\ncolour = 1"));
+        assert!(e.starts_with("x.toml:18:") && e.contains("colour"), "{e}");
+        let e = err(&GOOD.replace("unit = \"mm\"", "unit = \"cm\""));
+        assert!(e.starts_with("x.toml:7:") && e.contains("\"cm\""), "{e}");
+        let e = err(&GOOD.replace(
+            "by_paper = [\"b\", \"a\"]\nsource = \"paper: A",
+            "ascending = [\"a\"]\nby_paper = [\"b\", \"a\"]\nsource = \"paper: A",
+        ));
+        assert!(e.contains("exactly one of ascending, by_paper"), "{e}");
+        let e = err(&GOOD.replace(", rmse = 1.0 }\n\n[[scenario]]", " }\n\n[[scenario]]"));
+        assert!(e.contains("\"a\" has no paper figure of rmse"), "{e}");
+        let e = err(&GOOD.replace("factor = 1.5", "factor = 1.5\nrange = [0.1, 0.9]"));
+        assert!(e.contains("exactly one of factor, range"), "{e}");
+        let e = err(&GOOD.replace("title = \"test\"", "title = \"test\"\ndraws = 20"));
+        assert!(e.contains("a paper family has no draws"), "{e}");
+        let rig = GOOD.replace(
+            "title = \"test\"",
+            "title = \"test\"\ncondition = \"rig\"\ndraws = 20\ndraw_seed = 1\nmargin = 0.05",
+        );
+        let uncertain = "\n[[uncertain]]\ntarget = \"r.gain\"\ndist = \"uniform\"\nlo = 0.9\nhi = 1.1\nsource = \"s\"\n";
+        let f = parse(Path::new("x.toml"), &(rig.clone() + uncertain)).unwrap();
+        assert_eq!(f.problems(&scenarios()), Vec::<String>::new());
+        assert_eq!(f.uncertainty[0].dist, Dist::Uniform(0.9, 1.1));
+        let e = err(&(rig.clone() + &uncertain.replace("lo = 0.9", "lo = 0.9\nmean = 1.0")));
+        assert!(e.contains("takes exactly lo, hi"), "{e}");
+        let e = err(&(rig + &uncertain.replace("uniform", "beta")));
+        assert!(e.contains("\"beta\""), "{e}");
+    }
+
+    /// A record must miss its check on its side; a family belongs in `<seed>/families/<id>`.
+    #[test]
+    fn load_dir_checks_records_and_places() {
+        let dir = std::env::temp_dir().join(format!("family_file_test_{}", std::process::id()));
+        let families = dir.join("002").join(DIR);
+        std::fs::create_dir_all(&families).unwrap();
+        std::fs::write(families.join("f.toml"), GOOD).unwrap();
+        assert_eq!(load_dir(&dir, &scenarios()).unwrap().len(), 1);
+        // 0.7 is inside the band [0.33, 0.75]: not a miss.
+        let inside = GOOD.replace("value = 0.9", "value = 0.7");
+        std::fs::write(families.join("f.toml"), &inside).unwrap();
+        std::fs::write(families.join("g.toml"), GOOD).unwrap();
+        let e = load_dir(&dir, &scenarios()).unwrap_err().0;
+        std::fs::remove_dir_all(&dir).unwrap();
+        let f = families.join("f.toml").display().to_string();
+        let g = families.join("g.toml").display().to_string();
+        assert!(
+            e.contains(&format!("{f}:35: family \"f\": ratio:a/b:y.mean_abs_error")),
+            "{e}"
+        );
+        assert!(e.contains("0.7 does not miss"), "{e}");
+        assert!(
+            e.contains(&format!(
+                "{g}: family \"f\" of seed \"002\" belongs in 002/families/f.toml"
+            )),
+            "{e}"
+        );
+        assert!(e.contains(&format!("{g}: family id \"f\" twice")), "{e}");
     }
 }

@@ -9,19 +9,17 @@
 //!   their named functions ([`functions`]); [`scenarios`]: loads them all.
 //! - [`ssp`] writes `dist/<scenario>.ssp`.
 //! - [`family`]: comparisons across scenarios (orderings, ratio bands, the paper's table);
-//!   [`families`]: their definitions, written to `dist/<family>.family.json`.
+//!   [`family_file`]: the family files `scenarios/<seed>/families/<id>.toml`; [`families`]:
+//!   loads them all, written to `dist/<family>.family.json`.
 //! - [`expect`]: what a check known to miss is expected to do (side, figure, reason).
 
 pub mod descriptions;
 pub mod expect;
 pub mod families;
 pub mod family;
-#[cfg(test)]
-mod family_export;
 pub mod family_file;
 pub mod fmu;
 pub mod functions;
-pub mod known;
 pub mod papers;
 pub mod registry;
 pub mod scenario;

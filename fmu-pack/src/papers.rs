@@ -1,6 +1,6 @@
-//! The papers' figures and the scenario ids that the families (`families.rs`) compare. The
-//! scenarios themselves are files, `scenarios/<seed>/<id>.toml`; the families' ratio bands and
-//! tables are still Rust (issue 18, item 5: families as data).
+//! The papers' figures that the tests hold the scenario files (`scenarios/<seed>/<id>.toml`)
+//! and the family files (`scenarios/<seed>/families/<id>.toml`) to; the files themselves
+//! state the figures as printed.
 
 use std::f64::consts::PI;
 
@@ -12,30 +12,6 @@ pub mod seed000 {
     /// steady phase" (it gives no instant): two time constants of F1's 0.8 1/s decay, where F1 has
     /// fallen from 0.11 to 0.024 rad.
     pub const TRANSIENT_END: f64 = 2.5;
-    /// The joints, in the plant's and the tables' names.
-    pub const JOINTS: [&str; 3] = ["boom", "stick", "bucket"];
-    /// The controllers: (model identifier suffix, label).
-    pub const CONTROLLERS: [(&str, &str); 3] =
-        [("tsblf", "TSBLF"), ("tlblf", "TLBLF"), ("smc", "SMC")];
-
-    /// The scenario id of a controller on the ISSA trench.
-    pub fn trench_id(controller: &str, disturbed: bool) -> String {
-        if disturbed {
-            format!("excavator000_trench_{controller}")
-        } else {
-            format!("excavator000_trench_{controller}_nominal")
-        }
-    }
-
-    /// The scenario id of a controller on the ISSA trench under the paper condition, from the
-    /// paper's start pose (`pose2 = false`) or from the second start pose.
-    pub fn paper_id(controller: &str, pose2: bool) -> String {
-        if pose2 {
-            format!("excavator000_trench_paper_pose2_{controller}")
-        } else {
-            format!("excavator000_trench_paper_{controller}")
-        }
-    }
 }
 
 /// Seed 001 (manip001).
@@ -46,8 +22,6 @@ pub mod seed001 {
         [[0.7913, 0.2364, 0.2296], [0.7924, 0.2309, 0.2217]],
         [[0.7026, 0.2136, 0.2108], [0.7043, 0.2136, 0.2102]],
     ];
-    /// The joints' axis names.
-    pub const JOINTS: [&str; 2] = ["q1", "q2"];
 
     /// The scenario id of controller `suffix` ("pi", "ppc", "ac", "ac_frozen"), noise-free
     /// (`manip001_sine_*`) or with the rig's sensor noise (`manip001_rig_*`).
