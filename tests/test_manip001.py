@@ -1,6 +1,6 @@
 """Seed 001 (the two-joint manipulator: C1 PI, C2 prescribed performance + RBF, C3 C2 +
 actor-critic): the `manip001_sine` (noise-free) and `manip001_rig` (the rig's sensor noise)
-families in both masters, every check as recorded with its declaration (fmu-pack's known.rs); C2's and C3's
+families in both masters, every check as recorded with its declaration (the family files); C2's and C3's
 prescribed band q_d +/- k_a1(t) at every sample; the JAX trainer against C3's own update laws.
 ``pytest -k 001`` runs only these."""
 from __future__ import annotations

@@ -104,7 +104,8 @@ def page(dist: Path, results: Path) -> str:
              "the paper itself lists, the controllers keeping their nominal parameters, each "
              "claim decided over seeded draws (orderings: one-sided paired Wilcoxon p < 0.05 "
              "and the stated margin; ratios: the median). A claim marked *fails (recorded)* "
-             "misses as its record in `fmu-pack/src/known.rs` says (side, figure, reason); see "
+             "misses as its record in its family file "
+             "(`scenarios/<seed>/families/<family>.toml`) says (side, figure, reason); see "
              "[checks.md](checks.md) and [conditions.md](conditions.md).", ""]
     for paper, rigf in pairs(dist):
         pres = json.loads((results / f"{paper.id}.json").read_text())
