@@ -133,7 +133,8 @@ pub struct Uncertain {
 /// The least number of draws a `rig` claim is decided over.
 pub const MIN_DRAWS: usize = 20;
 
-/// A family of scenarios. Build one with [`Family::new`] and the builder methods.
+/// A family of scenarios: read from its file by [`crate::family_file`], or built with
+/// [`Family::new`] and the builder methods.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Family {
     pub id: String,
