@@ -133,7 +133,8 @@ pub struct Uncertain {
 /// The least number of draws a `rig` claim is decided over.
 pub const MIN_DRAWS: usize = 20;
 
-/// A family of scenarios. Build one with [`Family::new`] and the builder methods.
+/// A family of scenarios: read from its file by [`crate::family_file`], or built with
+/// [`Family::new`] and the builder methods.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Family {
     pub id: String,
@@ -256,23 +257,6 @@ impl Family {
         self.draw_seed = seed;
         self.margin = margin;
         self
-    }
-    /// The same comparison (scenarios, paper rows, orderings, ratios) as a new family `id`
-    /// for another condition: no expectations are carried over (each condition has its own
-    /// records) and the notes are replaced.
-    pub fn variant(&self, id: &str, title: &str, notes: &str) -> Family {
-        let mut f = self.clone();
-        f.id = id.to_owned();
-        f.title = title.to_owned();
-        f.notes = notes.to_owned();
-        f.orphan_expectations.clear();
-        for o in &mut f.orderings {
-            o.expect = Expectations::default();
-        }
-        for r in &mut f.ratios {
-            r.expect = Expectations::default();
-        }
-        f
     }
     /// Adds an uncertain quantity of a `rig` family.
     pub fn uncertain(mut self, target: &str, dist: Dist, source: &str) -> Family {
