@@ -170,7 +170,7 @@ macro_rules! set_inputs {
 
 pub struct Pi {
     c: Manip001Pi,
-    v: Values<manip001_pi::V>,
+    pub v: Values<manip001_pi::V>,
 }
 
 impl Pi {
