@@ -49,16 +49,12 @@
 use crate::sampling::SampleClock;
 use crate::servo::{report_saturation, saturation_side};
 use fmu_core::{units, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var};
-use hydraulics::arm::{Arm, Link};
-use hydraulics::cylinder::Cylinder;
-use hydraulics::hinge::{Anchor, Direct};
+use hydraulics::boom003::{self as nominal, Boom, Nominal};
 use hydraulics::saturate;
-use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-const DEG: f64 = core::f64::consts::PI / 180.0;
-/// Gravitational acceleration (m/s²), as in the plant.
-pub const GRAVITY: f64 = 9.81;
+/// Gravitational acceleration (m/s²), the plant's (`hydraulics::boom003`).
+pub use hydraulics::boom003::GRAVITY;
 
 /// Declares a boom controller's variables: the shared interface (inputs `theta_d`,
 /// `theta_d_dot`, `theta_d_ddot`, `theta`, `theta_dot`, `p1`, `p2`; outputs `u`, `e`; locals
@@ -200,67 +196,69 @@ boom003_variables! {
         /// Initial estimate of q2 (rad/s2).
         q2_start = Var::real(0.0).parameter().unit(&units::RAD_PER_S2).range(-1e3, 1e3),
         /// Initial estimate of q3 (Pa).
-        q3_start = Var::real(7e8).parameter().unit(&units::PA).range(1e6, 1e10),
+        q3_start = Var::real(nominal::BETA_E).parameter().unit(&units::PA).range(1e6, 1e10),
         /// Dead-band inverse of eq. (25); false for the ablation (u = (1 - x_d) x_nav).
         dead_band_inverse = Var::boolean(true).parameter(),
         /// Sample time ts (s); 0 = sample at every communication point.
         ts = Var::real(1e-3).parameter().unit(&units::S).range(0.0, 1.0),
 
-        // ----- parameters: the controller's nominal model (plant defaults, no payload) ------
+        // ----- parameters: the controller's nominal model (no payload) ----------------------
+        // Start values: the plant's defaults, hydraulics::boom003 (SWE85 estimates,
+        // docs/modeling.md#seed-003-swe85-estimates).
         /// Boom length (m).
-        l_boom = Var::real(3.7).parameter().unit(&units::M).range(0.1, 20.0),
+        l_boom = Var::real(nominal::L_BOOM).parameter().unit(&units::M).range(0.1, 20.0),
         /// Stick length (m).
-        l_stick = Var::real(1.7).parameter().unit(&units::M).range(0.1, 20.0),
+        l_stick = Var::real(nominal::L_STICK).parameter().unit(&units::M).range(0.1, 20.0),
         /// Bucket length (m).
-        l_bucket = Var::real(0.85).parameter().unit(&units::M).range(0.05, 10.0),
+        l_bucket = Var::real(nominal::L_BUCKET).parameter().unit(&units::M).range(0.05, 10.0),
         /// Boom mass (kg).
-        m_boom = Var::real(420.0).parameter().unit(&units::KG).range(1.0, 1e5),
+        m_boom = Var::real(nominal::M_BOOM).parameter().unit(&units::KG).range(1.0, 1e5),
         /// Stick mass (kg).
-        m_stick = Var::real(200.0).parameter().unit(&units::KG).range(1.0, 1e5),
+        m_stick = Var::real(nominal::M_STICK).parameter().unit(&units::KG).range(1.0, 1e5),
         /// Bucket mass (kg).
-        m_bucket = Var::real(180.0).parameter().unit(&units::KG).range(1.0, 1e5),
+        m_bucket = Var::real(nominal::M_BUCKET).parameter().unit(&units::KG).range(1.0, 1e5),
         /// Boom inertia about its centre of mass (kg.m2).
-        i_boom = Var::real(479.0).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i_boom = Var::real(nominal::I_BOOM).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         /// Stick inertia (kg.m2).
-        i_stick = Var::real(48.0).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i_stick = Var::real(nominal::I_STICK).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         /// Bucket inertia (kg.m2).
-        i_bucket = Var::real(10.8).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i_bucket = Var::real(nominal::I_BUCKET).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         /// Centres of mass along each link, fraction of its length (1).
-        com_fraction = Var::real(0.5).parameter().unit(&units::ONE).range(0.0, 1.0),
+        com_fraction = Var::real(nominal::COM_FRACTION).parameter().unit(&units::ONE).range(0.0, 1.0),
         /// Stick joint angle (rad).
-        q_stick = Var::real(-100.0 * DEG).parameter().unit(&units::RAD).range(-3.2, 3.2),
+        q_stick = Var::real(nominal::Q_STICK).parameter().unit(&units::RAD).range(-3.2, 3.2),
         /// Bucket joint angle (rad).
-        q_bucket = Var::real(-60.0 * DEG).parameter().unit(&units::RAD).range(-3.2, 3.2),
+        q_bucket = Var::real(nominal::Q_BUCKET).parameter().unit(&units::RAD).range(-3.2, 3.2),
         /// Cap-side area A1 (m2).
-        a1 = Var::real(9.503e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a1 = Var::real(nominal::A1).parameter().unit(&units::M2).range(1e-5, 1.0),
         /// Rod-side area A2 (m2).
-        a2 = Var::real(6.185e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a2 = Var::real(nominal::A2).parameter().unit(&units::M2).range(1e-5, 1.0),
         /// Cylinder stroke (m).
-        stroke = Var::real(0.85).parameter().unit(&units::M).range(0.01, 10.0),
+        stroke = Var::real(nominal::STROKE).parameter().unit(&units::M).range(0.01, 10.0),
         /// Pin-to-pin length fully retracted (m).
-        retracted = Var::real(1.23).parameter().unit(&units::M).range(0.05, 20.0),
+        retracted = Var::real(nominal::RETRACTED).parameter().unit(&units::M).range(0.05, 20.0),
         /// Cap pin x in the base frame (m).
-        base_pin_x = Var::real(0.05).parameter().unit(&units::M).range(-10.0, 10.0),
+        base_pin_x = Var::real(nominal::BASE_PIN[0]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Cap pin z in the base frame (m).
-        base_pin_z = Var::real(-0.60).parameter().unit(&units::M).range(-10.0, 10.0),
+        base_pin_z = Var::real(nominal::BASE_PIN[1]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Rod-eye pin along the boom (m).
-        rod_pin_along = Var::real(1.70).parameter().unit(&units::M).range(-10.0, 20.0),
+        rod_pin_along = Var::real(nominal::ROD_PIN[0]).parameter().unit(&units::M).range(-10.0, 20.0),
         /// Rod-eye pin across the boom (m).
-        rod_pin_across = Var::real(-0.20).parameter().unit(&units::M).range(-10.0, 10.0),
+        rod_pin_across = Var::real(nominal::ROD_PIN[1]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Cap-side dead volume (m3).
-        v_dead1 = Var::real(1e-3).parameter().unit(&units::M3).range(1e-6, 1.0),
+        v_dead1 = Var::real(nominal::V_DEAD1).parameter().unit(&units::M3).range(1e-6, 1.0),
         /// Rod-side dead volume (m3).
-        v_dead2 = Var::real(1e-3).parameter().unit(&units::M3).range(1e-6, 1.0),
+        v_dead2 = Var::real(nominal::V_DEAD2).parameter().unit(&units::M3).range(1e-6, 1.0),
         /// Internal leakage C_ic (m3/(s.Pa)).
-        c_ic = Var::real(1e-12).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-9),
+        c_ic = Var::real(nominal::C_IC).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-9),
         /// Valve orifice gain at full live opening (m3/(s.Pa0.5)): the linear Q_M of eq. (16).
-        k_valve = Var::real(1.414e-6).parameter().unit(&units::ORIFICE_GAIN).range(1e-9, 1e-4),
+        k_valve = Var::real(nominal::K_VALVE).parameter().unit(&units::ORIFICE_GAIN).range(1e-9, 1e-4),
         /// Valve dead band x_d (fraction of the spool stroke).
-        dead_band = Var::real(0.25).parameter().unit(&units::ONE).range(0.0, 0.9),
+        dead_band = Var::real(nominal::DEAD_BAND).parameter().unit(&units::ONE).range(0.0, 0.9),
         /// Load-sensing margin dP (Pa).
-        margin = Var::real(2e6).parameter().unit(&units::PA).range(1e5, 1e7),
+        margin = Var::real(nominal::MARGIN).parameter().unit(&units::PA).range(1e5, 1e7),
         /// Return pressure P_r (Pa).
-        p_tank = Var::real(0.0).parameter().unit(&units::PA).range(0.0, 1e7),
+        p_tank = Var::real(nominal::P_TANK).parameter().unit(&units::PA).range(0.0, 1e7),
     }
 }
 
@@ -270,10 +268,9 @@ const FD: f64 = 1e-6;
 /// The controller's nominal model of the boom.
 #[derive(Debug, Clone, Copy)]
 pub struct BoomModel {
-    arm: Arm<3>,
-    q_locked: [f64; 2],
-    mount: Direct,
-    pub cyl: Cylinder,
+    /// The linkage and the boom cylinder, built as the plant builds its own
+    /// (`hydraulics::boom003`).
+    pub boom: Boom,
     pub c_ic: f64,
     pub k_valve: f64,
     pub dead_band: f64,
@@ -300,45 +297,22 @@ pub struct Coefficients {
 
 impl BoomModel {
     fn read(v: &Values<V>) -> BoomModel {
-        let f = v.real(V::com_fraction);
-        let link = |l: f64, m: f64, i: f64| Link {
-            length: l,
-            mass: m,
-            inertia: i,
-            com: [f * l, 0.0],
+        let linkage = Nominal {
+            lengths: [v.real(V::l_boom), v.real(V::l_stick), v.real(V::l_bucket)],
+            masses: [v.real(V::m_boom), v.real(V::m_stick), v.real(V::m_bucket)],
+            inertias: [v.real(V::i_boom), v.real(V::i_stick), v.real(V::i_bucket)],
+            com_fraction: v.real(V::com_fraction),
+            q_locked: [v.real(V::q_stick), v.real(V::q_bucket)],
+            base_pin: [v.real(V::base_pin_x), v.real(V::base_pin_z)],
+            rod_pin: [v.real(V::rod_pin_along), v.real(V::rod_pin_across)],
+            a1: v.real(V::a1),
+            a2: v.real(V::a2),
+            retracted: v.real(V::retracted),
+            stroke: v.real(V::stroke),
+            v_dead: [v.real(V::v_dead1), v.real(V::v_dead2)],
         };
         BoomModel {
-            arm: Arm {
-                links: [
-                    link(v.real(V::l_boom), v.real(V::m_boom), v.real(V::i_boom)),
-                    link(v.real(V::l_stick), v.real(V::m_stick), v.real(V::i_stick)),
-                    link(
-                        v.real(V::l_bucket),
-                        v.real(V::m_bucket),
-                        v.real(V::i_bucket),
-                    ),
-                ],
-                gravity: GRAVITY,
-            },
-            q_locked: [v.real(V::q_stick), v.real(V::q_bucket)],
-            mount: Direct {
-                base: Anchor {
-                    body: 0,
-                    point: [v.real(V::base_pin_x), v.real(V::base_pin_z)],
-                },
-                rod: Anchor {
-                    body: 1,
-                    point: [v.real(V::rod_pin_along), v.real(V::rod_pin_across)],
-                },
-            },
-            cyl: Cylinder {
-                a1: v.real(V::a1),
-                a2: v.real(V::a2),
-                retracted_length: v.real(V::retracted),
-                stroke: v.real(V::stroke),
-                dead1: v.real(V::v_dead1),
-                dead2: v.real(V::v_dead2),
-            },
+            boom: linkage.boom(),
             c_ic: v.real(V::c_ic),
             k_valve: v.real(V::k_valve),
             dead_band: v.real(V::dead_band),
@@ -347,22 +321,17 @@ impl BoomModel {
         }
     }
 
-    /// Eq. (4)'s coefficients without payload, from the same Lagrange model as the plant.
+    /// Eq. (4)'s coefficients without payload: the plant's linkage
+    /// (`hydraulics::boom003::Boom::mechanics`), with `gl = g l_g / l_e²`.
     pub fn coefficients(&self, theta: f64) -> Result<Coefficients, String> {
-        let q = SVector::<f64, 3>::new(theta, self.q_locked[0], self.q_locked[1]);
-        let pose = self.arm.pose(&q);
-        let s = self
-            .mount
-            .stroke(&pose)
-            .map_err(|e| format!("boom cylinder: {e}"))?;
-        let l_e2 = pose.tip.norm_squared();
+        let m = self.boom.mechanics(theta)?;
         Ok(Coefficients {
-            d_c: self.arm.mass_matrix(&pose)[(0, 0)],
-            g_c: self.arm.gravity_torques(&pose)[0],
-            gl: GRAVITY * pose.tip.x / l_e2,
-            l_e2,
-            jac: s.jacobian[0],
-            y: self.cyl.position(s.length),
+            d_c: m.d_c,
+            g_c: m.g_c,
+            gl: GRAVITY * m.l_g / m.l_e2,
+            l_e2: m.l_e2,
+            jac: m.jac,
+            y: m.y,
         })
     }
 }
@@ -485,7 +454,7 @@ fn control(
         f(th, w, [r[0], r[1] - FD, r[2]])?,
     );
 
-    let cyl = &model.cyl;
+    let cyl = &model.boom.cyl;
     let p_l = cyl.force(inp.p1, inp.p2);
     let z3 = p_l - p_ld;
     let phi2 = [(c.jac * p_l - c.g_c) / c.d_c + c.gl, 1.0, 0.0];
@@ -766,6 +735,21 @@ mod tests {
         assert_eq!(project(1.0, -0.5, 0.3, 1.0), -0.5);
         assert_eq!(project(0.3, -0.5, 0.3, 1.0), 0.0);
         assert_eq!(project(0.5, 0.5, 0.3, 1.0), 0.5);
+    }
+
+    /// The nominal-model parameters start at `hydraulics::boom003`'s defaults.
+    #[test]
+    fn start_values_are_the_hydraulics_nominal() {
+        let model = BoomModel::read(&Values::<V>::start());
+        assert_eq!(model.boom, Nominal::default().boom());
+        assert_eq!(
+            (model.c_ic, model.k_valve, model.dead_band),
+            (nominal::C_IC, nominal::K_VALVE, nominal::DEAD_BAND)
+        );
+        assert_eq!(
+            (model.margin, model.p_tank),
+            (nominal::MARGIN, nominal::P_TANK)
+        );
     }
 
     /// The model's coefficients are the plant's (same Lagrange model, no payload).

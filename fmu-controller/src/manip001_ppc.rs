@@ -71,7 +71,7 @@
 use crate::manip001::{manip001_inputs, manip001_outputs, report_joint_saturation, Inputs, U_MAX};
 use crate::sampling::SampleClock;
 use fmu_core::{Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values};
-use fmu_plant::manip001::{plant_manipulator, Manipulator, V as P};
+use hydraulics::manipulator::{Manipulator, Nominal};
 use hydraulics::saturate;
 use nalgebra::{Matrix2, SMatrix, Vector2};
 use serde::{Deserialize, Serialize};
@@ -284,14 +284,17 @@ pub(crate) struct Params {
 
 impl Params {
     pub(crate) fn read(v: &Values<V>) -> Params {
-        let mut pv = Values::<P>::start();
-        pv.set_real(P::m_payload, v.real(V::m_payload_nominal));
-        pv.set_real(P::p_supply, v.real(V::p_supply));
-        pv.set_real(P::beta_e, v.real(V::beta_e));
-        pv.set_real(P::kv1, v.real(V::kv));
-        pv.set_real(P::kv2, v.real(V::kv));
-        pv.set_real(P::b1, v.real(V::b1));
-        pv.set_real(P::b2, v.real(V::b2));
+        // The nominal model: the plant's geometry (hydraulics::manipulator's defaults, the
+        // plant's start values) with this controller's payload, supply, bulk modulus, valve
+        // gain and friction.
+        let nominal = Nominal {
+            m_payload: v.real(V::m_payload_nominal),
+            p_supply: v.real(V::p_supply),
+            beta_e: v.real(V::beta_e),
+            kv: [v.real(V::kv), v.real(V::kv)],
+            b: [v.real(V::b1), v.real(V::b2)],
+            ..Nominal::default()
+        };
         Params {
             ka: [
                 [
@@ -324,7 +327,7 @@ impl Params {
             tau_alpha2: v.real(V::tau_alpha2),
             tau_q: v.real(V::tau_q),
             ts: v.real(V::ts),
-            man: plant_manipulator(&pv),
+            man: nominal.manipulator(),
         }
     }
 

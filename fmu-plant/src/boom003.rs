@@ -43,19 +43,18 @@
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
-use hydraulics::arm::{Arm, Link};
-use hydraulics::cylinder::{Cylinder, EndStops};
-use hydraulics::hinge::{Anchor, Direct};
+use hydraulics::boom003::{self as nominal, Boom, Nominal};
+use hydraulics::cylinder::EndStops;
 use hydraulics::ludv::Ludv;
 use hydraulics::valve::limit_rate;
 use hydraulics::{integrate, lag_rate, saturate};
-use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+#[cfg(test)]
 const DEG: f64 = core::f64::consts::PI / 180.0;
 
 /// Gravitational acceleration (m/s²).
-pub const GRAVITY: f64 = 9.81;
+pub use hydraulics::boom003::GRAVITY;
 
 variables! {
     /// Variables of the seed-003 boom plant.
@@ -99,34 +98,34 @@ variables! {
 
         // ----- parameters: links (SWE85 estimates, docs/modeling.md#seed-003-swe85-estimates) ---
         /// Boom length l2, boom foot to stick joint (m). SWE85 estimate: about 3.7 m.
-        l_boom = Var::real(3.7).parameter().unit(&units::M).range(0.1, 20.0),
+        l_boom = Var::real(nominal::L_BOOM).parameter().unit(&units::M).range(0.1, 20.0),
         /// Stick length l3 (m). SWE85 estimate: about 1.7 m.
-        l_stick = Var::real(1.7).parameter().unit(&units::M).range(0.1, 20.0),
+        l_stick = Var::real(nominal::L_STICK).parameter().unit(&units::M).range(0.1, 20.0),
         /// Bucket length l4, bucket joint to tip (m). SWE85 estimate: about 0.85 m.
-        l_bucket = Var::real(0.85).parameter().unit(&units::M).range(0.05, 10.0),
+        l_bucket = Var::real(nominal::L_BUCKET).parameter().unit(&units::M).range(0.05, 10.0),
         /// Boom mass m2 (kg). SWE85 estimate: about 420 kg.
-        m_boom = Var::real(420.0).parameter().unit(&units::KG).range(1.0, 1e5),
+        m_boom = Var::real(nominal::M_BOOM).parameter().unit(&units::KG).range(1.0, 1e5),
         /// Stick mass m3 (kg). SWE85 estimate: about 200 kg.
-        m_stick = Var::real(200.0).parameter().unit(&units::KG).range(1.0, 1e5),
+        m_stick = Var::real(nominal::M_STICK).parameter().unit(&units::KG).range(1.0, 1e5),
         /// Bucket mass m4 (kg). SWE85 estimate: about 180 kg.
-        m_bucket = Var::real(180.0).parameter().unit(&units::KG).range(1.0, 1e5),
+        m_bucket = Var::real(nominal::M_BUCKET).parameter().unit(&units::KG).range(1.0, 1e5),
         // Not given: slender rods about their centres, m L^2 / 12 (479, 48, 10.8 kg.m2).
         /// Boom inertia I2 about its centre of mass (kg.m2).
-        i_boom = Var::real(479.0).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i_boom = Var::real(nominal::I_BOOM).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         /// Stick inertia I3 about its centre of mass (kg.m2).
-        i_stick = Var::real(48.0).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i_stick = Var::real(nominal::I_STICK).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         /// Bucket inertia I4 about its centre of mass (kg.m2).
-        i_bucket = Var::real(10.8).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i_bucket = Var::real(nominal::I_BUCKET).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         // Not given: centres of mass at mid-link (r_i = l_i / 2, alpha_i = 0), as excavator000.
         /// Centres of mass along each link as a fraction of its length (1).
-        com_fraction = Var::real(0.5).parameter().unit(&units::ONE).range(0.0, 1.0),
+        com_fraction = Var::real(nominal::COM_FRACTION).parameter().unit(&units::ONE).range(0.0, 1.0),
         // The paper's test moves the boom only. Held at -100 deg (stick hanging down and a
-        // little back) and -60 deg (bucket curled): a digging-ready pose, tip 4.1 m out at
-        // theta2 = 0.
+        // little back) and -60 deg (bucket curled): a digging-ready pose, the tip 2.61 m ahead
+        // of and 1.96 m below the boom foot at theta2 = 0 (hydraulics::boom003's test).
         /// Fixed stick joint angle theta3, relative to the boom (rad).
-        q_stick = Var::real(-100.0 * DEG).parameter().unit(&units::RAD).range(-3.2, 3.2),
+        q_stick = Var::real(nominal::Q_STICK).parameter().unit(&units::RAD).range(-3.2, 3.2),
         /// Fixed bucket joint angle theta4, relative to the stick (rad).
-        q_bucket = Var::real(-60.0 * DEG).parameter().unit(&units::RAD).range(-3.2, 3.2),
+        q_bucket = Var::real(nominal::Q_BUCKET).parameter().unit(&units::RAD).range(-3.2, 3.2),
         // Not given: viscous joint friction (cylinder seals and pins), an estimate.
         /// Viscous boom-joint friction B (N.m.s/rad).
         b_joint = Var::real(500.0).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e7),
@@ -139,37 +138,37 @@ variables! {
         // ----- parameters: boom cylinder (docs/modeling.md#seed-003-swe85-estimates) -----
         // SWE85 estimate: 110 mm bore: pi/4 0.11^2 = 9.503e-3 m2.
         /// Cap-side area A1 (m2).
-        a1 = Var::real(9.503e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a1 = Var::real(nominal::A1).parameter().unit(&units::M2).range(1e-5, 1.0),
         // SWE85 estimate: 65 mm rod: 9.503e-3 - pi/4 0.065^2 = 6.185e-3 m2.
         /// Rod-side annulus area A2 (m2).
-        a2 = Var::real(6.185e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a2 = Var::real(nominal::A2).parameter().unit(&units::M2).range(1e-5, 1.0),
         // SWE85 estimate: 0.85 m stroke.
         /// Cylinder stroke (m).
-        stroke = Var::real(0.85).parameter().unit(&units::M).range(0.01, 10.0),
+        stroke = Var::real(nominal::STROKE).parameter().unit(&units::M).range(0.01, 10.0),
         // Chosen with the pins below: the test's -42..+38 deg stay 49 and 27 mm from the ends.
         /// Pin-to-pin length fully retracted (m).
-        retracted = Var::real(1.23).parameter().unit(&units::M).range(0.05, 20.0),
+        retracted = Var::real(nominal::RETRACTED).parameter().unit(&units::M).range(0.05, 20.0),
         // No drawing: cap pin 0.05 m ahead of and 0.60 m below the boom foot; rod eye 1.70 m
         // along the boom, 0.20 m below its axis. Gives dy/dtheta = 0.45..0.60 m/rad.
         /// Cap pin x in the base frame (m).
-        base_pin_x = Var::real(0.05).parameter().unit(&units::M).range(-10.0, 10.0),
+        base_pin_x = Var::real(nominal::BASE_PIN[0]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Cap pin z in the base frame (m).
-        base_pin_z = Var::real(-0.60).parameter().unit(&units::M).range(-10.0, 10.0),
+        base_pin_z = Var::real(nominal::BASE_PIN[1]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Rod-eye pin along the boom (m).
-        rod_pin_along = Var::real(1.70).parameter().unit(&units::M).range(-10.0, 20.0),
+        rod_pin_along = Var::real(nominal::ROD_PIN[0]).parameter().unit(&units::M).range(-10.0, 20.0),
         /// Rod-eye pin across the boom, counter-clockwise normal (m).
-        rod_pin_across = Var::real(-0.20).parameter().unit(&units::M).range(-10.0, 10.0),
+        rod_pin_across = Var::real(nominal::ROD_PIN[1]).parameter().unit(&units::M).range(-10.0, 10.0),
         // About 3 m of 3/4" hose per side (0.85 L) plus the end clearance: 1 L.
         /// Cap-side dead volume V01 at full retraction (m3).
-        v_dead1 = Var::real(1e-3).parameter().unit(&units::M3).range(1e-6, 1.0),
+        v_dead1 = Var::real(nominal::V_DEAD1).parameter().unit(&units::M3).range(1e-6, 1.0),
         /// Rod-side dead volume at full extension (m3).
-        v_dead2 = Var::real(1e-3).parameter().unit(&units::M3).range(1e-6, 1.0),
+        v_dead2 = Var::real(nominal::V_DEAD2).parameter().unit(&units::M3).range(1e-6, 1.0),
         // SWE85 estimate: 1e-12..1e-11; the low end (a good piston seal: 0.6 L/min at 10 MPa).
         /// Internal leakage coefficient C_ic (m3/(s.Pa)).
-        c_ic = Var::real(1e-12).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-9),
+        c_ic = Var::real(nominal::C_IC).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-9),
         // SWE85 estimate: 7e8 Pa.
         /// Effective bulk modulus beta_e (Pa).
-        beta_e = Var::real(7e8).parameter().unit(&units::PA).range(1e8, 2.5e9),
+        beta_e = Var::real(nominal::BETA_E).parameter().unit(&units::PA).range(1e8, 2.5e9),
         // Stiff contact at the stroke ends: 1e8 N/m (against 2e7 N/m of oil stiffness).
         /// End-stop stiffness (N/m); 0 = no end stops.
         k_stop = Var::real(1e8).parameter().unit(&units::N_PER_M).range(0.0, 1e11),
@@ -181,10 +180,10 @@ variables! {
         // 75 L/min; 120 L/min at full opening and the 2 MPa margin leaves reserve:
         // k = 2e-3 / sqrt(2e6).
         /// Orifice gain at full live opening, Q = k sqrt(dp) (m3/(s.Pa0.5)).
-        k_valve = Var::real(1.414e-6).parameter().unit(&units::ORIFICE_GAIN).range(0.0, 1e-4),
+        k_valve = Var::real(nominal::K_VALVE).parameter().unit(&units::ORIFICE_GAIN).range(0.0, 1e-4),
         // SWE85 estimate: 20-30 % of the spool stroke; the middle.
         /// Dead band x_d of eq. (14), fraction of the spool stroke (1).
-        dead_band = Var::real(0.25).parameter().unit(&units::ONE).range(0.0, 0.9),
+        dead_band = Var::real(nominal::DEAD_BAND).parameter().unit(&units::ONE).range(0.0, 0.9),
         // Fig. 6's two lines (no numbers printed; a choice,
         // docs/modeling.md#seed-003-swe85-estimates): fine metering up to 30 % of the live stroke
         // passes 15 % of the full area, the second line the rest.
@@ -197,7 +196,7 @@ variables! {
         tau_pilot = Var::real(0.075).parameter().unit(&units::S).range(0.0, 1.0),
         // SWE85 estimate: 1.5-2.5 MPa; the middle.
         /// Load-sensing margin dP (Pa).
-        margin = Var::real(2e6).parameter().unit(&units::PA).range(1e5, 1e7),
+        margin = Var::real(nominal::MARGIN).parameter().unit(&units::PA).range(1e5, 1e7),
         // SWE85 estimate: 24.5-27 MPa.
         /// Pump relief (pressure cut-off) (Pa).
         p_relief = Var::real(25e6).parameter().unit(&units::PA).range(1e6, 1e8),
@@ -205,7 +204,7 @@ variables! {
         /// Largest pump flow (m3/s).
         q_pump_max = Var::real(2.1e-3).parameter().unit(&units::M3_PER_S).range(1e-6, 1.0),
         /// Return pressure P_r (Pa, gauge).
-        p_tank = Var::real(0.0).parameter().unit(&units::PA).range(0.0, 1e7),
+        p_tank = Var::real(nominal::P_TANK).parameter().unit(&units::PA).range(0.0, 1e7),
         // Secondary (port) relief valves above the pump relief, as on every boom section.
         /// Port relief pressure (Pa).
         p_port_relief = Var::real(28e6).parameter().unit(&units::PA).range(1e6, 1e8),
@@ -232,10 +231,8 @@ variables! {
 /// The plant's physics, built once per call from the parameters.
 #[derive(Debug, Clone, Copy)]
 struct Plant {
-    arm: Arm<3>,
-    q_locked: [f64; 2],
-    mount: Direct,
-    cyl: Cylinder,
+    /// The linkage and the boom cylinder (`hydraulics::boom003`).
+    boom: Boom,
     stops: EndStops,
     valve: Ludv,
     m_payload: f64,
@@ -264,45 +261,22 @@ struct Mechanics {
 
 impl Plant {
     fn read(v: &Values<V>) -> Plant {
-        let f = v.real(V::com_fraction);
-        let link = |l: f64, m: f64, i: f64| Link {
-            length: l,
-            mass: m,
-            inertia: i,
-            com: [f * l, 0.0],
+        let linkage = Nominal {
+            lengths: [v.real(V::l_boom), v.real(V::l_stick), v.real(V::l_bucket)],
+            masses: [v.real(V::m_boom), v.real(V::m_stick), v.real(V::m_bucket)],
+            inertias: [v.real(V::i_boom), v.real(V::i_stick), v.real(V::i_bucket)],
+            com_fraction: v.real(V::com_fraction),
+            q_locked: [v.real(V::q_stick), v.real(V::q_bucket)],
+            base_pin: [v.real(V::base_pin_x), v.real(V::base_pin_z)],
+            rod_pin: [v.real(V::rod_pin_along), v.real(V::rod_pin_across)],
+            a1: v.real(V::a1),
+            a2: v.real(V::a2),
+            retracted: v.real(V::retracted),
+            stroke: v.real(V::stroke),
+            v_dead: [v.real(V::v_dead1), v.real(V::v_dead2)],
         };
         Plant {
-            arm: Arm {
-                links: [
-                    link(v.real(V::l_boom), v.real(V::m_boom), v.real(V::i_boom)),
-                    link(v.real(V::l_stick), v.real(V::m_stick), v.real(V::i_stick)),
-                    link(
-                        v.real(V::l_bucket),
-                        v.real(V::m_bucket),
-                        v.real(V::i_bucket),
-                    ),
-                ],
-                gravity: GRAVITY,
-            },
-            q_locked: [v.real(V::q_stick), v.real(V::q_bucket)],
-            mount: Direct {
-                base: Anchor {
-                    body: 0,
-                    point: [v.real(V::base_pin_x), v.real(V::base_pin_z)],
-                },
-                rod: Anchor {
-                    body: 1,
-                    point: [v.real(V::rod_pin_along), v.real(V::rod_pin_across)],
-                },
-            },
-            cyl: Cylinder {
-                a1: v.real(V::a1),
-                a2: v.real(V::a2),
-                retracted_length: v.real(V::retracted),
-                stroke: v.real(V::stroke),
-                dead1: v.real(V::v_dead1),
-                dead2: v.real(V::v_dead2),
-            },
+            boom: linkage.boom(),
             stops: EndStops {
                 stiffness: v.real(V::k_stop),
                 damping: v.real(V::d_stop),
@@ -330,24 +304,16 @@ impl Plant {
         }
     }
 
-    /// Eq. (4)'s coefficients and the cylinder geometry at the boom angle `theta`.
+    /// Eq. (4)'s coefficients and the cylinder geometry at the boom angle `theta`: the
+    /// linkage's (`hydraulics::boom003::Boom::mechanics`) with the payload at the tip,
+    /// `D_c + m_L l_e²` and `G_c + m_L g l_g`.
     fn mechanics(&self, theta: f64) -> Result<Mechanics, String> {
-        let q = SVector::<f64, 3>::new(theta, self.q_locked[0], self.q_locked[1]);
-        let pose = self.arm.pose(&q);
-        let d_c = self.arm.mass_matrix(&pose)[(0, 0)];
-        let g_c = self.arm.gravity_torques(&pose)[0];
-        // The payload at the tip: l_e² = |tip|², l_g = tip_x (eq. (4)).
-        let l_e2 = pose.tip.norm_squared();
-        let l_g = pose.tip.x;
-        let s = self
-            .mount
-            .stroke(&pose)
-            .map_err(|e| format!("boom cylinder: {e}"))?;
+        let c = self.boom.mechanics(theta)?;
         Ok(Mechanics {
-            inertia: d_c + self.m_payload * l_e2,
-            gravity: g_c + self.m_payload * GRAVITY * l_g,
-            y: self.cyl.position(s.length),
-            jac: s.jacobian[0],
+            inertia: c.d_c + self.m_payload * c.l_e2,
+            gravity: c.g_c + self.m_payload * GRAVITY * c.l_g,
+            y: c.y,
+            jac: c.jac,
         })
     }
 
@@ -355,7 +321,7 @@ impl Plant {
     /// `∂y/∂θ2 (P1 A1 − P2 A2) = G_c + m_L g l_g` (eq. (4) with θ̇2 = θ̈2 = 0, no friction).
     fn holding_pressure(&self, theta: f64, p2: f64) -> Result<f64, String> {
         let m = self.mechanics(theta)?;
-        Ok((m.gravity / m.jac + p2 * self.cyl.a2) / self.cyl.a1)
+        Ok((m.gravity / m.jac + p2 * self.boom.cyl.a2) / self.boom.cyl.a1)
     }
 
     /// Flows into the chambers from the port reliefs (negative: bled to tank).
@@ -368,18 +334,18 @@ impl Plant {
         let [theta, theta_dot, p1, p2, x_v] = *x;
         let m = self.mechanics(theta)?;
         let y_dot = m.jac * theta_dot;
-        let f_stop = self.stops.force(m.y, y_dot, self.cyl.stroke);
+        let f_stop = self.stops.force(m.y, y_dot, self.boom.cyl.stroke);
         let friction =
             self.b_joint * theta_dot + self.t_coulomb * (theta_dot / self.w_coulomb).tanh();
         // Eq. (4) solved for θ̈2.
         let theta_ddot =
-            (m.jac * (self.cyl.force(p1, p2) + f_stop) - m.gravity - friction) / m.inertia;
+            (m.jac * (self.boom.cyl.force(p1, p2) + f_stop) - m.gravity - friction) / m.inertia;
         // Eqs. (12)-(14).
         let s = self.valve.live_opening(x_v);
         let (q1, q2) = self.valve.flows(s, p1, p2);
         let leak = self.c_ic * (p1 - p2);
         // Eqs. (10)-(11), the chamber equations of hydraulics::cylinder with these inflows.
-        let (r1, r2) = self.cyl.pressure_rates(
+        let (r1, r2) = self.boom.cyl.pressure_rates(
             self.beta,
             m.y,
             y_dot,
@@ -403,12 +369,13 @@ impl Plant {
     /// reflected inertia; friction; the pilot stage.
     fn stiffest_rate(&self, theta: f64) -> Result<f64, String> {
         let m = self.mechanics(theta)?;
-        let v_min = self.cyl.dead1.min(self.cyl.dead2);
+        let v_min = self.boom.cyl.dead1.min(self.boom.cyl.dead2);
         let pressure = self.beta / v_min
             * (2.0 * self.valve.max_conductance() + 2.0 * self.c_ic + self.g_port_relief);
         let j2 = m.jac * m.jac;
-        let spring =
-            ((self.cyl.max_stiffness(self.beta) + self.stops.stiffness) * j2 / m.inertia).sqrt();
+        let spring = ((self.boom.cyl.max_stiffness(self.beta) + self.stops.stiffness) * j2
+            / m.inertia)
+            .sqrt();
         let friction =
             (self.b_joint + self.t_coulomb / self.w_coulomb + self.stops.damping * j2) / m.inertia;
         let pilot = if self.tau_pilot > 0.0 {
@@ -445,7 +412,7 @@ impl Boom003 {
         values.set_real(V::q1, q1);
         values.set_real(V::q2, q2);
         values.set_real(V::y_cyl, m.y);
-        values.set_real(V::f_cyl, p.cyl.force(p1, p2));
+        values.set_real(V::f_cyl, p.boom.cyl.force(p1, p2));
         values.set_real(V::p_pump, p.valve.pump_pressure(s, p1, p2));
         values.set_real(V::x_v, x_v);
         values.set_real(V::inertia, m.inertia);
@@ -550,13 +517,13 @@ impl Model for Boom003 {
     fn validate(values: &Values<V>) -> Result<(), String> {
         let p = Plant::read(values);
         let m = p.mechanics(values.real(V::theta_start))?;
-        if m.y < 0.0 || m.y > p.cyl.stroke {
+        if m.y < 0.0 || m.y > p.boom.cyl.stroke {
             return Err(format!(
                 "theta_start = {} rad puts the boom cylinder at y = {} m, outside its stroke \
                  [0, {}] m",
                 values.real(V::theta_start),
                 m.y,
-                p.cyl.stroke
+                p.boom.cyl.stroke
             ));
         }
         Ok(())
@@ -572,6 +539,27 @@ mod tests {
     #[test]
     fn declarations_are_valid() {
         fmu_core::describe::check_declarations::<Boom003>().unwrap();
+    }
+
+    /// The declared start values are the linkage of `hydraulics::boom003` (one source: the
+    /// declarations read its constants; this catches a parameter read into the wrong field).
+    #[test]
+    fn start_values_are_the_hydraulics_nominal() {
+        let p = Plant::read(&Values::<V>::start());
+        assert_eq!(p.boom, Nominal::default().boom());
+        assert_eq!(
+            (p.c_ic, p.beta, p.valve.k, p.valve.dead_band),
+            (
+                nominal::C_IC,
+                nominal::BETA_E,
+                nominal::K_VALVE,
+                nominal::DEAD_BAND
+            )
+        );
+        assert_eq!(
+            (p.valve.margin, p.valve.p_tank),
+            (nominal::MARGIN, nominal::P_TANK)
+        );
     }
 
     /// The comment's geometry: the stroke spans the test's −42…+38°, lever 0.45–0.60 m.
@@ -650,7 +638,7 @@ mod tests {
                     r.step(1e-3);
                 }
                 let drift = (r.get(V::theta) - theta0 * DEG).abs();
-                let bound = c_ic * dp * 2.0 / (p.cyl.a2 * jac);
+                let bound = c_ic * dp * 2.0 / (p.boom.cyl.a2 * jac);
                 println!(
                     "{theta0} deg, {m_l} kg, u = {u}, C_ic = {c_ic}: drift {} deg in 2 s \
                      (leakage bound {} deg)",
@@ -678,7 +666,7 @@ mod tests {
             }
             let p = Plant::read(&r.values);
             let m = p.mechanics(r.get(V::theta)).unwrap();
-            (r.get(V::theta_dot), r.get(V::q1), m.jac * p.cyl.a1)
+            (r.get(V::theta_dot), r.get(V::q1), m.jac * p.boom.cyl.a1)
         };
         let (w0, q0, a0) = rate(0.0, 0.8);
         let (w1, _, _) = rate(500.0, 0.8);

@@ -66,11 +66,10 @@
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
-use hydraulics::arm::{Arm, Link};
-use hydraulics::cylinder::{Cylinder, EndStops};
-use hydraulics::hinge::{Anchor, Direct};
+use hydraulics::cylinder::EndStops;
+use hydraulics::manipulator::{self as nominal, Nominal};
 pub use hydraulics::manipulator::{Kinematics, Manipulator};
-use hydraulics::valve::{clamp, limit_rate, MeteringValve};
+use hydraulics::valve::{clamp, limit_rate};
 use hydraulics::{integrate, uniform_noise};
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
@@ -78,7 +77,7 @@ use serde::{Deserialize, Serialize};
 const DEG: f64 = core::f64::consts::PI / 180.0;
 
 /// Gravitational acceleration (m/s²), Table 1.
-pub const GRAVITY: f64 = 9.8;
+pub use hydraulics::manipulator::GRAVITY;
 
 variables! {
     /// Variables of the seed-001 manipulator plant.
@@ -141,32 +140,32 @@ variables! {
 
         // ----- parameters: links (Table 1) -----------------------------------------------
         /// Boom length L1 (m), Table 1.
-        l1 = Var::real(1.806).parameter().unit(&units::M).range(0.05, 20.0),
+        l1 = Var::real(nominal::L1).parameter().unit(&units::M).range(0.05, 20.0),
         /// Arm length L2 (m), Table 1.
-        l2 = Var::real(1.151).parameter().unit(&units::M).range(0.05, 20.0),
+        l2 = Var::real(nominal::L2).parameter().unit(&units::M).range(0.05, 20.0),
         /// Bucket length L3, bucket joint to teeth (m), Table 1.
-        l3 = Var::real(0.535).parameter().unit(&units::M).range(0.01, 10.0),
+        l3 = Var::real(nominal::L3).parameter().unit(&units::M).range(0.01, 10.0),
         /// Boom mass m1 (kg), Table 1.
-        m1 = Var::real(86.6).parameter().unit(&units::KG).range(0.1, 1e5),
+        m1 = Var::real(nominal::M1).parameter().unit(&units::KG).range(0.1, 1e5),
         /// Arm mass m2 (kg), Table 1.
-        m2 = Var::real(64.0).parameter().unit(&units::KG).range(0.1, 1e5),
+        m2 = Var::real(nominal::M2).parameter().unit(&units::KG).range(0.1, 1e5),
         /// Bucket mass m3 (kg), Table 1.
-        m3 = Var::real(43.0).parameter().unit(&units::KG).range(0.1, 1e5),
+        m3 = Var::real(nominal::M3).parameter().unit(&units::KG).range(0.1, 1e5),
         /// Boom inertia I1 about its centre of mass (kg.m2), Table 1.
-        i1 = Var::real(28.0).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i1 = Var::real(nominal::I1).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         /// Arm inertia I2 about its centre of mass (kg.m2), Table 1.
-        i2 = Var::real(10.2).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i2 = Var::real(nominal::I2).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         /// Bucket inertia I3 about its centre of mass (kg.m2), Table 1.
-        i3 = Var::real(1.95).parameter().unit(&units::KG_M2).range(0.0, 1e6),
+        i3 = Var::real(nominal::I3).parameter().unit(&units::KG_M2).range(0.0, 1e6),
         // Not given: mid-link centres of mass, as the other plants.
         /// Centres of mass along each link as a fraction of its length (1).
-        com_fraction = Var::real(0.5).parameter().unit(&units::ONE).range(0.0, 1.0),
+        com_fraction = Var::real(nominal::COM_FRACTION).parameter().unit(&units::ONE).range(0.0, 1.0),
         // Not stated in the paper: -30 deg (docs/modeling.md#seed-001-bucket-payload-and-friction).
         /// Bucket angle relative to the arm, held fixed (rad).
-        q_bucket = Var::real(-30.0 * DEG).parameter().unit(&units::RAD).range(-3.2, 3.2),
+        q_bucket = Var::real(nominal::Q_BUCKET).parameter().unit(&units::RAD).range(-3.2, 3.2),
         // Sec. 5: a 20 kg sandbag at the bucket teeth.
         /// Payload mass at the bucket tip (kg).
-        m_payload = Var::real(20.0).parameter().unit(&units::KG).range(0.0, 1000.0),
+        m_payload = Var::real(nominal::M_PAYLOAD).parameter().unit(&units::KG).range(0.0, 1000.0),
         // Not in Table 1 (the paper's B): an estimate, seals and pins (a 5e3 N.s/m seal friction
         // of cylinder friction times J_ha^2 is about 340 N.m.s/rad). Light: 0.3 % and 0.4 % of
         // critical damping of the oil-column modes at the start pose (boom 42.6 rad/s on
@@ -174,51 +173,51 @@ variables! {
         // 7 Hz limit cycle (manip001_test.rs), B1 = 4000 halves the PI's error
         // (docs/modeling.md#seed-001-bucket-payload-and-friction).
         /// Viscous friction of the boom joint B1 (N.m.s/rad).
-        b1 = Var::real(200.0).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
+        b1 = Var::real(nominal::B[0]).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
         /// Viscous friction of the arm joint B2 (N.m.s/rad).
-        b2 = Var::real(100.0).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
+        b2 = Var::real(nominal::B[1]).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
 
         // ----- parameters: cylinders (Table 1 areas; docs/modeling.md#seed-001-hinge-geometry) ---
         /// Boom cylinder cap-side area A11 (m2), Table 1 (63 mm bore).
-        a11 = Var::real(3.12e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a11 = Var::real(nominal::A11).parameter().unit(&units::M2).range(1e-5, 1.0),
         /// Boom cylinder rod-side area A12 (m2), Table 1 (printed 2.4e-3; 63/30 mm gives 2.41e-3).
-        a12 = Var::real(2.4e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a12 = Var::real(nominal::A12).parameter().unit(&units::M2).range(1e-5, 1.0),
         /// Arm cylinder cap-side area A21 (m2), Table 1 (55 mm bore).
-        a21 = Var::real(2.38e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a21 = Var::real(nominal::A21).parameter().unit(&units::M2).range(1e-5, 1.0),
         /// Arm cylinder rod-side area A22 (m2), Table 1 (55/30 mm).
-        a22 = Var::real(1.7e-3).parameter().unit(&units::M2).range(1e-5, 1.0),
+        a22 = Var::real(nominal::A22).parameter().unit(&units::M2).range(1e-5, 1.0),
         // The boom cylinder is 0.756..0.967 m pin to pin over q1 = 10..60 deg: fully retracted
         // at 0.70 m (q1 = -2.5 deg) with a 0.30 m stroke (q1 = 74 deg).
         /// Boom cylinder pin-to-pin length fully retracted (m).
-        retracted1 = Var::real(0.70).parameter().unit(&units::M).range(0.01, 20.0),
+        retracted1 = Var::real(nominal::RETRACTED[0]).parameter().unit(&units::M).range(0.01, 20.0),
         /// Boom cylinder stroke (m).
-        stroke1 = Var::real(0.30).parameter().unit(&units::M).range(0.01, 10.0),
+        stroke1 = Var::real(nominal::STROKES[0]).parameter().unit(&units::M).range(0.01, 10.0),
         // The arm cylinder is 0.725..1.132 m over q2 = -30..-120 deg: 0.68 m retracted
         // (q2 = -17 deg), 0.50 m stroke (beyond -130 deg).
         /// Arm cylinder pin-to-pin length fully retracted (m).
-        retracted2 = Var::real(0.68).parameter().unit(&units::M).range(0.01, 20.0),
+        retracted2 = Var::real(nominal::RETRACTED[1]).parameter().unit(&units::M).range(0.01, 20.0),
         /// Arm cylinder stroke (m).
-        stroke2 = Var::real(0.50).parameter().unit(&units::M).range(0.01, 10.0),
+        stroke2 = Var::real(nominal::STROKES[1]).parameter().unit(&units::M).range(0.01, 10.0),
         /// Boom cylinder cap pin x in the base frame (m). Estimate: OpenHydraulics x0.254.
-        pin1_base_x = Var::real(0.208).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin1_base_x = Var::real(nominal::PINS1[0][0]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Boom cylinder cap pin z in the base frame (m).
-        pin1_base_z = Var::real(-0.184).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin1_base_z = Var::real(nominal::PINS1[0][1]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Boom cylinder rod pin along the boom (m).
-        pin1_rod_x = Var::real(0.724).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin1_rod_x = Var::real(nominal::PINS1[1][0]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Boom cylinder rod pin across the boom (m).
-        pin1_rod_z = Var::real(0.300).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin1_rod_z = Var::real(nominal::PINS1[1][1]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Arm cylinder cap pin along the boom (m). Estimate: L1 - 0.910 (OpenHydraulics x0.315).
-        pin2_base_x = Var::real(0.896).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin2_base_x = Var::real(nominal::PINS2[0][0]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Arm cylinder cap pin across the boom (m).
-        pin2_base_z = Var::real(0.419).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin2_base_z = Var::real(nominal::PINS2[0][1]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Arm cylinder rod pin along the arm (m), behind the arm joint.
-        pin2_rod_x = Var::real(-0.290).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin2_rod_x = Var::real(nominal::PINS2[1][0]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Arm cylinder rod pin across the arm (m).
-        pin2_rod_z = Var::real(0.068).parameter().unit(&units::M).range(-10.0, 10.0),
+        pin2_rod_z = Var::real(nominal::PINS2[1][1]).parameter().unit(&units::M).range(-10.0, 10.0),
         /// Dead volume at each end of either cylinder, hoses included (m3). Estimate: 3e-4.
-        v_dead = Var::real(3e-4).parameter().unit(&units::M3).range(1e-6, 1.0),
+        v_dead = Var::real(nominal::V_DEAD).parameter().unit(&units::M3).range(1e-6, 1.0),
         /// Effective bulk modulus beta_e (Pa), Table 1.
-        beta_e = Var::real(1e9).parameter().unit(&units::PA).range(1e7, 1e10),
+        beta_e = Var::real(nominal::BETA_E).parameter().unit(&units::PA).range(1e7, 1e10),
         // Stiff contact beyond each end of the stroke.
         /// End-stop stiffness (N/m); 0 = no end stops.
         k_stop = Var::real(1e8).parameter().unit(&units::N_PER_M).range(0.0, 1e11),
@@ -227,22 +226,22 @@ variables! {
 
         // ----- parameters: valves and supply (eq. (5)) --------------------------------------
         /// Boom valve flow gain k_v1 (m3/(s.V.Pa0.5)), Table 1.
-        kv1 = Var::real(3.3e-8).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(0.0, 1e-5),
+        kv1 = Var::real(nominal::KV).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(0.0, 1e-5),
         /// Arm valve flow gain k_v2 (m3/(s.V.Pa0.5)), Table 1.
-        kv2 = Var::real(3.3e-8).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(0.0, 1e-5),
+        kv2 = Var::real(nominal::KV).parameter().unit(&units::ORIFICE_GAIN_PER_V).range(0.0, 1e-5),
         // Not given: 10-12 MPa estimated; the middle
         // (docs/modeling.md#seed-001-cylinders-supply-and-relief).
         /// Supply pressure P_s (Pa).
-        p_supply = Var::real(11e6).parameter().unit(&units::PA).range(1e5, 1e8),
+        p_supply = Var::real(nominal::P_SUPPLY).parameter().unit(&units::PA).range(1e5, 1e8),
         /// Return pressure P_r (Pa, gauge), Table 1.
-        p_tank = Var::real(0.0).parameter().unit(&units::PA).range(0.0, 1e7),
+        p_tank = Var::real(nominal::P_TANK).parameter().unit(&units::PA).range(0.0, 1e7),
         // Not given: the port relief of a public mini-excavator script (270 bar;
         // docs/modeling.md#seed-001-cylinders-supply-and-relief).
         /// Chamber relief pressure (Pa): pressures stay at or below it.
         p_relief = Var::real(27e6).parameter().unit(&units::PA).range(1e5, 1e8),
         // Numerical: laminar below 1 bar, as the other plants.
         /// Orifice regularisation pressure (Pa).
-        dp_reg = Var::real(1e5).parameter().unit(&units::PA).range(1e2, 1e6),
+        dp_reg = Var::real(nominal::DP_REG).parameter().unit(&units::PA).range(1e2, 1e6),
 
         // ----- parameters: disturbance and sensor noise (Sec. 5) ----------------------------
         /// Peak of the internal irregular disturbance torque on the boom (N.m); 0 = off.
@@ -281,7 +280,7 @@ variables! {
 }
 
 /// Largest valve command (V): the 4WREE-10's ±10 V.
-pub const U_MAX: f64 = 10.0;
+pub use hydraulics::manipulator::U_MAX;
 
 /// The plant's parameters beyond the shared physics.
 #[derive(Debug, Clone, Copy)]
@@ -293,79 +292,41 @@ struct Plant {
     dist_seed: u64,
 }
 
-/// Reads the manipulator of the plant's parameters (a controller builds its nominal one the
-/// same way from its own).
+/// Reads the manipulator of the plant's parameters (`hydraulics::manipulator`, whose defaults
+/// are these parameters' start values; the controllers build their nominal model from them).
 fn manipulator(v: &Values<V>) -> Manipulator {
-    let f = v.real(V::com_fraction);
-    let link = |l: f64, m: f64, i: f64| Link {
-        length: l,
-        mass: m,
-        inertia: i,
-        com: [f * l, 0.0],
-    };
-    let l3 = v.real(V::l3);
-    let bucket =
-        link(l3, v.real(V::m3), v.real(V::i3)).with_point_mass(v.real(V::m_payload), [l3, 0.0]);
-    let mount = |bx: V, bz: V, body: usize, rx: V, rz: V| Direct {
-        base: Anchor {
-            body: body - 1,
-            point: [v.real(bx), v.real(bz)],
-        },
-        rod: Anchor {
-            body,
-            point: [v.real(rx), v.real(rz)],
-        },
-    };
-    let cyl = |a1: V, a2: V, r: V, s: V| Cylinder {
-        a1: v.real(a1),
-        a2: v.real(a2),
-        retracted_length: v.real(r),
-        stroke: v.real(s),
-        dead1: v.real(V::v_dead),
-        dead2: v.real(V::v_dead),
-    };
-    let valve = |kv: V| MeteringValve {
-        k: v.real(kv) * U_MAX,
-        dp_transition: v.real(V::dp_reg),
-        supply_check: false,
-    };
-    Manipulator {
-        arm: Arm {
-            links: [
-                link(v.real(V::l1), v.real(V::m1), v.real(V::i1)),
-                link(v.real(V::l2), v.real(V::m2), v.real(V::i2)),
-                bucket,
-            ],
-            gravity: GRAVITY,
-        },
+    Nominal {
+        lengths: [v.real(V::l1), v.real(V::l2), v.real(V::l3)],
+        masses: [v.real(V::m1), v.real(V::m2), v.real(V::m3)],
+        inertias: [v.real(V::i1), v.real(V::i2), v.real(V::i3)],
+        com_fraction: v.real(V::com_fraction),
         q_bucket: v.real(V::q_bucket),
-        mounts: [
-            mount(
-                V::pin1_base_x,
-                V::pin1_base_z,
-                1,
-                V::pin1_rod_x,
-                V::pin1_rod_z,
-            ),
-            mount(
-                V::pin2_base_x,
-                V::pin2_base_z,
-                2,
-                V::pin2_rod_x,
-                V::pin2_rod_z,
-            ),
-        ],
-        cyls: [
-            cyl(V::a11, V::a12, V::retracted1, V::stroke1),
-            cyl(V::a21, V::a22, V::retracted2, V::stroke2),
-        ],
-        valves: [valve(V::kv1), valve(V::kv2)],
+        m_payload: v.real(V::m_payload),
         b: [v.real(V::b1), v.real(V::b2)],
-        beta: v.real(V::beta_e),
+        areas: [
+            [v.real(V::a11), v.real(V::a12)],
+            [v.real(V::a21), v.real(V::a22)],
+        ],
+        retracted: [v.real(V::retracted1), v.real(V::retracted2)],
+        strokes: [v.real(V::stroke1), v.real(V::stroke2)],
+        pins: [
+            [
+                [v.real(V::pin1_base_x), v.real(V::pin1_base_z)],
+                [v.real(V::pin1_rod_x), v.real(V::pin1_rod_z)],
+            ],
+            [
+                [v.real(V::pin2_base_x), v.real(V::pin2_base_z)],
+                [v.real(V::pin2_rod_x), v.real(V::pin2_rod_z)],
+            ],
+        ],
+        v_dead: v.real(V::v_dead),
+        beta_e: v.real(V::beta_e),
+        kv: [v.real(V::kv1), v.real(V::kv2)],
         p_supply: v.real(V::p_supply),
         p_tank: v.real(V::p_tank),
-        u_max: U_MAX,
+        dp_reg: v.real(V::dp_reg),
     }
+    .manipulator()
 }
 
 impl Plant {
@@ -656,6 +617,17 @@ mod tests {
     #[test]
     fn declarations_are_valid() {
         fmu_core::describe::check_declarations::<Manip001>().unwrap();
+    }
+
+    /// The declared start values are `hydraulics::manipulator`'s nominal model (one source:
+    /// the declarations read its constants; this catches a parameter read into the wrong
+    /// field).
+    #[test]
+    fn start_values_are_the_hydraulics_nominal() {
+        assert_eq!(
+            manipulator(&Values::<V>::start()),
+            Nominal::default().manipulator()
+        );
     }
 
     /// The estimated levers (docs/modeling.md#seed-001-hinge-geometry) over the Sec. 5 reference

@@ -2,13 +2,16 @@
 //! signal elements (first-order lag, saturation, dead zone) that valve and cylinder models use.
 //! For the multi-joint plants: planar n-link Lagrange mechanics ([`arm`]), cylinder hinge
 //! geometry with four-bar linkages ([`hinge`]), differential-cylinder chambers and end stops
-//! ([`cylinder`]), and independent-metering valves with pressure limits ([`valve`]).
+//! ([`cylinder`]), and independent-metering valves with pressure limits ([`valve`]). The
+//! nominal models that a plant and its controllers share: the seed-001 manipulator
+//! ([`manipulator`]) and the seed-003 boom linkage ([`boom003`]).
 //!
 //! Everything here is a pure function of its arguments: no allocation, no hidden state, no
 //! panics. A plant keeps its own state array and passes it in, so the plant struct stays the
 //! whole state of the FMU (see `fmu_core::Model`).
 
 pub mod arm;
+pub mod boom003;
 pub mod cylinder;
 pub mod hinge;
 pub mod integrate;
