@@ -35,10 +35,13 @@
 //! - 0.8 (seed 000's value): the most accurate noise-free (mean |e| 0.0025 / 0.0073 deg over
 //!   two periods), holds in libcosim, diverges with the rig's noise whatever the observer below;
 //! - 0.9 with `tau_q` = 0.04 s: holds in libcosim noise-free and holds the rig's noise in the
-//!   harness master for 9 of the noise seeds 1-12 (7, 8 and 10 diverge within the first
-//!   0.1 s, in the start-up transient); 1.5 times the noise diverges;
+//!   harness master for 10 of the noise seeds 1-12 (3 and 8 diverge, 3 s each; with the
+//!   noise drawn per sensor sample, manip001_test.rs); 1.5 times the noise diverges;
 //! - 0.95 (`tau_q` = 0.05 s): holds 11 of those 12 seeds and 1.5 times the noise, but
 //!   diverges in libcosim even noise-free.
+//!
+//! (The 1.5-times-noise and 0.95 figures were measured with the earlier noise draws, keyed by
+//! the bits of t; they were not re-measured when the draws moved to the sample index.)
 //!
 //! **Angle observer** (not in the paper): the angles are computed from the cylinder sensors,
 //! whose noise the barriers' steep Φ near zero error amplifies. `tau_q` = 0.04 s: the angle is

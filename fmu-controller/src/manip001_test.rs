@@ -378,8 +378,9 @@ fn ppc_weights_survive_a_state_round_trip() {
 /// pressures): C1 still tracks (within 20 % of its noise-free mean |e|), and so does C2 with
 /// its defaults (γ1 = 0.9, angle observer τ_q = 0.04 s) on the scenarios' noise seed 1, inside
 /// k_a1(t) at every sample and better than C1 on the mean. Without the observer, with γ1 = 0.8
-/// (seed 000's value), or on noise seed 7 (one of the three of seeds 1-12 whose start-up
-/// transient it does not survive) C2 diverges. Asserted both ways, so that a change that
+/// (seed 000's value), or on noise seed 3 (one of the two of seeds 1-12, 3 and 8, whose
+/// start-up transient it does not survive; measured when the noise came to be drawn per sensor
+/// sample, which moved the failing seeds from 7 and two others) C2 diverges. Asserted both ways, so that a change that
 /// breaks, or makes unneeded, the observer or the choice of γ1, or that fixes the start-up,
 /// shows here.
 #[test]
@@ -413,7 +414,7 @@ fn sensor_noise_needs_c2s_observer_and_gamma1() {
             |v| v.set_real(manip001_ppc::V::gamma1, 0.8),
             1,
         ),
-        ("noise seed 7", |_| {}, 7),
+        ("noise seed 3", |_| {}, 3),
     ] {
         let mut c = Ppc::new(set);
         let m = run(&mut c, 3.0, |v| {
