@@ -2,6 +2,9 @@
 
 - Each ``binaries/linux64/<id>.so`` exports exactly the 34 functions of the FMI 2.0 common and
   co-simulation API and no other symbol, so two FMUs loaded into one process cannot collide.
+- The registry's library targets (``<crate>/fmus/<id>.rs``, generated from
+  ``fmu-pack/src/registry.rs``), the built FMUs and the committed ``modelDescription/`` name the
+  same models, and each FMU carries its committed description.
 - The reference FMU in table mode reads ``resources/table.csv`` through every spelling of the
   resource location that hosts send; a location that is not a local path is reported and the
   instance still works as long as it does not need its resources.
@@ -12,12 +15,13 @@ from __future__ import annotations
 import shutil
 import subprocess
 import urllib.parse
+import zipfile
 from pathlib import Path
 
 import pytest
 from fmpy.fmi2 import fmi2Error
 
-from tests.conftest import REFERENCE
+from tests.conftest import REFERENCE, REPO
 from tests.fmi_support import instance
 from excavator_fmu.fmu import LogCollector, UnpackedFmu, status_of
 
@@ -57,6 +61,20 @@ def test_each_library_exports_exactly_the_fmi2_functions(dist_fmu: Path | None) 
         assert FMI2_FUNCTIONS - symbols == set(), "FMI 2.0 functions missing"
     finally:
         fmu.cleanup()
+
+
+def test_registry_libraries_and_descriptions_agree(dist: Path) -> None:
+    crates = ("fmu-plant", "fmu-controller")
+    targets = {p.stem for c in crates for p in (REPO / c / "fmus").glob("*.rs")}
+    described = {p.stem for p in (REPO / "modelDescription").glob("*.xml")}
+    built = {p.stem for p in dist.glob("*.fmu")}
+    assert targets == described, targets ^ described
+    assert built == targets, built ^ targets
+    for fmu in sorted(dist.glob("*.fmu")):
+        with zipfile.ZipFile(fmu) as z:
+            inside = z.read("modelDescription.xml")
+            assert f"binaries/linux64/{fmu.stem}.so" in z.namelist(), fmu.name
+        assert inside == (REPO / "modelDescription" / f"{fmu.stem}.xml").read_bytes(), fmu.name
 
 
 @pytest.fixture(scope="module")

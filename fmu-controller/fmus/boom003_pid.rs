@@ -1,2 +1,5 @@
-//! FMU library of the seed-003 PID boom controller (model identifier `boom003_pid`).
+//! The FMU library of `boom003_pid`: Seed 003 PID boom controller (baseline).
+//!
+//! Generated from its line in fmu-pack/src/registry.rs by `fmu-pack libraries --write`
+//! (scripts/build-fmus runs it); do not edit.
 fmu_core::export_fmu!(fmu_controller::boom003_pid::Boom003Pid);

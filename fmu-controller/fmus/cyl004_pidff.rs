@@ -1,2 +1,5 @@
-//! FMU library of the seed-004 PID with velocity feed-forward (model identifier `cyl004_pidff`).
+//! The FMU library of `cyl004_pidff`: Seed 004 PID position controller with velocity feed-forward.
+//!
+//! Generated from its line in fmu-pack/src/registry.rs by `fmu-pack libraries --write`
+//! (scripts/build-fmus runs it); do not edit.
 fmu_core::export_fmu!(fmu_controller::cyl004_pid::Cyl004PidFf);

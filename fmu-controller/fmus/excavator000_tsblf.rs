@@ -1,2 +1,5 @@
-//! FMU library of the seed-000 TSBLF controller (model identifier `excavator000_tsblf`).
-fmu_core::export_fmu!(fmu_controller::excavator000_tsblf::Excavator000Tsblf);
+//! The FMU library of `excavator000_tsblf`: Seed 000 TSBLF inlet-flow and adaptive return-pressure controller.
+//!
+//! Generated from its line in fmu-pack/src/registry.rs by `fmu-pack libraries --write`
+//! (scripts/build-fmus runs it); do not edit.
+fmu_core::export_fmu!(fmu_controller::excavator000_tsblf::Excavator000Ctl<0>);

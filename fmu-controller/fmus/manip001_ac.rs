@@ -1,3 +1,5 @@
-//! FMU library of the seed-001 C3 controller: prescribed performance + RBF + actor-critic
-//! disturbance compensator (model identifier `manip001_ac`).
+//! The FMU library of `manip001_ac`: Seed 001 prescribed performance + RBF + actor-critic compensator (C3).
+//!
+//! Generated from its line in fmu-pack/src/registry.rs by `fmu-pack libraries --write`
+//! (scripts/build-fmus runs it); do not edit.
 fmu_core::export_fmu!(fmu_controller::manip001_ac::Manip001Ac);

@@ -1,2 +1,5 @@
-//! FMU library of the pressure adapter of the swap matrix (model identifier `pressure_adapter`).
+//! The FMU library of `pressure_adapter`: Pressure adapter (servo load pressure <-> cylinder chamber pressures).
+//!
+//! Generated from its line in fmu-pack/src/registry.rs by `fmu-pack libraries --write`
+//! (scripts/build-fmus runs it); do not edit.
 fmu_core::export_fmu!(fmu_controller::pressure_adapter::PressureAdapter);

@@ -2,7 +2,9 @@
 //! files with a JSON sidecar for the test harness.
 //!
 //! - [`registry`]: the one list of models ([`registry::models`]).
-//! - [`descriptions`]: the committed `modelDescription/<identifier>.xml` files and their check.
+//! - [`descriptions`]: the committed `modelDescription/<identifier>.xml` files and their check;
+//!   [`libraries`]: the FMU libraries' build targets (`<crate>/fmus/<identifier>.rs`, the
+//!   `[[example]]` entries), generated from the registry.
 //! - [`fmu`] writes `dist/<identifier>.fmu`.
 //! - [`scenario`]: what a scenario is, its validation against the model declarations, and its
 //!   JSON sidecar; [`scenario_file`]: the scenario files `scenarios/<seed>/<id>.toml` and
@@ -20,6 +22,7 @@ pub mod family;
 pub mod family_file;
 pub mod fmu;
 pub mod functions;
+pub mod libraries;
 pub mod papers;
 pub mod registry;
 pub mod scenario;

@@ -3,6 +3,8 @@
 //! ```text
 //! fmu-pack descriptions --out modelDescription     write <identifier>.xml for every model
 //! fmu-pack descriptions --check modelDescription   exit 1 listing missing/stale files
+//! fmu-pack libraries --write [--root .]            <crate>/fmus/<identifier>.rs, [[example]]s
+//! fmu-pack libraries --check [--root .]            exit 1 listing missing/stale files
 //! fmu-pack build --lib-dir target/release/examples --dist dist [--root .]
 //!                                                  dist/<identifier>.fmu, then the scenarios
 //! fmu-pack scenarios --dist dist                   dist/<scenario>.ssp and .json
@@ -11,13 +13,16 @@
 //! fmu-pack list                                    models and scenarios
 //! ```
 
-use fmu_pack::{descriptions, families, fmu, registry, scenario_file, scenarios, ssp, Error};
+use fmu_pack::{
+    descriptions, families, fmu, libraries, registry, scenario_file, scenarios, ssp, Error,
+};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const USAGE: &str = "\
 usage:
   fmu-pack descriptions (--out DIR | --check DIR)
+  fmu-pack libraries (--write | --check) [--root DIR]
   fmu-pack build --lib-dir DIR --dist DIR [--root DIR]
   fmu-pack scenarios --dist DIR
   fmu-pack scenario FILE.toml --dist DIR
@@ -26,6 +31,9 @@ usage:
 
   descriptions --out    writes DIR/<identifier>.xml for every registered model
   descriptions --check  exits 1 listing missing, stale or unregistered files in DIR
+  libraries --write     writes each model's FMU library target from the registry:
+                        <crate>/fmus/<identifier>.rs and its [[example]] in <crate>/Cargo.toml
+  libraries --check     exits 1 listing missing, stale or unregistered library targets
   build                 zips DIR/lib<identifier>.so with its description, resources and
                         documentation into dist/<identifier>.fmu, then writes the scenarios
   scenarios             writes dist/<scenario>.ssp and dist/<scenario>.json from the FMUs in dist
@@ -134,6 +142,46 @@ fn cmd_descriptions(args: &[String]) -> Result<bool> {
         }
         _ => usage("descriptions needs exactly one of --out DIR, --check DIR".to_owned()),
     }
+}
+
+fn cmd_libraries(args: &[String]) -> Result<bool> {
+    let (mode, rest) = match args.split_first() {
+        Some((m, rest)) if m == "--write" || m == "--check" => (m.as_str(), rest),
+        _ => return usage("libraries needs --write or --check first".to_owned()),
+    };
+    let opts = Options::parse(rest, &["root"])?;
+    let root = opts.get("root").unwrap_or_else(fmu_pack::default_root);
+    let models = registry::models();
+    if mode == "--write" {
+        let (written, removed) = libraries::write(&models, &root)?;
+        for p in &written {
+            println!("wrote {}", p.display());
+        }
+        for p in &removed {
+            println!("removed {}", p.display());
+        }
+        println!(
+            "{} FMU library targets under {} ({} files written, {} removed)",
+            models.len(),
+            root.display(),
+            written.len(),
+            removed.len()
+        );
+        return Ok(true);
+    }
+    let problems = libraries::check(&models, &root)?;
+    for p in &problems {
+        eprintln!("{p}");
+    }
+    if problems.is_empty() {
+        println!("{} FMU library targets are current", models.len());
+    } else {
+        eprintln!(
+            "{} out of date; run `cargo run -p fmu-pack -- libraries --write`",
+            problems.len()
+        );
+    }
+    Ok(problems.is_empty())
 }
 
 /// Validates every scenario; all problems in one error.
@@ -256,6 +304,7 @@ fn main() -> ExitCode {
     };
     let result = match command.as_str() {
         "descriptions" => cmd_descriptions(rest),
+        "libraries" => cmd_libraries(rest),
         "build" => cmd_build(rest),
         "scenarios" => cmd_scenarios(rest),
         "scenario" => cmd_scenario(rest),

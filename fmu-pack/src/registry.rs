@@ -1,7 +1,9 @@
 //! The one list of models that become FMUs.
 //!
 //! An [`Entry`] is everything the packer needs from a model type, built by the generic
-//! [`entry`]; [`models`] lists them all. Adding a model to the project is one line there.
+//! [`entry`]; [`models`] lists them all. Adding a model to the project is one line there: its
+//! FMU library (`<crate>/fmus/<identifier>.rs` and the crate's `[[example]]`) is generated from
+//! that line ([`crate::libraries`]).
 
 use crate::{Error, Result};
 use fmu_core::describe;
@@ -12,6 +14,8 @@ use std::path::{Path, PathBuf};
 #[derive(Clone)]
 pub struct Entry {
     pub info: ModelInfo,
+    /// The model type's path, `<crate>::<module>::<Type>` (for the generated FMU library).
+    pub type_path: &'static str,
     /// The declarations in value-reference order.
     pub decls: &'static [Var],
     /// The folder (relative to the workspace root) whose files become the FMU's `resources/`,
@@ -32,10 +36,30 @@ impl std::fmt::Debug for Entry {
 }
 
 /// The registry entry of model `M`, whose resource files (if any) are in
+/// `<crate>/resources/<identifier>/` of the crate that defines it (`fmu-plant` or
+/// `fmu-controller`).
+pub fn entry<M: Model>() -> Entry {
+    let type_path = std::any::type_name::<M>();
+    let crate_dir = crate_dir(type_path);
+    entry_with_resources::<M>(&format!("{crate_dir}/resources"))
+}
+
+/// The workspace folder of the crate that defines the type at `type_path`: its first path
+/// segment with `-` for `_` (`fmu_plant::servo002::Servo002` is in `fmu-plant`).
+pub fn crate_dir(type_path: &str) -> String {
+    type_path
+        .split("::")
+        .next()
+        .unwrap_or(type_path)
+        .replace('_', "-")
+}
+
+/// The registry entry of model `M`, whose resource files (if any) are in
 /// `<resources_dir>/<identifier>/` (relative to the workspace root).
-pub fn entry<M: Model>(resources_dir: &str) -> Entry {
+pub fn entry_with_resources<M: Model>(resources_dir: &str) -> Entry {
     Entry {
         info: M::INFO,
+        type_path: std::any::type_name::<M>(),
         decls: <M::Var as VariableSet>::DECLS,
         resources: Path::new(resources_dir).join(M::INFO.identifier),
         description: describe::model_description_with::<M>,
@@ -98,30 +122,30 @@ pub fn kind_name(kind: Kind) -> &'static str {
 /// Every model that becomes an FMU.
 pub fn models() -> Vec<Entry> {
     vec![
-        entry::<fmu_plant::servo002::Servo002>("fmu-plant/resources"),
-        entry::<fmu_controller::servo002_pid::Servo002Pid>("fmu-controller/resources"),
-        entry::<fmu_controller::servo002_blbac::Servo002Blbac>("fmu-controller/resources"),
-        entry::<fmu_controller::servo002_ac::Servo002Ac>("fmu-controller/resources"),
-        entry::<fmu_controller::reference::Reference>("fmu-controller/resources"),
-        entry::<fmu_plant::cyl004::Cyl004>("fmu-plant/resources"),
-        entry::<fmu_plant::excavator000::Excavator000>("fmu-plant/resources"),
-        entry::<fmu_plant::boom003::Boom003>("fmu-plant/resources"),
-        entry::<fmu_controller::boom003_arc::Boom003Arc>("fmu-controller/resources"),
-        entry::<fmu_controller::boom003_pid::Boom003Pid>("fmu-controller/resources"),
-        entry::<fmu_plant::manip001::Manip001>("fmu-plant/resources"),
-        entry::<fmu_controller::manip001_pi::Manip001Pi>("fmu-controller/resources"),
-        entry::<fmu_controller::manip001_ppc::Manip001Ppc>("fmu-controller/resources"),
-        entry::<fmu_controller::manip001_ac::Manip001Ac>("fmu-controller/resources"),
-        entry::<fmu_controller::cyl004_fl::Cyl004Fl>("fmu-controller/resources"),
-        entry::<fmu_controller::cyl004_fl::Cyl004FlNn>("fmu-controller/resources"),
-        entry::<fmu_controller::cyl004_pid::Cyl004Pid>("fmu-controller/resources"),
-        entry::<fmu_controller::cyl004_pid::Cyl004PidFf>("fmu-controller/resources"),
-        entry::<fmu_controller::oil_temperature::OilTemperature>("fmu-controller/resources"),
-        entry::<fmu_controller::excavator000_tsblf::Excavator000Tsblf>("fmu-controller/resources"),
-        entry::<fmu_controller::excavator000_tsblf::Excavator000Tlblf>("fmu-controller/resources"),
-        entry::<fmu_controller::excavator000_tsblf::Excavator000Smc>("fmu-controller/resources"),
-        entry::<fmu_controller::joint_reference::JointReference>("fmu-controller/resources"),
-        entry::<fmu_controller::pressure_adapter::PressureAdapter>("fmu-controller/resources"),
+        entry::<fmu_plant::servo002::Servo002>(),
+        entry::<fmu_controller::servo002_pid::Servo002Pid>(),
+        entry::<fmu_controller::servo002_blbac::Servo002Blbac>(),
+        entry::<fmu_controller::servo002_ac::Servo002Ac>(),
+        entry::<fmu_controller::reference::Reference>(),
+        entry::<fmu_plant::cyl004::Cyl004>(),
+        entry::<fmu_plant::excavator000::Excavator000>(),
+        entry::<fmu_plant::boom003::Boom003>(),
+        entry::<fmu_controller::boom003_arc::Boom003Arc>(),
+        entry::<fmu_controller::boom003_pid::Boom003Pid>(),
+        entry::<fmu_plant::manip001::Manip001>(),
+        entry::<fmu_controller::manip001_pi::Manip001Pi>(),
+        entry::<fmu_controller::manip001_ppc::Manip001Ppc>(),
+        entry::<fmu_controller::manip001_ac::Manip001Ac>(),
+        entry::<fmu_controller::cyl004_fl::Cyl004Fl>(),
+        entry::<fmu_controller::cyl004_fl::Cyl004FlNn>(),
+        entry::<fmu_controller::cyl004_pid::Cyl004Pid>(),
+        entry::<fmu_controller::cyl004_pid::Cyl004PidFf>(),
+        entry::<fmu_controller::oil_temperature::OilTemperature>(),
+        entry::<fmu_controller::excavator000_tsblf::Excavator000Tsblf>(),
+        entry::<fmu_controller::excavator000_tsblf::Excavator000Tlblf>(),
+        entry::<fmu_controller::excavator000_tsblf::Excavator000Smc>(),
+        entry::<fmu_controller::joint_reference::JointReference>(),
+        entry::<fmu_controller::pressure_adapter::PressureAdapter>(),
     ]
 }
 

@@ -1,6 +1,6 @@
 //! Small models for the packer's own tests, independent of the real models' declarations.
 
-use crate::registry::{entry, Entry};
+use crate::registry::{entry_with_resources, Entry};
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
@@ -103,8 +103,8 @@ toy!(ToyRef, RefVar, "toy_ref");
 /// The toy registry.
 pub fn models() -> Vec<Entry> {
     vec![
-        entry::<ToyPlant>("fmu-pack/tests/resources"),
-        entry::<ToyCtrl>("fmu-pack/tests/resources"),
-        entry::<ToyRef>("fmu-pack/tests/resources"),
+        entry_with_resources::<ToyPlant>("fmu-pack/tests/resources"),
+        entry_with_resources::<ToyCtrl>("fmu-pack/tests/resources"),
+        entry_with_resources::<ToyRef>("fmu-pack/tests/resources"),
     ]
 }
