@@ -150,7 +150,8 @@ boom003_variables! {
 
         // ----- parameters: gains ---------------------------------------------------------
         // Not in the paper (no gains printed). Tuned on boom003 with the scenario (payload
-        // 400 kg, 20 s sine; fmu-controller/src/boom003_test.rs), from a small grid:
+        // 400 kg, 20 s sine; then a hand-written loop, now fmu-pack/tests/closed_loops.rs), from a
+        // small grid:
         // k3 = 8 /s leaves the force loop far too slow against the 33 rad/s oil spring (12 deg
         // peak), k3 = 50..100 with k1 = 4, k2 = 8 tracks to 0.5..0.7 deg; k3 = 200 starts to
         // ring with the unmodelled 75 ms pilot stage.

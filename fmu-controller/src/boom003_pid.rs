@@ -46,8 +46,8 @@ boom003_variables! {
     pub enum V {
         /// Integral part u_i (1).
         u_i = Var::REAL.local().discrete().unit(&units::ONE),
-        // Tuned on boom003 with the scenario (payload 400 kg, 20 s sine; boom003_test.rs), the
-        // best of a small grid (peak error, deg): kp 8 / ki 4: 4.78; kp 15: 3.63; kp 25: 3.42;
+        // Tuned on boom003 with the scenario (payload 400 kg, 20 s sine; then a hand-written loop,
+        // now fmu-pack/tests/closed_loops.rs), the best of a small grid (peak error, deg): kp 8 / ki 4: 4.78; kp 15: 3.63; kp 25: 3.42;
         // kp 25 / ki 20: 2.87; kp 20 / ki 40: 2.66; kp 25 / ki 80: 3.37; kp 40 or more rings
         // with the 75 ms pilot stage. The valve passes 0.36 rad/s of boom rate per unit of
         // live opening, so kp = 20 /rad is a 7 rad/s loop outside the dead band.

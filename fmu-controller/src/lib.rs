@@ -18,8 +18,6 @@
 
 pub mod boom003_arc;
 pub mod boom003_pid;
-#[cfg(test)]
-mod boom003_test;
 pub mod cyl004;
 pub mod cyl004_fl;
 pub mod cyl004_pid;

@@ -147,16 +147,31 @@ pub struct Core<M: Model> {
 }
 
 /// The host's logger, bound to this instance's name.
-struct Logger {
-    func: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
-    name: CString,
+pub(crate) struct Logger {
+    pub(crate) func: fmi2CallbackLogger,
+    pub(crate) env: fmi2ComponentEnvironment,
+    pub(crate) name: CString,
     /// Debug logging switched on by `loggingOn` / `fmi2SetDebugLogging`, per category.
-    enabled: Vec<bool>,
+    pub(crate) enabled: Vec<bool>,
+    /// An in-process host's record of the messages ([`crate::host`]), instead of `func`.
+    pub(crate) sink: Option<LogSink>,
 }
+
+/// Where an in-process host's instance writes its messages.
+pub(crate) type LogSink = std::sync::Arc<std::sync::Mutex<Vec<crate::host::LogRecord>>>;
 
 impl Logger {
     fn send(&self, status: fmi2Status, category: &str, message: &str) {
+        if let Some(sink) = &self.sink {
+            if let Ok(mut records) = sink.lock() {
+                records.push(crate::host::LogRecord {
+                    status,
+                    category: category.to_owned(),
+                    message: message.to_owned(),
+                });
+            }
+            return;
+        }
         let Some(func) = self.func else { return };
         // The message goes as the C format string: '%' doubled so that printf-style hosts print
         // it verbatim; interior NULs (impossible from our own messages) are replaced.
@@ -725,72 +740,88 @@ pub unsafe fn instantiate<M: Model>(
             env: callbacks.componentEnvironment,
             name: CString::new(name_text.clone()).unwrap_or_default(),
             enabled: vec![logging_on != fmi2False; LOG_CATEGORIES.len()],
+            sink: None,
         };
-        let fail = |msg: String| {
-            log.status(fmi2Error, &format!("fmi2Instantiate: {msg}"));
-            ptr::null_mut()
-        };
-        if name_text.is_empty() {
-            return fail("the instance name is NULL or empty".into());
-        }
-        if fmu_type != fmi2CoSimulation {
-            return fail(format!(
-                "fmuType {fmu_type} requested; {} is a co-simulation FMU only (fmi2CoSimulation = 1)",
-                M::INFO.identifier
-            ));
-        }
-        let expected = model_guid::<M>();
         // SAFETY: as for the name.
-        match unsafe { c_str(fmu_guid) }.map(|g| g.to_string_lossy()) {
-            None => return fail("the GUID is NULL".into()),
-            Some(g) if g != expected => {
-                return fail(format!("GUID {g} does not match this model's {expected}"))
-            }
-            Some(_) => {}
-        }
+        let guid = unsafe { c_str(fmu_guid) }.map(|g| g.to_string_lossy().into_owned());
         // SAFETY: as for the name.
-        let resources = match unsafe { c_str(resource_location) } {
-            None => None,
-            Some(loc) => match resource_path(&loc.to_string_lossy()) {
-                Ok(p) => Some(p),
-                Err(e) => {
-                    log.status(
-                        fmi2Warning,
-                        &format!("fmi2Instantiate: {e}; continuing without resources"),
-                    );
-                    None
-                }
-            },
-        };
-        let mut events = Vec::new();
-        // A panic in the model's instantiate is reported like its errors (the outer
-        // catch_unwind has no logger to report with).
-        let fresh = catch_unwind(AssertUnwindSafe(|| {
-            Instance::<M>::fresh_core(resources.as_deref(), &mut events)
-        }));
-        let core = match fresh {
-            Ok(Ok(core)) => core,
-            Ok(Err(e)) => return fail(e),
-            Err(payload) => {
-                return fail(format!("internal error (panic: {})", panic_text(&*payload)))
-            }
-        };
-        let inst = Instance {
-            tag: tag::<M>(),
-            log,
-            resources,
-            guid: expected,
-            core,
-            snapshots: HashSet::new(),
-            strings: Vec::new(),
-            range_warned: HashSet::new(),
-            feeds: feedthrough_inputs::<M>(),
-            staged: Vec::new(),
-        };
-        inst.flush(events);
-        Box::into_raw(Box::new(inst)).cast()
+        let resources = unsafe { c_str(resource_location) }
+            .map(|loc| resource_path(&loc.to_string_lossy()).map_err(|e| e.to_string()));
+        match new_instance::<M>(log, &name_text, fmu_type, guid.as_deref(), resources) {
+            Some(inst) => Box::into_raw(inst).cast(),
+            None => ptr::null_mut(),
+        }
     }));
     result.unwrap_or(ptr::null_mut())
+}
+
+/// The checks and construction of `fmi2Instantiate` after its C arguments are read: the
+/// instance, or `None` after logging why not. `resources` is the resource folder, or why the
+/// resource location gave none. Shared by [`instantiate`] and the in-process [`crate::host`].
+pub(crate) fn new_instance<M: Model>(
+    log: Logger,
+    name_text: &str,
+    fmu_type: fmi2Type,
+    guid: Option<&str>,
+    resources: Option<Result<PathBuf, String>>,
+) -> Option<Box<Instance<M>>> {
+    let fail = |msg: String| {
+        log.status(fmi2Error, &format!("fmi2Instantiate: {msg}"));
+        None
+    };
+    if name_text.is_empty() {
+        return fail("the instance name is NULL or empty".into());
+    }
+    if fmu_type != fmi2CoSimulation {
+        return fail(format!(
+            "fmuType {fmu_type} requested; {} is a co-simulation FMU only (fmi2CoSimulation = 1)",
+            M::INFO.identifier
+        ));
+    }
+    let expected = model_guid::<M>();
+    match guid {
+        None => return fail("the GUID is NULL".into()),
+        Some(g) if g != expected => {
+            return fail(format!("GUID {g} does not match this model's {expected}"))
+        }
+        Some(_) => {}
+    }
+    let resources = match resources {
+        None => None,
+        Some(Ok(p)) => Some(p),
+        Some(Err(e)) => {
+            log.status(
+                fmi2Warning,
+                &format!("fmi2Instantiate: {e}; continuing without resources"),
+            );
+            None
+        }
+    };
+    let mut events = Vec::new();
+    // A panic in the model's instantiate is reported like its errors (the outer
+    // catch_unwind has no logger to report with).
+    let fresh = catch_unwind(AssertUnwindSafe(|| {
+        Instance::<M>::fresh_core(resources.as_deref(), &mut events)
+    }));
+    let core = match fresh {
+        Ok(Ok(core)) => core,
+        Ok(Err(e)) => return fail(e),
+        Err(payload) => return fail(format!("internal error (panic: {})", panic_text(&*payload))),
+    };
+    let inst = Instance {
+        tag: tag::<M>(),
+        log,
+        resources,
+        guid: expected,
+        core,
+        snapshots: HashSet::new(),
+        strings: Vec::new(),
+        range_warned: HashSet::new(),
+        feeds: feedthrough_inputs::<M>(),
+        staged: Vec::new(),
+    };
+    inst.flush(events);
+    Some(Box::new(inst))
 }
 
 /// Frees the instance and every FMU state it handed out. Allowed in every state (also after

@@ -13,6 +13,8 @@
 //! - [`family`]: comparisons across scenarios (orderings, ratio bands, the paper's table);
 //!   [`family_file`]: the family files `scenarios/<seed>/families/<id>.toml`; [`families`]:
 //!   loads them all, written to `dist/<family>.family.json`.
+//! - [`master`]: the in-process master, which runs a scenario with in-process instances of the
+//!   registered models and computes the harness's [`metrics`].
 //! - [`expect`]: what a check known to miss is expected to do (side, figure, reason).
 
 pub mod descriptions;
@@ -23,6 +25,8 @@ pub mod family_file;
 pub mod fmu;
 pub mod functions;
 pub mod libraries;
+pub mod master;
+pub mod metrics;
 pub mod papers;
 pub mod registry;
 pub mod scenario;

@@ -10,6 +10,7 @@
 //! fmu-pack scenarios --dist dist                   dist/<scenario>.ssp and .json
 //! fmu-pack scenario FILE.toml --dist dist          one scenario file, checked, to dist/
 //! fmu-pack functions                               the scenario files' named functions
+//! fmu-pack run [SCENARIO ...]                      in-process runs, metrics as JSON
 //! fmu-pack list                                    models and scenarios
 //! ```
 
@@ -27,6 +28,7 @@ usage:
   fmu-pack scenarios --dist DIR
   fmu-pack scenario FILE.toml --dist DIR
   fmu-pack functions
+  fmu-pack run [SCENARIO ...] [--set comp.var=value ...]
   fmu-pack list
 
   descriptions --out    writes DIR/<identifier>.xml for every registered model
@@ -41,6 +43,11 @@ usage:
                         the model declarations and writes its .ssp and .json next to the FMUs
                         in DIR, which must hold every FMU it names
   functions             prints the named functions a scenario file may use (Markdown)
+  run                   runs each SCENARIO (an id, or a scenario file's path; default: every
+                        scenario) in the in-process master, with --set overrides, and prints
+                        one JSON line {id: {'steps': n, 'metrics': {axis: {metric: value}}}}
+                        (non-finite values as the strings NaN, Infinity, -Infinity);
+                        a scenario that fails is reported on stderr as `fmu-pack run: ID: why`
   --root                the workspace root holding fmu-plant/resources etc. (default: the
                         source tree fmu-pack was built from)";
 
@@ -272,6 +279,126 @@ fn cmd_scenario(args: &[String]) -> Result<bool> {
     Ok(true)
 }
 
+/// A metric value in JSON: a number, or the name of a non-finite one.
+fn metric_json(x: f64) -> serde_json::Value {
+    if x.is_finite() {
+        serde_json::Value::from(x)
+    } else if x.is_nan() {
+        "NaN".into()
+    } else if x > 0.0 {
+        "Infinity".into()
+    } else {
+        "-Infinity".into()
+    }
+}
+
+/// `comp.var=value`, typed by the component's model declaration.
+fn parse_set(
+    spec: &str,
+    s: &fmu_pack::scenario::Scenario,
+    models: &[registry::Entry],
+) -> fmu_pack::Result<(String, String, fmu_pack::scenario::Param)> {
+    use fmu_pack::scenario::Param;
+    let bad = |why: String| Error(format!("--set {spec}: {why}"));
+    let (var, value) = spec
+        .split_once('=')
+        .ok_or_else(|| bad("expected comp.var=value".into()))?;
+    let (comp, name) = var
+        .split_once('.')
+        .ok_or_else(|| bad("expected comp.var=value".into()))?;
+    let model = s
+        .components
+        .iter()
+        .find(|c| c.name == comp)
+        .map(|c| c.model.as_str())
+        .ok_or_else(|| bad(format!("{} has no component {comp:?}", s.id)))?;
+    let decl = registry::find(models, model)
+        .and_then(|e| e.var(name))
+        .ok_or_else(|| bad(format!("{model} has no variable {name:?}")))?;
+    let parsed = match decl.kind {
+        fmu_core::Kind::Real => value.parse().ok().map(Param::Real),
+        fmu_core::Kind::Integer => value.parse().ok().map(Param::Integer),
+        fmu_core::Kind::Boolean => match value {
+            "true" | "1" => Some(Param::Boolean(true)),
+            "false" | "0" => Some(Param::Boolean(false)),
+            _ => None,
+        },
+        fmu_core::Kind::String => Some(Param::String(value.to_owned())),
+    };
+    let parsed = parsed.ok_or_else(|| bad(format!("{value:?} is not a {:?} value", decl.kind)))?;
+    Ok((comp.to_owned(), name.to_owned(), parsed))
+}
+
+fn cmd_run(args: &[String]) -> Result<bool> {
+    let (mut wanted, mut sets) = (Vec::new(), Vec::new());
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--set" {
+            let Some(spec) = it.next() else {
+                return usage("--set needs comp.var=value".to_owned());
+            };
+            sets.push(spec.clone());
+        } else if a.starts_with("--") {
+            return usage(format!("unexpected argument {a:?}"));
+        } else {
+            wanted.push(a.clone());
+        }
+    }
+    let models = registry::models();
+    let root = fmu_pack::default_root();
+    let all = scenarios::load(&models)?;
+    let mut chosen = Vec::new();
+    if wanted.is_empty() {
+        chosen = all;
+    } else {
+        for w in &wanted {
+            if w.ends_with(".toml") {
+                chosen.push(scenario_file::load(Path::new(w), &models)?);
+            } else {
+                let s = all.iter().find(|s| &s.id == w).ok_or_else(|| {
+                    CliError::Failed(Error(format!("no scenario {w:?} (see `fmu-pack list`)")))
+                })?;
+                chosen.push(s.clone());
+            }
+        }
+    }
+    let mut out = serde_json::Map::new();
+    let mut ok = true;
+    for s in &chosen {
+        let result = s.validate(&models).and_then(|()| {
+            let overrides = sets
+                .iter()
+                .map(|spec| parse_set(spec, s, &models))
+                .collect::<fmu_pack::Result<Vec<_>>>()?;
+            let run = fmu_pack::master::run(s, &models, &root, &overrides, &[])?;
+            let metrics = run.metrics(s)?;
+            Ok((run.time.len() - 1, metrics))
+        });
+        match result {
+            Ok((steps, metrics)) => {
+                let metrics: serde_json::Map<String, serde_json::Value> = metrics
+                    .into_iter()
+                    .map(|(axis, m)| {
+                        let m: serde_json::Map<String, serde_json::Value> =
+                            m.into_iter().map(|(k, v)| (k, metric_json(v))).collect();
+                        (axis, m.into())
+                    })
+                    .collect();
+                out.insert(
+                    s.id.clone(),
+                    serde_json::json!({"steps": steps, "metrics": metrics}),
+                );
+            }
+            Err(e) => {
+                eprintln!("fmu-pack run: {}: {}", s.id, e.0.replace('\n', " "));
+                ok = false;
+            }
+        }
+    }
+    println!("{}", serde_json::Value::from(out));
+    Ok(ok)
+}
+
 fn cmd_list(args: &[String]) -> Result<bool> {
     Options::parse(args, &[])?;
     let models = registry::models();
@@ -313,6 +440,7 @@ fn main() -> ExitCode {
             true
         }),
         "list" => cmd_list(rest),
+        "run" => cmd_run(rest),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             return ExitCode::SUCCESS;

@@ -7,6 +7,7 @@
 
 use crate::{Error, Result};
 use fmu_core::describe;
+use fmu_core::host::Component;
 use fmu_core::{Causality, Kind, Model, ModelInfo, Var, VariableSet};
 use std::path::{Path, PathBuf};
 
@@ -23,6 +24,7 @@ pub struct Entry {
     pub resources: PathBuf,
     description: fn(Option<&Path>) -> String,
     documentation: fn() -> String,
+    host: HostFn,
     check: fn() -> std::result::Result<(), String>,
 }
 
@@ -35,10 +37,14 @@ impl std::fmt::Debug for Entry {
     }
 }
 
+/// Makes an in-process instance of the model ([`fmu_core::host`]): instance name, resource
+/// folder, debug logging on.
+pub type HostFn = fn(&str, Option<&Path>, bool) -> std::result::Result<Box<dyn Component>, String>;
+
 /// The registry entry of model `M`, whose resource files (if any) are in
 /// `<crate>/resources/<identifier>/` of the crate that defines it (`fmu-plant` or
 /// `fmu-controller`).
-pub fn entry<M: Model>() -> Entry {
+pub fn entry<M: Model + 'static>() -> Entry {
     let type_path = std::any::type_name::<M>();
     let crate_dir = crate_dir(type_path);
     entry_with_resources::<M>(&format!("{crate_dir}/resources"))
@@ -56,7 +62,7 @@ pub fn crate_dir(type_path: &str) -> String {
 
 /// The registry entry of model `M`, whose resource files (if any) are in
 /// `<resources_dir>/<identifier>/` (relative to the workspace root).
-pub fn entry_with_resources<M: Model>(resources_dir: &str) -> Entry {
+pub fn entry_with_resources<M: Model + 'static>(resources_dir: &str) -> Entry {
     Entry {
         info: M::INFO,
         type_path: std::any::type_name::<M>(),
@@ -64,6 +70,7 @@ pub fn entry_with_resources<M: Model>(resources_dir: &str) -> Entry {
         resources: Path::new(resources_dir).join(M::INFO.identifier),
         description: describe::model_description_with::<M>,
         documentation: describe::documentation_html::<M>,
+        host: fmu_core::host::host::<M>,
         check: describe::check_declarations::<M>,
     }
 }
@@ -89,6 +96,16 @@ impl Entry {
     /// What the FMI standard would reject in the declaration.
     pub fn check(&self) -> Result<()> {
         (self.check)().map_err(Error)
+    }
+    /// An in-process instance named `name`, with the model's resource folder under `root`.
+    pub fn host(&self, name: &str, root: &Path) -> Result<Box<dyn Component>> {
+        let resources = self.resource_dir(root);
+        (self.host)(name, resources.as_deref(), false).map_err(|e| {
+            Error(format!(
+                "{name} ({}): the instantiation failed: {e}",
+                self.identifier()
+            ))
+        })
     }
     /// A variable by name.
     pub fn var(&self, name: &str) -> Option<&'static Var> {

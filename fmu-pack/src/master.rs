@@ -1,0 +1,389 @@
+//! The in-process master: runs a scenario straight from its file, with every component an
+//! in-process instance of its registered model ([`fmu_core::host`]: the same FMI functions
+//! the FMU's library exports, without building, zipping or loading one), and computes the
+//! harness's metrics ([`crate::metrics`]).
+//!
+//! The coupling is the harness master's (`python/excavator_fmu/master.py`), call for call:
+//!
+//! 1. every component in `coupling_order`: instantiate, `fmi2SetupExperiment(start, stop)`,
+//!    its parameters (then the overrides); then `fmi2EnterInitializationMode` for all;
+//! 2. one pass over `coupling_order` setting each component's connected inputs from its
+//!    sources' current outputs (one `fmi2SetReal` per component, in the order of the
+//!    connections); then `fmi2ExitInitializationMode` for all;
+//! 3. the recorded signals at t0;
+//! 4. macro step k, t = start + k h: for each component in `coupling_order`, its inputs from
+//!    the latest outputs of their sources, then `fmi2DoStep(t, h)`; after all, the signals at
+//!    t + h (Gauss-Seidel).
+//!
+//! `tests/test_inprocess_master.py` holds its metrics equal to the harness's on the scenarios
+//! of every seed.
+
+use crate::metrics::{axis_metrics, Signals};
+use crate::registry::{self, Entry};
+use crate::scenario::{Bound, Param, Scenario};
+use crate::{Error, Result};
+use fmu_core::ffi::{fmi2Status, fmi2Warning};
+use fmu_core::host::Component;
+use fmu_core::{Causality, Kind, Var};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// A recorded run.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// The scenario's id.
+    pub scenario: String,
+    /// The communication points, t0 included (s).
+    pub time: Vec<f64>,
+    /// Each recorded signal (`component.variable`), one value per communication point.
+    pub signals: BTreeMap<String, Vec<f64>>,
+}
+
+impl Signals for Run {
+    fn time(&self) -> &[f64] {
+        &self.time
+    }
+    fn signal(&self, name: &str) -> Option<&[f64]> {
+        self.signals.get(name).map(|s| s.as_slice())
+    }
+}
+
+impl Run {
+    /// {axis: {metric: value}} for every axis of `sc`, as the harness computes them.
+    pub fn metrics(&self, sc: &Scenario) -> Result<BTreeMap<String, BTreeMap<String, f64>>> {
+        sc.axes
+            .iter()
+            .map(|a| Ok((a.name.clone(), axis_metrics(self, a).map_err(Error)?)))
+            .collect()
+    }
+    /// One recorded signal.
+    pub fn signal(&self, name: &str) -> &[f64] {
+        self.signals
+            .get(name)
+            .unwrap_or_else(|| panic!("{name} was not recorded"))
+    }
+}
+
+/// The number of macro steps: the horizon must be a whole number of steps (as the harness).
+pub fn n_steps(sc: &Scenario) -> Result<usize> {
+    let span = sc.stop_time - sc.start_time;
+    let n = (span / sc.step).round();
+    if n <= 0.0 || (n * sc.step - span).abs() > 1e-9 * sc.stop_time.abs().max(1.0) {
+        return Err(Error(format!(
+            "{}: stop_time - start_time = {span} is not a positive whole number of steps of {}",
+            sc.id, sc.step
+        )));
+    }
+    Ok(n as usize)
+}
+
+/// The axes' signals (reference, measured, bounds that are signals, plotted, commands), then
+/// `extra`, without duplicates, in order (the harness's `recorded_signals`).
+pub fn recorded_signals(sc: &Scenario, extra: &[String]) -> Vec<String> {
+    let mut names: Vec<String> = Vec::new();
+    let mut add = |n: &String| {
+        if !names.contains(n) {
+            names.push(n.clone());
+        }
+    };
+    for a in &sc.axes {
+        add(&a.reference);
+        add(&a.measured);
+        for b in [&a.lower, &a.upper].into_iter().flatten() {
+            if let Bound::Signal(s) = b {
+                add(s);
+            }
+        }
+        a.plot.iter().chain(&a.commands).for_each(&mut add);
+    }
+    extra.iter().for_each(add);
+    names
+}
+
+struct Instance {
+    name: String,
+    c: Box<dyn Component>,
+}
+
+impl Instance {
+    fn var(&self, var: &str) -> Result<(u32, &'static Var)> {
+        self.c
+            .decls()
+            .iter()
+            .enumerate()
+            .find(|(_, d)| d.name == var)
+            .map(|(vr, d)| (vr as u32, d))
+            .ok_or_else(|| {
+                Error(format!(
+                    "{}: {} has no variable {var:?}",
+                    self.name,
+                    self.c.identifier()
+                ))
+            })
+    }
+    /// An error unless `status` is OK or a warning, with the instance's latest messages.
+    fn ok(&mut self, status: fmi2Status, what: &str) -> Result<()> {
+        if status <= fmi2Warning {
+            return Ok(());
+        }
+        let log: Vec<String> = self
+            .c
+            .take_log()
+            .into_iter()
+            .filter(|r| r.status > fmi2Warning)
+            .map(|r| r.message)
+            .collect();
+        Err(Error(format!(
+            "{}: {what} returned status {status}; log: {}",
+            self.name,
+            log.join(" | ")
+        )))
+    }
+    fn set(&mut self, var: &str, value: &Param) -> Result<()> {
+        let (vr, d) = self.var(var)?;
+        if !matches!(d.causality, Causality::Parameter | Causality::Input) {
+            return Err(Error(format!(
+                "{}.{var}: causality {:?} cannot be set",
+                self.name, d.causality
+            )));
+        }
+        let status = match (value, d.kind) {
+            (Param::Real(x), Kind::Real) => self.c.set_real(&[vr], &[*x]),
+            (Param::Integer(x), Kind::Integer) => self.c.set_integer(&[vr], &[*x]),
+            (Param::Integer(x), Kind::Real) => self.c.set_real(&[vr], &[f64::from(*x)]),
+            (Param::Boolean(x), Kind::Boolean) => self.c.set_boolean(&[vr], &[*x]),
+            (Param::String(x), Kind::String) => self.c.set_string(&[vr], &[x.as_str()]),
+            (v, k) => {
+                return Err(Error(format!(
+                    "{}.{var}: a {:?} value for a {k:?} variable",
+                    self.name,
+                    v.kind()
+                )))
+            }
+        };
+        self.ok(status, &format!("setting {var}"))
+    }
+}
+
+/// The connected inputs of one component: (source instance, source vr) per target vr, in the
+/// order of the connections.
+struct Transfer {
+    sources: Vec<(usize, u32)>,
+    target_vrs: Vec<u32>,
+    values: Vec<f64>,
+}
+
+fn split(q: &str) -> Result<(&str, &str)> {
+    q.split_once('.')
+        .ok_or_else(|| Error(format!("expected 'component.variable', got {q:?}")))
+}
+
+/// Runs `sc` in-process and records its axes' signals plus `extra` at every communication
+/// point. `overrides` (component, variable, value) are applied after the scenario's
+/// parameters. Resource folders are found under `root` (the workspace).
+pub fn run(
+    sc: &Scenario,
+    models: &[Entry],
+    root: &Path,
+    overrides: &[(String, String, Param)],
+    extra: &[String],
+) -> Result<Run> {
+    let n = n_steps(sc)?;
+    let h = sc.step;
+    let mut insts: Vec<Instance> = Vec::new();
+    for name in &sc.coupling_order {
+        let comp = sc
+            .components
+            .iter()
+            .find(|c| &c.name == name)
+            .ok_or_else(|| Error(format!("coupling_order names {name:?}, not a component")))?;
+        let entry = registry::find(models, &comp.model)
+            .ok_or_else(|| Error(format!("{name}: model {:?} is not registered", comp.model)))?;
+        let mut inst = Instance {
+            name: name.clone(),
+            c: entry.host(name, root)?,
+        };
+        let status = inst.c.setup_experiment(sc.start_time, Some(sc.stop_time));
+        inst.ok(status, "fmi2SetupExperiment")?;
+        for (var, value) in &comp.parameters {
+            inst.set(var, value)?;
+        }
+        for (_, var, value) in overrides.iter().filter(|(c, _, _)| c == name) {
+            inst.set(var, value)?;
+        }
+        insts.push(inst);
+    }
+    for (c, _, _) in overrides {
+        if !sc.coupling_order.contains(c) {
+            return Err(Error(format!("override of {c:?}: no such component")));
+        }
+    }
+    let order: Vec<String> = insts.iter().map(|i| i.name.clone()).collect();
+    let index = |name: &str| {
+        order
+            .iter()
+            .position(|i| i == name)
+            .ok_or_else(|| Error(format!("no component {name:?}")))
+    };
+    let mut transfers: Vec<Transfer> = (0..insts.len())
+        .map(|_| Transfer {
+            sources: Vec::new(),
+            target_vrs: Vec::new(),
+            values: Vec::new(),
+        })
+        .collect();
+    for conn in &sc.connections {
+        let ((sc_name, sv), (tc_name, tv)) = (split(&conn.from)?, split(&conn.to)?);
+        let (si, ti) = (index(sc_name)?, index(tc_name)?);
+        let (svr, sd) = insts[si].var(sv)?;
+        let (tvr, td) = insts[ti].var(tv)?;
+        if sd.causality != Causality::Output || td.causality != Causality::Input {
+            return Err(Error(format!(
+                "connection {} -> {}: expected output -> input",
+                conn.from, conn.to
+            )));
+        }
+        if sd.kind != Kind::Real || td.kind != Kind::Real {
+            return Err(Error(format!(
+                "connection {} -> {}: only Real is supported",
+                conn.from, conn.to
+            )));
+        }
+        let t = &mut transfers[ti];
+        t.sources.push((si, svr));
+        t.target_vrs.push(tvr);
+        t.values.push(0.0);
+    }
+    let transfer = |insts: &mut [Instance], t: &mut Transfer, target: usize| -> Result<()> {
+        if t.target_vrs.is_empty() {
+            return Ok(());
+        }
+        for (slot, &(si, vr)) in t.values.iter_mut().zip(&t.sources) {
+            let mut v = [0.0];
+            let status = insts[si].c.get_real(&[vr], &mut v);
+            insts[si].ok(status, "fmi2GetReal")?;
+            *slot = v[0];
+        }
+        let status = insts[target].c.set_real(&t.target_vrs, &t.values);
+        insts[target].ok(status, "fmi2SetReal of its inputs")
+    };
+    for inst in insts.iter_mut() {
+        let status = inst.c.enter_initialization_mode();
+        inst.ok(status, "fmi2EnterInitializationMode")?;
+    }
+    for (i, t) in transfers.iter_mut().enumerate() {
+        transfer(&mut insts, t, i)?;
+    }
+    for inst in insts.iter_mut() {
+        let status = inst.c.exit_initialization_mode();
+        inst.ok(status, "fmi2ExitInitializationMode")?;
+    }
+    let names = recorded_signals(sc, extra);
+    let mut columns: Vec<(usize, u32)> = Vec::new();
+    for q in &names {
+        let (c, v) = split(q)?;
+        let ci = index(c).map_err(|_| Error(format!("cannot record {q}: no component {c:?}")))?;
+        let (vr, d) = insts[ci].var(v)?;
+        if d.kind != Kind::Real {
+            return Err(Error(format!(
+                "cannot record {q}: only Real signals are recorded"
+            )));
+        }
+        columns.push((ci, vr));
+    }
+    let mut data: Vec<Vec<f64>> = vec![Vec::with_capacity(n + 1); names.len()];
+    let mut sample = |insts: &mut [Instance]| -> Result<()> {
+        for (col, &(ci, vr)) in data.iter_mut().zip(&columns) {
+            let mut v = [0.0];
+            let status = insts[ci].c.get_real(&[vr], &mut v);
+            insts[ci].ok(status, "fmi2GetReal")?;
+            col.push(v[0]);
+        }
+        Ok(())
+    };
+    sample(&mut insts)?;
+    let time: Vec<f64> = (0..=n).map(|k| sc.start_time + h * k as f64).collect();
+    for &t in &time[..n] {
+        for (i, tr) in transfers.iter_mut().enumerate() {
+            transfer(&mut insts, tr, i)?;
+            let status = insts[i].c.do_step(t, h);
+            insts[i].ok(status, &format!("fmi2DoStep at t = {t}"))?;
+        }
+        sample(&mut insts)?;
+    }
+    for inst in insts.iter_mut() {
+        let status = inst.c.terminate();
+        inst.ok(status, "fmi2Terminate")?;
+    }
+    Ok(Run {
+        scenario: sc.id.clone(),
+        time,
+        signals: names.into_iter().zip(data).collect(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scenario(id: &str) -> Scenario {
+        let models = registry::models();
+        crate::scenarios::load(&models)
+            .unwrap()
+            .into_iter()
+            .find(|s| s.id == id)
+            .unwrap()
+    }
+
+    #[test]
+    fn a_scenario_runs_from_its_file_and_records_its_axes() {
+        let models = registry::models();
+        let sc = scenario("servo_sine_pid");
+        let run = run(&sc, &models, &crate::default_root(), &[], &[]).unwrap();
+        let n = n_steps(&sc).unwrap();
+        assert_eq!(run.time.len(), n + 1);
+        let names = recorded_signals(&sc, &[]);
+        assert!(!names.is_empty());
+        for q in &names {
+            assert_eq!(run.signal(q).len(), n + 1, "{q}");
+            assert!(run.signal(q).iter().all(|x| x.is_finite()), "{q}");
+        }
+        let m = run.metrics(&sc).unwrap();
+        // The PID tracks the 60 mm sine: the error is small against the amplitude, not zero.
+        let mu = m["y"]["mean_abs_error"];
+        assert!(mu > 0.0 && mu < 0.006, "{m:?}");
+    }
+
+    #[test]
+    fn an_override_changes_the_run_and_a_bad_one_is_refused() {
+        let models = registry::models();
+        let root = crate::default_root();
+        let sc = scenario("servo_sine_pid");
+        let base = run(&sc, &models, &root, &[], &[])
+            .unwrap()
+            .metrics(&sc)
+            .unwrap();
+        let kp = match registry::find(&models, "servo002_pid").and_then(|e| e.var("kp")) {
+            Some(d) => match fmu_core::Value::initial(d) {
+                fmu_core::Value::Real(x) => x,
+                v => panic!("kp is {v:?}"),
+            },
+            None => panic!("servo002_pid has kp"),
+        };
+        let half = [("controller".into(), "kp".into(), Param::Real(kp / 2.0))];
+        let soft = run(&sc, &models, &root, &half, &[])
+            .unwrap()
+            .metrics(&sc)
+            .unwrap();
+        assert!(
+            soft["y"]["mean_abs_error"] > base["y"]["mean_abs_error"],
+            "{soft:?} {base:?}"
+        );
+        let wrong = [("controller".into(), "no_such".into(), Param::Real(1.0))];
+        let e = run(&sc, &models, &root, &wrong, &[]).unwrap_err().0;
+        assert!(e.contains("no variable \"no_such\""), "{e}");
+        let output = [("plant".into(), "y".into(), Param::Real(1.0))];
+        let e = run(&sc, &models, &root, &output, &[]).unwrap_err().0;
+        assert!(e.contains("cannot be set"), "{e}");
+    }
+}
