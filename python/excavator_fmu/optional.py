@@ -6,6 +6,7 @@ command that needs a missing extra reports it in one line instead of an ImportEr
 
 from __future__ import annotations
 
+import importlib
 from types import ModuleType
 
 
@@ -20,7 +21,9 @@ class MissingExtra(RuntimeError):
 def plots() -> ModuleType:
     """The ``plots`` module (matplotlib, extra ``[plots]``)."""
     try:
-        from . import plots as module
+        # By its name in sys.modules, not as an attribute of the package: the package keeps
+        # the attribute of a module imported once, even after it left sys.modules.
+        module = importlib.import_module(f"{__package__}.plots")
     except ModuleNotFoundError as e:
         if (e.name or "").split(".")[0] == "matplotlib":
             raise MissingExtra("plots", "matplotlib", "plotting") from None
