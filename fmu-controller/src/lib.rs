@@ -45,6 +45,4 @@ pub mod servo002_ac;
 pub mod servo002_backstep;
 pub mod servo002_blbac;
 pub mod servo002_pid;
-#[cfg(test)]
-mod servo_test;
 pub mod units;

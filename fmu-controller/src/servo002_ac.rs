@@ -247,7 +247,15 @@ impl Model for Servo002Ac {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::servo_test::{non_finite, Loop, Outcome, MULTISINE, SINE};
+    use fmu_core::testing::non_finite;
+
+    /// The seed-002 multi-sine 50 sin(5 pi t) + 40 sin(10 pi t) + 20 sin(25 pi t) mm, scaled by
+    /// 0.1 as the scenario `servo_multisine_*` runs it (amplitude m, angular frequency rad/s).
+    const MULTISINE: &[(f64, f64)] = &[
+        (0.005, 5.0 * std::f64::consts::PI),
+        (0.004, 10.0 * std::f64::consts::PI),
+        (0.002, 25.0 * std::f64::consts::PI),
+    ];
 
     #[test]
     fn declarations_are_valid() {
@@ -304,53 +312,6 @@ mod tests {
             (jerk - expect).abs() < 1e-9 * expect.abs().max(1.0),
             "{jerk} vs {expect}"
         );
-    }
-
-    fn run(sines: &'static [(f64, f64)]) -> (Outcome, [f64; 3]) {
-        let mut theta_abs = [0.0f64; 3];
-        let out = Loop::new(sines).run::<Servo002Ac>(
-            |_| {},
-            |_| {},
-            |_, c, _| {
-                for (i, v) in [V::theta_hat1, V::theta_hat2, V::theta_hat3]
-                    .into_iter()
-                    .enumerate()
-                {
-                    theta_abs[i] = theta_abs[i].max(c.real(v).abs());
-                }
-            },
-        );
-        (out, theta_abs)
-    }
-
-    /// The scenario servo_sine_ac by hand (h = ts = 1 ms, on the reference). Measured: max /
-    /// mean / std |e| = 3.13 / 1.17 / 0.94 mm, within Table 2's AC row (4.6490 / 2.3758 /
-    /// 1.1622 mm). (With the jerk held instead of extrapolated by the snap: 6.89 / 3.34 / 2.06
-    /// mm; see the module documentation.) The bounds are the measured values with margin.
-    #[test]
-    fn closed_loop_tracks_the_sine() {
-        let (out, theta) = run(SINE);
-        out.print("AC on servo002, 60 sin(5 pi t) mm");
-        println!("  max |theta_hat| = {theta:?}");
-        assert!(out.whole.max < 4e-3, "{}", out.whole.mm());
-        assert!(out.whole.mean() < 1.6e-3, "{}", out.whole.mm());
-        assert!(out.whole.std_abs() < 1.3e-3, "{}", out.whole.mm());
-        assert!(out.u_max <= 10.0);
-    }
-
-    /// The multi-sine scaled by 0.1. Measured 0.91 / 0.45 / 0.28 mm against Table 3's AC row
-    /// scaled by 0.1 (1.0341 / 0.21917 / 0.26114 mm): the max is met, the mean is twice the
-    /// paper's. (With the jerk held: 21.8 / 12.6 / 6.8 mm, a one-sided transient of the slow
-    /// modes.) The bounds are the measured values with margin; the mean error must stay far
-    /// below the reference's amplitude (7.6 mm).
-    #[test]
-    fn closed_loop_tracks_the_multisine() {
-        let (out, theta) = run(MULTISINE);
-        out.print("AC on servo002, multi-sine x 0.1");
-        println!("  max |theta_hat| = {theta:?}");
-        assert!(out.whole.max < 1.3e-3, "{}", out.whole.mm());
-        assert!(out.whole.mean() < 0.65e-3, "{}", out.whole.mm());
-        assert!(out.whole.std_abs() < 0.4e-3, "{}", out.whole.mm());
     }
 
     /// The sampled law's local error over one hold interval T from a point of the design
@@ -432,32 +393,6 @@ mod tests {
             ratio > 400.0 && snap_1ms.abs() < 0.05 * held_1ms.abs(),
             "{ratio}"
         );
-    }
-
-    /// Bounded estimates, and the right sign when the plant's friction is twice the nominal
-    /// (a2 = 4 beta_e C_t/V_t + B/m grows by 5 1/s).
-    #[test]
-    fn adaptive_estimates_stay_bounded() {
-        let (_, theta) = run(SINE);
-        assert!(
-            theta.iter().zip([4e6, 1e4, 200.0]).all(|(t, m)| *t < m),
-            "{theta:?}"
-        );
-        let mut last = [0.0; 3];
-        let out = Loop::new(SINE).run::<Servo002Ac>(
-            |_| {},
-            |p| p.set_real(fmu_plant::servo002::V::b_visc, 2000.0),
-            |_, c, _| {
-                last = [
-                    c.real(V::theta_hat1),
-                    c.real(V::theta_hat2),
-                    c.real(V::theta_hat3),
-                ]
-            },
-        );
-        out.print("AC, plant B = 2000 N.s/m");
-        println!("  theta_hat = {last:?}");
-        assert!(last.iter().all(|t| t.is_finite()));
     }
 
     #[test]

@@ -381,7 +381,7 @@ impl Model for Servo002Blbac {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::servo_test::{non_finite, Loop, Outcome, MULTISINE, SINE};
+    use fmu_core::testing::non_finite;
     use fmu_core::VariableSet;
 
     #[test]
@@ -427,119 +427,6 @@ mod tests {
         for n in ["kcl", "kcu", "z1", "barrier", "theta_hat1", "theta_hat2"] {
             assert!(V::DECLS.iter().any(|d| d.name == n), "{n}");
         }
-    }
-
-    /// What the loop shows of the BLBAC: the largest barrier value, whether y ever left the
-    /// constraint, the estimate's range, the largest barrier flag.
-    #[derive(Debug, Default)]
-    struct Seen {
-        barrier: f64,
-        violations: usize,
-        min_margin: f64,
-        theta_abs: [f64; 2],
-        flags: i32,
-    }
-
-    fn run(sines: &'static [(f64, f64)], set: impl Fn(&mut Values<V>)) -> (Outcome, Seen) {
-        let mut seen = Seen {
-            min_margin: f64::INFINITY,
-            ..Seen::default()
-        };
-        let out = Loop::new(sines).run::<Servo002Blbac>(
-            set,
-            |_| {},
-            |_, c, p| {
-                let y = p.real(fmu_plant::servo002::V::y);
-                let (lo, hi) = (c.real(V::kcl), c.real(V::kcu));
-                if !(lo < y && y < hi) {
-                    seen.violations += 1;
-                }
-                seen.min_margin = seen.min_margin.min(y - lo).min(hi - y);
-                seen.barrier = seen.barrier.max(c.real(V::barrier));
-                seen.flags |= c.integer(V::barrier_flags);
-                for (i, v) in [V::theta_hat1, V::theta_hat2].into_iter().enumerate() {
-                    seen.theta_abs[i] = seen.theta_abs[i].max(c.real(v).abs());
-                }
-            },
-        );
-        (out, seen)
-    }
-
-    /// The scenario servo_sine_blbac by hand (h = ts = 1 ms, start on the reference).
-    /// Measured max / mean / std |e| = 0.145 / 0.082 / 0.045 mm, far inside Table 2's BLBAC row
-    /// (3.6420 / 1.2018 / 0.6657 mm); the bounds are the measured values with margin. The
-    /// barrier is never left.
-    #[test]
-    fn closed_loop_tracks_the_sine_inside_the_barrier() {
-        let (out, seen) = run(SINE, |_| {});
-        out.print("BLBAC on servo002, 60 sin(5 pi t) mm");
-        println!("  {seen:?}");
-        assert!(out.whole.max < 0.3e-3, "{}", out.whole.mm());
-        assert!(out.whole.mean() < 0.15e-3, "{}", out.whole.mm());
-        assert!(out.whole.std_abs() < 0.1e-3, "{}", out.whole.mm());
-        assert!(out.u_max <= 10.0);
-        assert_eq!(seen.violations, 0);
-        assert_eq!(seen.flags, 0, "a barrier was left: {:?}", out.events);
-        // The constraint is 20 mm away from the reference at its closest.
-        assert!(seen.min_margin > 0.015, "{seen:?}");
-        assert!(seen.barrier < 1e-3, "{seen:?}");
-        assert!(
-            out.events.iter().all(|e| !e.contains("barrier")),
-            "{:?}",
-            out.events
-        );
-    }
-
-    /// The multi-sine (scaled by 0.1) with the scenario's constant constraint -12.5 / +15 mm.
-    /// Measured 0.189 / 0.034 / 0.030 mm (the largest error in the first steps, where the
-    /// reference starts with a jerk of 1.1e3 m/s3).
-    #[test]
-    fn closed_loop_tracks_the_multisine() {
-        let (out, seen) = run(MULTISINE, |v| {
-            v.set_real(V::kcl_a, -0.0125);
-            v.set_real(V::kcl_b, 0.0);
-            v.set_real(V::kcu_a, 0.015);
-            v.set_real(V::kcu_b, 0.0);
-        });
-        out.print("BLBAC on servo002, multi-sine x 0.1");
-        println!("  {seen:?}");
-        assert_eq!(seen.violations, 0);
-        assert_eq!(seen.flags, 0, "{:?}", out.events);
-        // Inside Table 3's BLBAC row scaled by 0.1 (0.7453 / 0.15223 / 0.16674 mm).
-        assert!(out.whole.max < 0.5e-3, "{}", out.whole.mm());
-        assert!(out.whole.mean() < 0.1e-3, "{}", out.whole.mm());
-        assert!(out.whole.std_abs() < 0.08e-3, "{}", out.whole.mm());
-        assert!(seen.min_margin > 4e-3, "{seen:?}");
-    }
-
-    /// The estimates stay bounded (and tiny: the nominal model is the plant, and with p = 2 the
-    /// law is cubic in the small errors) on both references. With a plant whose friction is
-    /// twice the nominal (dB/m = 5 1/s) and a large gamma2 the estimate finds it.
-    #[test]
-    fn adaptive_estimates_stay_bounded() {
-        for sines in [SINE, MULTISINE] {
-            let (_, seen) = run(sines, |v| {
-                v.set_real(V::kcl_a, -0.1);
-                v.set_real(V::kcl_b, 0.0);
-                v.set_real(V::kcu_a, 0.12);
-                v.set_real(V::kcu_b, 0.0);
-            });
-            println!("nominal plant: |theta_hat| <= {:?}", seen.theta_abs);
-            assert!(
-                seen.theta_abs[0] < 1e-3 && seen.theta_abs[1] < 1e-3,
-                "{seen:?}"
-            );
-        }
-        let mut theta = [0.0; 2];
-        let out = Loop::new(SINE).run::<Servo002Blbac>(
-            |v| v.set_real(V::gamma2, 2e6),
-            |p| p.set_real(fmu_plant::servo002::V::b_visc, 2000.0),
-            |_, c, _| theta = [c.real(V::theta_hat1), c.real(V::theta_hat2)],
-        );
-        out.print("BLBAC, plant B = 2000 N.s/m, gamma2 = 2e6");
-        println!("  theta_hat = {theta:?}");
-        assert!((theta[1] - 5.0).abs() < 1.0, "{theta:?}");
-        assert!(theta[0].abs() < 1.0, "{theta:?}");
     }
 
     /// A clone taken mid-run (what fmi2GetFMUstate stores) and a serialised copy continue bit
@@ -637,25 +524,6 @@ mod tests {
                 }
             }
         }
-    }
-
-    /// Under a Jacobi master (the plant applies each command one step late, as in libcosim)
-    /// the law's timing is off by a step and the errors grow a hundredfold (17 mm); t_delay = h
-    /// predicts across the delay and brings them back to 0.35 mm.
-    #[test]
-    fn t_delay_compensates_a_jacobi_master() {
-        let jacobi = Loop {
-            jacobi: true,
-            ..Loop::new(SINE)
-        };
-        let late = jacobi.run::<Servo002Blbac>(|_| {}, |_| {}, |_, _, _| {});
-        late.print("BLBAC, Jacobi coupling, t_delay = 0");
-        let compensated =
-            jacobi.run::<Servo002Blbac>(|v| v.set_real(V::t_delay, 1e-3), |_| {}, |_, _, _| {});
-        compensated.print("BLBAC, Jacobi coupling, t_delay = 1 ms");
-        assert!(late.whole.max > 5e-3, "{}", late.whole.mm());
-        // Measured 0.35 mm (0.145 mm with the command applied at once).
-        assert!(compensated.whole.max < 0.5e-3, "{}", compensated.whole.mm());
     }
 
     /// Back inside after leaving: the flag clears and an event says so.

@@ -399,7 +399,6 @@ impl Model for Servo002Pid {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::servo_test::{Loop, Stats, SINE};
 
     type Run = fmu_core::testing::Run<Servo002Pid>;
 
@@ -755,79 +754,5 @@ mod tests {
             assert_eq!(&s.values, expected, "k = {k}");
         }
         assert_eq!(s.model, r.model);
-    }
-
-    /// Bounds on |e| after the start-up transient (t > 0.2 s), for the default controller on
-    /// the default plant. Measured (h = ts = 1 ms): max 2.34 mm, mean 1.36 mm, rms 1.54 mm;
-    /// P only gives a max of 7.7 mm, kp / 2 4.6 mm, the derivative on the measurement 12.4 mm.
-    const BOUND_AFTER: f64 = 3.5e-3;
-    const BOUND_MEAN: f64 = 2.0e-3;
-    /// Over the whole run, including the start, where the reference starts at 0.94 m/s with the
-    /// load at rest and the command saturates (measured max 14.9 mm): a sanity bound.
-    const BOUND_WHOLE: f64 = 20e-3;
-
-    /// The scenario `servo_sine_pid` run by hand (crate::servo_test), but from rest: reference,
-    /// this controller and the seed-002 plant, coupled as the scenario master does (controller,
-    /// plant, reference; h = 1 ms), on x_d = 60 sin(5 pi t) mm for 2 s. Returns the |e|
-    /// statistics after 0.2 s and over the run, and the largest |u|.
-    fn closed_loop(set: impl Fn(&mut Values<V>)) -> (Stats, Stats, f64) {
-        let out = Loop::new(SINE)
-            .starting_at_rest()
-            .run::<Servo002Pid>(set, |_| {}, |_, _, _| {});
-        (out.after, out.whole, out.u_max)
-    }
-
-    /// The paper's PID tracks its sine on the seed-002 plant. The paper reports Me = 5.95 mm,
-    /// mean 3.19 mm for its (different, Table 1) plant; the bound here is what this plant and
-    /// controller achieve with margin, and far below what a broken loop gives (see the next
-    /// test: P only, or the wrong sign, or no derivative, all fail it).
-    #[test]
-    fn closed_loop_tracks_the_002_sine() {
-        let (after, whole, u_max) = closed_loop(|_| {});
-        println!(
-            "PID on servo002, 60 sin(5 pi t) mm, h = ts = 1 ms:\n  after 0.2 s: max|e| = {:.4} mm, \
-             mean|e| = {:.4} mm, rms = {:.4} mm\n  whole run:   max|e| = {:.4} mm, mean|e| = {:.4} \
-             mm, rms = {:.4} mm\n  max|u| = {:.3} V",
-            after.max * 1e3,
-            after.mean() * 1e3,
-            after.rms() * 1e3,
-            whole.max * 1e3,
-            whole.mean() * 1e3,
-            whole.rms() * 1e3,
-            u_max
-        );
-        assert!(after.max < BOUND_AFTER, "max|e| = {} m", after.max);
-        assert!(after.mean() < BOUND_MEAN, "mean|e| = {} m", after.mean());
-        assert!(
-            whole.max < BOUND_WHOLE,
-            "max|e| = {} m over the run",
-            whole.max
-        );
-        assert!(u_max <= U_RATED);
-    }
-
-    /// The bounds are not tautological: halving kp, dropping I and D, or taking the
-    /// derivative on the measurement only (losing the reference velocity) all break them.
-    #[test]
-    fn weaker_controllers_fail_the_bound() {
-        let p_only = closed_loop(|v| {
-            v.set_real(V::ki, 0.0);
-            v.set_real(V::kd, 0.0);
-        });
-        let half_kp = closed_loop(|v| v.set_real(V::kp, 1000.0));
-        let on_measurement =
-            closed_loop(|v| v.set_integer(V::derivative_source, DERIVATIVE_ON_MEASUREMENT));
-        for (name, (after, _, _)) in [
-            ("P only", p_only),
-            ("kp / 2", half_kp),
-            ("derivative on measurement", on_measurement),
-        ] {
-            println!(
-                "{name}: max|e| = {:.3} mm, mean|e| = {:.3} mm after 0.2 s",
-                after.max * 1e3,
-                after.mean() * 1e3
-            );
-            assert!(after.max > BOUND_AFTER, "{name}: {}", after.max);
-        }
     }
 }

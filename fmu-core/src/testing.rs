@@ -2,7 +2,7 @@
 //! (instantiate, initialise, step, read), without the C ABI and without resources. Every
 //! failure panics with the model's message, which is what a test wants.
 
-use crate::{Ctx, Model, Values};
+use crate::{Ctx, Model, Value, Values, VariableSet};
 
 /// One instance of `M` with its variable values, the events it logged and its time.
 pub struct Run<M: Model> {
@@ -46,4 +46,16 @@ impl<M: Model> Run<M> {
     pub fn get(&self, v: M::Var) -> f64 {
         self.values.real(v)
     }
+}
+
+/// Every Real variable of `v` that is not finite, as `name = value`.
+pub fn non_finite<V: VariableSet>(v: &Values<V>) -> Vec<String> {
+    V::DECLS
+        .iter()
+        .enumerate()
+        .filter_map(|(vr, d)| match v.get(vr) {
+            Some(Value::Real(x)) if !x.is_finite() => Some(format!("{} = {x}", d.name)),
+            _ => None,
+        })
+        .collect()
 }

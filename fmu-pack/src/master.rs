@@ -28,6 +28,35 @@ use fmu_core::{Causality, Kind, Var};
 use std::collections::BTreeMap;
 use std::path::Path;
 
+/// How to run: overrides, extra signals, coupling, logging.
+#[derive(Debug, Clone, Default)]
+pub struct Setup {
+    /// (component, variable, value) applied after the scenario's parameters.
+    pub overrides: Vec<(String, String, Param)>,
+    /// Signals (`component.variable`, Real or Integer) recorded besides the axes'.
+    pub extra: Vec<String>,
+    /// Jacobi coupling (every component steps on the outputs of the previous communication
+    /// point, as libcosim), with the scenario's `jacobi_parameters` applied before the
+    /// overrides; otherwise the harness's Gauss-Seidel order.
+    pub jacobi: bool,
+    /// Debug logging on in every instance, so that the run's log holds the models' events.
+    pub log_events: bool,
+}
+
+impl Setup {
+    /// Overrides given as (component, variable, value).
+    pub fn with(mut self, component: &str, variable: &str, value: Param) -> Setup {
+        self.overrides
+            .push((component.to_owned(), variable.to_owned(), value));
+        self
+    }
+    /// Extra recorded signals.
+    pub fn record(mut self, signals: &[&str]) -> Setup {
+        self.extra.extend(signals.iter().map(|s| s.to_string()));
+        self
+    }
+}
+
 /// A recorded run.
 #[derive(Debug, Clone)]
 pub struct Run {
@@ -37,6 +66,8 @@ pub struct Run {
     pub time: Vec<f64>,
     /// Each recorded signal (`component.variable`), one value per communication point.
     pub signals: BTreeMap<String, Vec<f64>>,
+    /// What the instances logged, as (component, record), in order.
+    pub log: Vec<(String, fmu_core::host::LogRecord)>,
 }
 
 impl Signals for Run {
@@ -188,6 +219,17 @@ pub fn run(
     overrides: &[(String, String, Param)],
     extra: &[String],
 ) -> Result<Run> {
+    let setup = Setup {
+        overrides: overrides.to_vec(),
+        extra: extra.to_vec(),
+        ..Setup::default()
+    };
+    run_with(sc, models, root, &setup)
+}
+
+/// Runs `sc` in-process as `setup` says (see [`run`] and [`Setup`]).
+pub fn run_with(sc: &Scenario, models: &[Entry], root: &Path, setup: &Setup) -> Result<Run> {
+    let (overrides, extra) = (&setup.overrides, &setup.extra);
     let n = n_steps(sc)?;
     let h = sc.step;
     let mut insts: Vec<Instance> = Vec::new();
@@ -201,12 +243,17 @@ pub fn run(
             .ok_or_else(|| Error(format!("{name}: model {:?} is not registered", comp.model)))?;
         let mut inst = Instance {
             name: name.clone(),
-            c: entry.host(name, root)?,
+            c: entry.host(name, root, setup.log_events)?,
         };
         let status = inst.c.setup_experiment(sc.start_time, Some(sc.stop_time));
         inst.ok(status, "fmi2SetupExperiment")?;
         for (var, value) in &comp.parameters {
             inst.set(var, value)?;
+        }
+        if setup.jacobi {
+            for (_, var, value) in sc.jacobi_parameters.iter().filter(|(c, _, _)| c == name) {
+                inst.set(var, value)?;
+            }
         }
         for (_, var, value) in overrides.iter().filter(|(c, _, _)| c == name) {
             inst.set(var, value)?;
@@ -254,15 +301,20 @@ pub fn run(
         t.target_vrs.push(tvr);
         t.values.push(0.0);
     }
-    let transfer = |insts: &mut [Instance], t: &mut Transfer, target: usize| -> Result<()> {
-        if t.target_vrs.is_empty() {
-            return Ok(());
-        }
+    // Reads a component's connected inputs from its sources' current outputs.
+    let read = |insts: &mut [Instance], t: &mut Transfer| -> Result<()> {
         for (slot, &(si, vr)) in t.values.iter_mut().zip(&t.sources) {
             let mut v = [0.0];
             let status = insts[si].c.get_real(&[vr], &mut v);
             insts[si].ok(status, "fmi2GetReal")?;
             *slot = v[0];
+        }
+        Ok(())
+    };
+    // Sets them, in one fmi2SetReal.
+    let write = |insts: &mut [Instance], t: &Transfer, target: usize| -> Result<()> {
+        if t.target_vrs.is_empty() {
+            return Ok(());
         }
         let status = insts[target].c.set_real(&t.target_vrs, &t.values);
         insts[target].ok(status, "fmi2SetReal of its inputs")
@@ -272,44 +324,69 @@ pub fn run(
         inst.ok(status, "fmi2EnterInitializationMode")?;
     }
     for (i, t) in transfers.iter_mut().enumerate() {
-        transfer(&mut insts, t, i)?;
+        read(&mut insts, t)?;
+        write(&mut insts, t, i)?;
     }
     for inst in insts.iter_mut() {
         let status = inst.c.exit_initialization_mode();
         inst.ok(status, "fmi2ExitInitializationMode")?;
     }
     let names = recorded_signals(sc, extra);
-    let mut columns: Vec<(usize, u32)> = Vec::new();
+    let mut columns: Vec<(usize, u32, Kind)> = Vec::new();
     for q in &names {
         let (c, v) = split(q)?;
         let ci = index(c).map_err(|_| Error(format!("cannot record {q}: no component {c:?}")))?;
         let (vr, d) = insts[ci].var(v)?;
-        if d.kind != Kind::Real {
+        if !matches!(d.kind, Kind::Real | Kind::Integer) {
             return Err(Error(format!(
-                "cannot record {q}: only Real signals are recorded"
+                "cannot record {q}: only Real and Integer signals are recorded"
             )));
         }
-        columns.push((ci, vr));
+        columns.push((ci, vr, d.kind));
     }
     let mut data: Vec<Vec<f64>> = vec![Vec::with_capacity(n + 1); names.len()];
-    let mut sample = |insts: &mut [Instance]| -> Result<()> {
-        for (col, &(ci, vr)) in data.iter_mut().zip(&columns) {
-            let mut v = [0.0];
-            let status = insts[ci].c.get_real(&[vr], &mut v);
-            insts[ci].ok(status, "fmi2GetReal")?;
-            col.push(v[0]);
+    let mut log = Vec::new();
+    let mut sample = |insts: &mut [Instance],
+                      log: &mut Vec<(String, fmu_core::host::LogRecord)>|
+     -> Result<()> {
+        for (col, &(ci, vr, kind)) in data.iter_mut().zip(&columns) {
+            let (status, x) = if kind == Kind::Integer {
+                let mut v = [0];
+                (insts[ci].c.get_integer(&[vr], &mut v), f64::from(v[0]))
+            } else {
+                let mut v = [0.0];
+                (insts[ci].c.get_real(&[vr], &mut v), v[0])
+            };
+            insts[ci].ok(status, "fmi2Get*")?;
+            col.push(x);
+        }
+        for inst in insts.iter_mut() {
+            log.extend(
+                inst.c
+                    .take_log()
+                    .into_iter()
+                    .map(|r| (inst.name.clone(), r)),
+            );
         }
         Ok(())
     };
-    sample(&mut insts)?;
+    sample(&mut insts, &mut log)?;
     let time: Vec<f64> = (0..=n).map(|k| sc.start_time + h * k as f64).collect();
     for &t in &time[..n] {
+        if setup.jacobi {
+            for t in transfers.iter_mut() {
+                read(&mut insts, t)?;
+            }
+        }
         for (i, tr) in transfers.iter_mut().enumerate() {
-            transfer(&mut insts, tr, i)?;
+            if !setup.jacobi {
+                read(&mut insts, tr)?;
+            }
+            write(&mut insts, tr, i)?;
             let status = insts[i].c.do_step(t, h);
             insts[i].ok(status, &format!("fmi2DoStep at t = {t}"))?;
         }
-        sample(&mut insts)?;
+        sample(&mut insts, &mut log)?;
     }
     for inst in insts.iter_mut() {
         let status = inst.c.terminate();
@@ -319,6 +396,7 @@ pub fn run(
         scenario: sc.id.clone(),
         time,
         signals: names.into_iter().zip(data).collect(),
+        log,
     })
 }
 

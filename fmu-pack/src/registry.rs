@@ -97,10 +97,11 @@ impl Entry {
     pub fn check(&self) -> Result<()> {
         (self.check)().map_err(Error)
     }
-    /// An in-process instance named `name`, with the model's resource folder under `root`.
-    pub fn host(&self, name: &str, root: &Path) -> Result<Box<dyn Component>> {
+    /// An in-process instance named `name`, with the model's resource folder under `root` and
+    /// debug logging on or off.
+    pub fn host(&self, name: &str, root: &Path, logging_on: bool) -> Result<Box<dyn Component>> {
         let resources = self.resource_dir(root);
-        (self.host)(name, resources.as_deref(), false).map_err(|e| {
+        (self.host)(name, resources.as_deref(), logging_on).map_err(|e| {
             Error(format!(
                 "{name} ({}): the instantiation failed: {e}",
                 self.identifier()

@@ -4,7 +4,7 @@
 //! payload and the start come from the file, and a test changes only what it is about (an
 //! override) and reads what it checks (extra recorded signals).
 
-use fmu_pack::master::{self, Run};
+use fmu_pack::master::{self, Run, Setup};
 use fmu_pack::registry::{self, Entry};
 use fmu_pack::scenario::{Param, Scenario};
 
@@ -30,6 +30,46 @@ fn run(id: &str, overrides: &[(&str, &str, Param)], extra: &[&str]) -> (Scenario
     let run = master::run(&sc, &models, &fmu_pack::default_root(), &overrides, &extra)
         .unwrap_or_else(|e| panic!("{id}: {e}"));
     (sc, run)
+}
+
+/// Runs scenario `id` as `setup` says.
+fn run_setup(id: &str, setup: Setup) -> (Scenario, Run) {
+    let models = registry::models();
+    let sc = scenario(&models, id);
+    let run = master::run_with(&sc, &models, &fmu_pack::default_root(), &setup)
+        .unwrap_or_else(|e| panic!("{id}: {e}"));
+    (sc, run)
+}
+
+/// |e| statistics of `measured − reference` over the recorded points after `after` seconds
+/// (t0 included when `after` < 0): max, mean and the spread of |e| (seed 002's M_e, μ, σ).
+#[derive(Debug, Clone, Copy)]
+struct Stats {
+    max: f64,
+    mean: f64,
+    std_abs: f64,
+}
+
+fn stats(run: &Run, reference: &str, measured: &str, after: f64) -> Stats {
+    let e: Vec<f64> = run
+        .signal(measured)
+        .iter()
+        .zip(run.signal(reference))
+        .zip(&run.time)
+        .filter(|(_, &t)| t > after + 1e-9)
+        .map(|((y, r), _)| (y - r).abs())
+        .collect();
+    let n = e.len() as f64;
+    let mean = e.iter().sum::<f64>() / n;
+    Stats {
+        max: e.iter().fold(0.0, |m: f64, x| m.max(*x)),
+        mean,
+        std_abs: (e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt(),
+    }
+}
+
+fn max_abs(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m: f64, v| m.max(v.abs()))
 }
 
 fn metric(sc: &Scenario, run: &Run, axis: &str, name: &str) -> f64 {
@@ -89,4 +129,276 @@ fn boom003_arc_beats_pid_and_ablation_within_bounds() {
         nodbi_override.signal("controller.theta_meas"),
         nodbi.signal("controller.theta_meas")
     );
+}
+
+// ----- seed 002: the servo's PID, BLBAC and AC on servo002 --------------------------------
+
+/// Seed 002's |e| of the scenario's one axis.
+fn servo_stats(run: &Run, after: f64) -> Stats {
+    stats(run, "reference.r", "plant.y", after)
+}
+
+/// The PID scenario from rest (no start velocity or load pressure), with `setup`'s changes.
+fn pid_from_rest(setup: Setup) -> Run {
+    let setup = setup
+        .with("plant", "y_dot_start", Param::Real(0.0))
+        .with("plant", "p_load_start", Param::Real(0.0))
+        .record(&["controller.u"]);
+    run_setup("servo_sine_pid", setup).1
+}
+
+/// Bounds on |e| after the start-up transient (t > 0.2 s) of the PID from rest. Measured
+/// (h = ts = 1 ms) in the earlier hand-written loop: max 2.34 mm, mean 1.36 mm; P only gives a
+/// max of 7.7 mm, kp / 2 4.6 mm, the derivative on the measurement 12.4 mm.
+const PID_BOUND_AFTER: f64 = 3.5e-3;
+const PID_BOUND_MEAN: f64 = 2.0e-3;
+/// Over the whole run, including the start, where the reference starts at 0.94 m/s with the
+/// load at rest and the command saturates (measured max 14.9 mm): a sanity bound.
+const PID_BOUND_WHOLE: f64 = 20e-3;
+
+/// The paper's PID tracks its sine on the seed-002 plant from rest; the bound is what this
+/// plant and controller achieve with margin (the paper reports Me = 5.95 mm for its plant).
+#[test]
+fn servo002_pid_tracks_the_sine_from_rest() {
+    let run = pid_from_rest(Setup::default());
+    let (after, whole) = (servo_stats(&run, 0.2), servo_stats(&run, -1.0));
+    println!("PID from rest: after 0.2 s {after:?}; whole run {whole:?}");
+    assert!(after.max < PID_BOUND_AFTER, "{after:?}");
+    assert!(after.mean < PID_BOUND_MEAN, "{after:?}");
+    assert!(whole.max < PID_BOUND_WHOLE, "{whole:?}");
+    assert!(max_abs(run.signal("controller.u")) <= 10.0);
+}
+
+/// The bounds are not tautological: halving kp, dropping I and D, or taking the derivative
+/// on the measurement only (losing the reference velocity) all break them.
+#[test]
+fn servo002_weaker_pids_fail_the_bound() {
+    let kp = Param::Real(1000.0);
+    for (name, setup) in [
+        (
+            "P only",
+            Setup::default()
+                .with("controller", "ki", Param::Real(0.0))
+                .with("controller", "kd", Param::Real(0.0)),
+        ),
+        ("kp / 2", Setup::default().with("controller", "kp", kp)),
+        (
+            "derivative on the measurement",
+            Setup::default().with("controller", "derivative_source", Param::Integer(2)),
+        ),
+    ] {
+        let after = servo_stats(&pid_from_rest(setup), 0.2);
+        println!("{name}: {after:?}");
+        assert!(after.max > PID_BOUND_AFTER, "{name}: {after:?}");
+    }
+}
+
+/// What a BLBAC run saw at every communication point: barrier violations of y against the
+/// constraint, the smallest margin to it, the largest barrier term, the flags, the estimates.
+#[derive(Debug)]
+struct Seen {
+    violations: usize,
+    min_margin: f64,
+    barrier: f64,
+    flags: i64,
+    theta_abs: [f64; 2],
+}
+
+const BLBAC_SIGNALS: [&str; 7] = [
+    "controller.kcl",
+    "controller.kcu",
+    "controller.barrier",
+    "controller.barrier_flags",
+    "controller.theta_hat1",
+    "controller.theta_hat2",
+    "controller.u",
+];
+
+fn blbac_seen(run: &Run) -> Seen {
+    let y = run.signal("plant.y");
+    let (lo, hi) = (run.signal("controller.kcl"), run.signal("controller.kcu"));
+    // From the first step on (the controller's outputs at t0 are its initialisation's).
+    let k = 1..y.len();
+    Seen {
+        violations: k
+            .clone()
+            .filter(|&i| !(lo[i] < y[i] && y[i] < hi[i]))
+            .count(),
+        min_margin: k
+            .clone()
+            .map(|i| (y[i] - lo[i]).min(hi[i] - y[i]))
+            .fold(f64::INFINITY, f64::min),
+        barrier: max_abs(&run.signal("controller.barrier")[1..]),
+        flags: run.signal("controller.barrier_flags")[1..]
+            .iter()
+            .fold(0, |f, x| f | *x as i64),
+        theta_abs: [
+            max_abs(run.signal("controller.theta_hat1")),
+            max_abs(run.signal("controller.theta_hat2")),
+        ],
+    }
+}
+
+fn blbac(id: &str, setup: Setup) -> (Run, Seen) {
+    let setup = Setup {
+        log_events: true,
+        ..setup
+    }
+    .record(&BLBAC_SIGNALS);
+    let run = run_setup(id, setup).1;
+    let seen = blbac_seen(&run);
+    (run, seen)
+}
+
+/// The BLBAC on the sine (h = ts = 1 ms, on the reference): far inside Table 2's BLBAC row
+/// (3.6420 / 1.2018 / 0.6657 mm; measured in the earlier hand-written loop 0.145 / 0.082 /
+/// 0.045 mm, and the bounds are those with margin), and the barrier is never left.
+#[test]
+fn servo002_blbac_tracks_the_sine_inside_the_barrier() {
+    let (run, seen) = blbac("servo_sine_blbac", Setup::default());
+    let whole = servo_stats(&run, -1.0);
+    println!("BLBAC, sine: {whole:?}; {seen:?}");
+    assert!(whole.max < 0.3e-3, "{whole:?}");
+    assert!(whole.mean < 0.15e-3, "{whole:?}");
+    assert!(whole.std_abs < 0.1e-3, "{whole:?}");
+    assert!(max_abs(run.signal("controller.u")) <= 10.0);
+    assert_eq!(seen.violations, 0);
+    assert_eq!(seen.flags, 0, "a barrier was left: {:?}", run.log);
+    // The constraint is 20 mm away from the reference at its closest.
+    assert!(seen.min_margin > 0.015, "{seen:?}");
+    assert!(seen.barrier < 1e-3, "{seen:?}");
+    assert!(
+        run.log.iter().all(|(_, r)| !r.message.contains("barrier")),
+        "{:?}",
+        run.log
+    );
+}
+
+/// The multi-sine (scaled by 0.1) with the scenario's constant constraint −12.5 / +15 mm:
+/// inside Table 3's BLBAC row scaled by 0.1 (0.7453 / 0.15223 / 0.16674 mm; measured in the
+/// earlier loop 0.189 / 0.034 / 0.030 mm).
+#[test]
+fn servo002_blbac_tracks_the_multisine() {
+    let (run, seen) = blbac("servo_multisine_blbac", Setup::default());
+    let whole = servo_stats(&run, -1.0);
+    println!("BLBAC, multi-sine: {whole:?}; {seen:?}");
+    assert_eq!(seen.violations, 0);
+    assert_eq!(seen.flags, 0, "{:?}", run.log);
+    assert!(whole.max < 0.5e-3, "{whole:?}");
+    assert!(whole.mean < 0.1e-3, "{whole:?}");
+    assert!(whole.std_abs < 0.08e-3, "{whole:?}");
+    assert!(seen.min_margin > 4e-3, "{seen:?}");
+}
+
+/// The estimates stay tiny on the nominal plant (with p = 2 the law is cubic in the small
+/// errors), with the multi-sine's constant constraint on both references; with a plant whose
+/// friction is twice the nominal (dB/m = 5 1/s) and a large gamma2 the estimate finds it.
+#[test]
+fn servo002_blbac_estimates_stay_bounded() {
+    let constant = || {
+        Setup::default()
+            .with("controller", "kcl_a", Param::Real(-0.1))
+            .with("controller", "kcl_b", Param::Real(0.0))
+            .with("controller", "kcu_a", Param::Real(0.12))
+            .with("controller", "kcu_b", Param::Real(0.0))
+    };
+    for id in ["servo_sine_blbac", "servo_multisine_blbac"] {
+        let (_, seen) = blbac(id, constant());
+        println!("{id}, nominal plant: |theta_hat| <= {:?}", seen.theta_abs);
+        assert!(
+            seen.theta_abs[0] < 1e-3 && seen.theta_abs[1] < 1e-3,
+            "{seen:?}"
+        );
+    }
+    let (run, _) = blbac(
+        "servo_sine_blbac",
+        Setup::default()
+            .with("controller", "gamma2", Param::Real(2e6))
+            .with("plant", "b_visc", Param::Real(2000.0)),
+    );
+    let last = |s: &str| *run.signal(s).last().unwrap();
+    let theta = [last("controller.theta_hat1"), last("controller.theta_hat2")];
+    println!("BLBAC, plant B = 2000 N.s/m, gamma2 = 2e6: theta_hat = {theta:?}");
+    assert!((theta[1] - 5.0).abs() < 1.0, "{theta:?}");
+    assert!(theta[0].abs() < 1.0, "{theta:?}");
+}
+
+/// Under a Jacobi master (the plant applies each command one step late, as in libcosim) the
+/// law's timing is off by a step and the errors grow a hundredfold; the scenario's Jacobi
+/// parameter t_delay = h predicts across the delay and brings them back (measured in the
+/// earlier loop 17 mm and 0.35 mm).
+#[test]
+fn servo002_blbac_t_delay_compensates_a_jacobi_master() {
+    let jacobi = Setup {
+        jacobi: true,
+        ..Setup::default()
+    };
+    let late = run_setup(
+        "servo_sine_blbac",
+        jacobi
+            .clone()
+            .with("controller", "t_delay", Param::Real(0.0)),
+    )
+    .1;
+    let compensated = run_setup("servo_sine_blbac", jacobi).1;
+    let (late, compensated) = (servo_stats(&late, -1.0), servo_stats(&compensated, -1.0));
+    println!("BLBAC in a Jacobi master: t_delay = 0 {late:?}; t_delay = h {compensated:?}");
+    assert!(late.max > 5e-3, "{late:?}");
+    assert!(compensated.max < 0.5e-3, "{compensated:?}");
+}
+
+const AC_ESTIMATES: [&str; 4] = [
+    "controller.theta_hat1",
+    "controller.theta_hat2",
+    "controller.theta_hat3",
+    "controller.u",
+];
+
+/// The AC on the sine (h = ts = 1 ms, on the reference): within Table 2's AC row (4.6490 /
+/// 2.3758 / 1.1622 mm; measured in the earlier loop 3.13 / 1.17 / 0.94 mm, the bounds are those
+/// with margin).
+#[test]
+fn servo002_ac_tracks_the_sine() {
+    let (_, run) = run_setup("servo_sine_ac", Setup::default().record(&AC_ESTIMATES));
+    let whole = servo_stats(&run, -1.0);
+    println!("AC, sine: {whole:?}");
+    assert!(whole.max < 4e-3, "{whole:?}");
+    assert!(whole.mean < 1.6e-3, "{whole:?}");
+    assert!(whole.std_abs < 1.3e-3, "{whole:?}");
+    assert!(max_abs(run.signal("controller.u")) <= 10.0);
+    // Bounded estimates.
+    for (s, m) in AC_ESTIMATES[..3].iter().zip([4e6, 1e4, 200.0]) {
+        assert!(
+            max_abs(run.signal(s)) < m,
+            "{s}: {}",
+            max_abs(run.signal(s))
+        );
+    }
+}
+
+/// The multi-sine scaled by 0.1 against Table 3's AC row scaled by 0.1 (1.0341 / 0.21917 /
+/// 0.26114 mm; measured in the earlier loop 0.91 / 0.45 / 0.28 mm: the max is met, the mean is
+/// twice the paper's). The bounds are those with margin.
+#[test]
+fn servo002_ac_tracks_the_multisine() {
+    let (_, run) = run_setup("servo_multisine_ac", Setup::default());
+    let whole = servo_stats(&run, -1.0);
+    println!("AC, multi-sine: {whole:?}");
+    assert!(whole.max < 1.3e-3, "{whole:?}");
+    assert!(whole.mean < 0.65e-3, "{whole:?}");
+    assert!(whole.std_abs < 0.4e-3, "{whole:?}");
+}
+
+/// With a plant whose friction is twice the nominal the AC's estimates stay finite.
+#[test]
+fn servo002_ac_estimates_stay_finite_on_a_heavier_friction() {
+    let (_, run) = run_setup(
+        "servo_sine_ac",
+        Setup::default()
+            .with("plant", "b_visc", Param::Real(2000.0))
+            .record(&AC_ESTIMATES),
+    );
+    for s in &AC_ESTIMATES[..3] {
+        assert!(run.signal(s).iter().all(|x| x.is_finite()), "{s}");
+    }
 }
