@@ -682,8 +682,6 @@ pub fn nominal_b_inverse(inp: &Cyl004Inputs) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cyl004_test::{closed_loop, Trajectory};
-    use fmu_plant::cyl004 as plant;
     use std::path::PathBuf;
 
     fn resources() -> PathBuf {
@@ -897,19 +895,8 @@ mod tests {
         }
         println!("retrained Omega / b^-1 on steady motion at 30 C: [{lo:.3}, {hi:.3}]");
         assert!(lo > 0.75 && hi < 1.33, "[{lo}, {hi}]");
-        let rt = closed_loop::<Cyl004FlNn>(
-            Trajectory::Sine,
-            30.0,
-            5e-4,
-            |v| v.set_string(NnV::weights_file, RETRAINED_WEIGHTS),
-            |_| {},
-        );
-        println!(
-            "FL-NN retrained, sine 30 C: rmse {:.3e} m, peak {:.3e} m",
-            rt.rmse(),
-            rt.max
-        );
-        assert!(rt.rmse() < 1.26e-4 && rt.max < 2.8e-4, "{rt:?}");
+        // Its closed loop (scenario cyl004_sine_30c_fl_nn_rt) is inside the paper's figure:
+        // fmu-pack/tests/closed_loops.rs.
     }
 
     /// The cascade's algebra: at rest on a resting reference every term is zero but f; with an
@@ -961,49 +948,6 @@ mod tests {
         assert_eq!((p.m, p.b), (14.54, 3600.0));
         let q = CascadeParams::read(&Values::<NnV>::start());
         assert_eq!(p, q);
-    }
-
-    /// Closed loop on the cyl004 plant, h = ts = 0.5 ms, the 0.08 m / 8.3 s sine. At the
-    /// reference temperature the analytic inverse is the plant's own model (ideal valve), so the
-    /// loop is almost exactly linear and the error is far below the paper's (Table 8, 30 °C
-    /// analytical: RMSE 1.63e-4, peak 5.4e-4 m): measured 3.0e-7 / 8.4e-7 m. At 20 °C the
-    /// nominal model is off (B, β, K_v move with the oil) and the error grows to 1.6e-4 /
-    /// 2.2e-4 m. The paper's network, which is Ω ≈ 0.55-0.85 b⁻¹ on this plant's states,
-    /// leaves a force error δ·f/K_p in the inner loop: measured 2.4e-4 / 4.4e-4 m at 30 °C,
-    /// against the paper's 1.26e-4 / 2.8e-4 m on its rig (Table 8, neural temp).
-    #[test]
-    fn closed_loop_tracks_the_sine() {
-        let fl = closed_loop::<Cyl004Fl>(Trajectory::Sine, 30.0, 5e-4, |_| {}, |_| {});
-        let nn = closed_loop::<Cyl004FlNn>(Trajectory::Sine, 30.0, 5e-4, |_| {}, |_| {});
-        let cold = closed_loop::<Cyl004Fl>(Trajectory::Sine, 20.0, 5e-4, |_| {}, |_| {});
-        for (name, s) in [("FL 30 C", fl), ("FL-NN 30 C", nn), ("FL 20 C", cold)] {
-            println!(
-                "{name}: rmse {:.3e} m, peak {:.3e} m, |u| max {:.2} V",
-                s.rmse(),
-                s.max,
-                s.u_max
-            );
-        }
-        assert!(fl.rmse() < 1e-5 && fl.max < 5e-5, "{fl:?}");
-        assert!(nn.rmse() < 3e-4 && nn.max < 6e-4, "{nn:?}");
-        assert!(
-            cold.rmse() > fl.rmse(),
-            "off-nominal temperature must cost accuracy"
-        );
-        // And the valve lag of a real servo valve does not destabilise the cascade.
-        let lag = closed_loop::<Cyl004Fl>(
-            Trajectory::Sine,
-            30.0,
-            5e-4,
-            |_| {},
-            |p| p.set_real(plant::V::f_valve, 80.0),
-        );
-        println!(
-            "FL 30 C, 80 Hz valve: rmse {:.3e} m, peak {:.3e} m",
-            lag.rmse(),
-            lag.max
-        );
-        assert!(lag.max < 1e-3, "{lag:?}");
     }
 
     /// A clone and a serialised copy continue bit for bit (the weights travel with the state).

@@ -353,7 +353,6 @@ pid_model!(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cyl004_test::{closed_loop, Trajectory};
 
     struct Run<M: Model> {
         model: M,
@@ -496,30 +495,5 @@ mod tests {
             drive(&mut s, k);
             assert_eq!(&s.values, expected, "k = {k}");
         }
-    }
-
-    /// Closed loop on the cyl004 plant (h = ts = 0.5 ms): the feed-forward halves the error
-    /// of the PID on the sine, as in the paper (Table 8, 30 °C: PID 3.12e-4, PID+FF 1.76e-4 m
-    /// RMSE).
-    #[test]
-    fn closed_loop_feed_forward_helps() {
-        let pid = closed_loop::<Cyl004Pid>(Trajectory::Sine, 30.0, 5e-4, |_| {}, |_| {});
-        let ff = closed_loop::<Cyl004PidFf>(Trajectory::Sine, 30.0, 5e-4, |_| {}, |_| {});
-        let poly = closed_loop::<Cyl004PidFf>(Trajectory::Poly, 30.0, 5e-4, |_| {}, |_| {});
-        for (name, s) in [
-            ("PID sine", pid),
-            ("PID+FF sine", ff),
-            ("PID+FF poly", poly),
-        ] {
-            println!(
-                "{name} 30 C: rmse {:.3e} m, peak {:.3e} m, |u| max {:.2} V, {} saturated",
-                s.rmse(),
-                s.max,
-                s.u_max,
-                s.saturated
-            );
-        }
-        assert!(ff.rmse() < 0.7 * pid.rmse(), "{pid:?} {ff:?}");
-        assert!(pid.max < 5e-3 && ff.max < 5e-3);
     }
 }

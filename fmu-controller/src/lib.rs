@@ -21,8 +21,6 @@ pub mod boom003_pid;
 pub mod cyl004;
 pub mod cyl004_fl;
 pub mod cyl004_pid;
-#[cfg(test)]
-mod cyl004_test;
 pub mod dual;
 pub mod excavator000;
 pub mod excavator000_tsblf;

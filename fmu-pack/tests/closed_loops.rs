@@ -402,3 +402,77 @@ fn servo002_ac_estimates_stay_finite_on_a_heavier_friction() {
         assert!(run.signal(s).iter().all(|x| x.is_finite()), "{s}");
     }
 }
+
+// ----- seed 004: the cylinder's FL cascades and PIDs on cyl004 ----------------------------
+
+/// RMSE and peak of e = y − x_d (m) at every communication point after the start, and the
+/// largest |u| (V), of a seed-004 scenario.
+#[derive(Debug, Clone, Copy)]
+struct Track {
+    rmse: f64,
+    max: f64,
+    u_max: f64,
+}
+
+fn cyl004(id: &str, setup: Setup) -> Track {
+    let (_, run) = run_setup(id, setup.record(&["controller.u"]));
+    let e: Vec<f64> = run
+        .signal("plant.y")
+        .iter()
+        .zip(run.signal("reference.r"))
+        .skip(1)
+        .map(|(y, r)| y - r)
+        .collect();
+    let track = Track {
+        rmse: (e.iter().map(|x| x * x).sum::<f64>() / e.len() as f64).sqrt(),
+        max: max_abs(&e),
+        u_max: max_abs(&run.signal("controller.u")[1..]),
+    };
+    println!("{id}: {track:?}");
+    track
+}
+
+/// The FL cascades on the 0.08 m / 8.3 s sine, h = ts = 0.5 ms. At the reference temperature
+/// the analytic inverse is the plant's own model (ideal valve), so the loop is almost exactly
+/// linear and the error is far below the paper's (Table 8, 30 °C analytical: RMSE 1.63e-4,
+/// peak 5.4e-4 m; measured in the earlier loop 3.0e-7 / 8.4e-7 m). At 20 °C the nominal model
+/// is off (B, β, K_v move with the oil) and the error grows. The paper's network, which is
+/// Ω ≈ 0.55-0.85 b⁻¹ on this plant's states, leaves a force error in the inner loop (measured
+/// 2.4e-4 / 4.4e-4 m at 30 °C, against the paper's 1.26e-4 / 2.8e-4 m on its rig); the network
+/// retrained on this plant (`retrained.json`) is inside the paper's figure. A real servo
+/// valve's lag (80 Hz) does not destabilise the cascade.
+#[test]
+fn cyl004_fl_cascades_track_the_sine() {
+    let fl = cyl004("cyl004_sine_30c_fl", Setup::default());
+    let nn = cyl004("cyl004_sine_30c_fl_nn", Setup::default());
+    let cold = cyl004("cyl004_sine_20c_fl", Setup::default());
+    let retrained = cyl004("cyl004_sine_30c_fl_nn_rt", Setup::default());
+    assert!(fl.rmse < 1e-5 && fl.max < 5e-5, "{fl:?}");
+    assert!(nn.rmse < 3e-4 && nn.max < 6e-4, "{nn:?}");
+    assert!(
+        cold.rmse > fl.rmse,
+        "off-nominal temperature must cost accuracy"
+    );
+    assert!(
+        retrained.rmse < 1.26e-4 && retrained.max < 2.8e-4,
+        "{retrained:?}"
+    );
+    let lag = cyl004(
+        "cyl004_sine_30c_fl",
+        Setup::default().with("plant", "f_valve", Param::Real(80.0)),
+    );
+    assert!(lag.max < 1e-3, "{lag:?}");
+    assert!(fl.u_max <= 10.0 && nn.u_max <= 10.0);
+}
+
+/// The feed-forward halves the error of the PID on the sine, as in the paper (Table 8, 30 °C:
+/// PID 3.12e-4, PID+FF 1.76e-4 m RMSE), h = ts = 0.5 ms.
+#[test]
+fn cyl004_feed_forward_helps_the_pid() {
+    let pid = cyl004("cyl004_sine_30c_pid", Setup::default());
+    let ff = cyl004("cyl004_sine_30c_pidff", Setup::default());
+    let poly = cyl004("cyl004_poly_30c_pidff", Setup::default());
+    assert!(ff.rmse < 0.7 * pid.rmse, "{pid:?} {ff:?}");
+    assert!(pid.max < 5e-3 && ff.max < 5e-3);
+    assert!(poly.max < 5e-3, "{poly:?}");
+}
