@@ -52,24 +52,11 @@ fn unregistered(models: &[Entry], dir: &Path) -> Result<Vec<PathBuf>> {
 
 /// Compares the folder with the registry.
 pub fn check(models: &[Entry], dir: &Path) -> Result<Vec<Problem>> {
-    let mut problems = Vec::new();
-    for m in models {
-        let path = path_for(dir, m);
-        match std::fs::read_to_string(&path) {
-            Ok(text) if text == m.model_description() => {}
-            Ok(_) => problems.push(Problem::Stale(path)),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                problems.push(Problem::Missing(path))
-            }
-            Err(e) => return Err(crate::Error(format!("{}: {e}", path.display()))),
-        }
-    }
-    problems.extend(
-        unregistered(models, dir)?
-            .into_iter()
-            .map(Problem::Unregistered),
-    );
-    Ok(problems)
+    let expected: Vec<(PathBuf, String)> = models
+        .iter()
+        .map(|m| (path_for(dir, m), m.model_description()))
+        .collect();
+    compare(&expected, unregistered(models, dir)?)
 }
 
 /// Writes every description into `dir` (only files whose text changed) and removes `.xml`
@@ -77,20 +64,51 @@ pub fn check(models: &[Entry], dir: &Path) -> Result<Vec<Problem>> {
 pub fn write(models: &[Entry], dir: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>)> {
     crate::registry::check(models)?;
     std::fs::create_dir_all(dir).at(dir)?;
-    let mut written = Vec::new();
-    for m in models {
-        let path = path_for(dir, m);
-        let text = m.model_description();
-        if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
-            write_atomic(&path, text.as_bytes())?;
-            written.push(path);
+    let expected: Vec<(PathBuf, String)> = models
+        .iter()
+        .map(|m| (path_for(dir, m), m.model_description()))
+        .collect();
+    apply(&expected, unregistered(models, dir)?)
+}
+
+/// The problems of generated files: each of `expected` (path, text) missing or different,
+/// then each of `extra` (files that should not exist).
+pub(crate) fn compare(expected: &[(PathBuf, String)], extra: Vec<PathBuf>) -> Result<Vec<Problem>> {
+    let mut problems = Vec::new();
+    for (path, text) in expected {
+        match std::fs::read_to_string(path) {
+            Ok(have) if &have == text => {}
+            Ok(_) => problems.push(Problem::Stale(path.clone())),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                problems.push(Problem::Missing(path.clone()))
+            }
+            Err(e) => return Err(crate::Error(format!("{}: {e}", path.display()))),
         }
     }
-    let removed = unregistered(models, dir)?;
-    for path in &removed {
+    problems.extend(extra.into_iter().map(Problem::Unregistered));
+    Ok(problems)
+}
+
+/// Writes each of `expected` whose text differs (creating its folder) and removes `extra`;
+/// returns the paths written and removed.
+pub(crate) fn apply(
+    expected: &[(PathBuf, String)],
+    extra: Vec<PathBuf>,
+) -> Result<(Vec<PathBuf>, Vec<PathBuf>)> {
+    let mut written = Vec::new();
+    for (path, text) in expected {
+        if std::fs::read_to_string(path).ok().as_deref() != Some(text.as_str()) {
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir).at(dir)?;
+            }
+            write_atomic(path, text.as_bytes())?;
+            written.push(path.clone());
+        }
+    }
+    for path in &extra {
         std::fs::remove_file(path).at(path)?;
     }
-    Ok((written, removed))
+    Ok((written, extra))
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 
 pub use crate::descriptions::Problem;
 use crate::registry::{crate_dir, Entry};
-use crate::{write_atomic, Context, Error, Result};
+use crate::{Context, Error, Result};
 use std::path::{Path, PathBuf};
 
 /// The line that opens the generated block in a crate's `Cargo.toml`.
@@ -119,44 +119,14 @@ fn unregistered(models: &[Entry], root: &Path) -> Result<Vec<PathBuf>> {
 
 /// Compares the library targets under `root` with the registry.
 pub fn check(models: &[Entry], root: &Path) -> Result<Vec<Problem>> {
-    let mut problems = Vec::new();
-    for (path, text) in expected(models, root)? {
-        match std::fs::read_to_string(&path) {
-            Ok(have) if have == text => {}
-            Ok(_) => problems.push(Problem::Stale(path)),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                problems.push(Problem::Missing(path))
-            }
-            Err(e) => return Err(Error(format!("{}: {e}", path.display()))),
-        }
-    }
-    problems.extend(
-        unregistered(models, root)?
-            .into_iter()
-            .map(Problem::Unregistered),
-    );
-    Ok(problems)
+    crate::descriptions::compare(&expected(models, root)?, unregistered(models, root)?)
 }
 
 /// Writes the library targets under `root` (only files whose text changed) and removes the
 /// library sources of models no longer registered. Returns the paths written and removed.
 pub fn write(models: &[Entry], root: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>)> {
     crate::registry::check(models)?;
-    let mut written = Vec::new();
-    for (path, text) in expected(models, root)? {
-        if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
-            if let Some(dir) = path.parent() {
-                std::fs::create_dir_all(dir).at(dir)?;
-            }
-            write_atomic(&path, text.as_bytes())?;
-            written.push(path);
-        }
-    }
-    let removed = unregistered(models, root)?;
-    for path in &removed {
-        std::fs::remove_file(path).at(path)?;
-    }
-    Ok((written, removed))
+    crate::descriptions::apply(&expected(models, root)?, unregistered(models, root)?)
 }
 
 #[cfg(test)]
