@@ -30,13 +30,14 @@
 //! default is 0.9, `gamma1` takes 1.2 for the printed variant. γ1 trades accuracy for
 //! tolerance of the rig's sensor noise (Sec. 5: ±0.5 mm on the cylinders, ±0.07 MPa) and of a
 //! Jacobi master's extra step of delay (libcosim), measured on `manip001` with the scenario's
-//! sine (manip001_test.rs; tests/test_manip001.py):
+//! sine (fmu-pack/tests/closed_loops.rs; tests/test_manip001.py):
 //!
 //! - 0.8 (seed 000's value): the most accurate noise-free (mean |e| 0.0025 / 0.0073 deg over
 //!   two periods), holds in libcosim, diverges with the rig's noise whatever the observer below;
 //! - 0.9 with `tau_q` = 0.04 s: holds in libcosim noise-free and holds the rig's noise in the
 //!   harness master for 10 of the noise seeds 1-12 (3 and 8 diverge, 3 s each; with the
-//!   noise drawn per sensor sample, manip001_test.rs); 1.5 times the noise diverges;
+//!   noise drawn per sensor sample, fmu-pack/tests/closed_loops.rs); 1.5 times the noise
+//!   diverges;
 //! - 0.95 (`tau_q` = 0.05 s): holds 11 of those 12 seeds and 1.5 times the noise, but
 //!   diverges in libcosim even noise-free.
 //!
@@ -50,7 +51,7 @@
 //! γ1 < 1 diverge; with γ1 = 0.9, `tau_q` from 0.03 to 0.08 s holds seed 1.
 //!
 //! **Deviations needed at the 10 ms sample** (each a parameter; measured on `manip001` with
-//! the scenario in `manip001_test.rs`): k11 = 4 instead of 16 (with γ1 < 1 the step-1 gain is
+//! the scenario, fmu-pack/tests/closed_loops.rs): k11 = 4 instead of 16 (with γ1 < 1 the step-1 gain is
 //! unbounded near z1 = 0: 16 diverges), and the backstepping cross terms off
 //! (`cross_terms`). With the printed γ1 = 1.2 and k11 = 16 the loop holds its bounds only
 //! with the force-level ϑ2 adaptation off (`eta_v2` = 0); with η_ϑ2 = 210 it diverges.

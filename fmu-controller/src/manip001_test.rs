@@ -1,5 +1,7 @@
-//! Closed-loop tests of the seed-001 controllers on the `manip001` plant, with the scenarios'
-//! timing (controller, then plant; h = 10 ms, the controllers' sample time), the Sec. 5
+//! The seed-001 loop by hand, for what a scenario run cannot show: the controllers' states
+//! across a serialisation, and `nominal_test`'s bit-for-bit digests (the closed-loop claims
+//! run the scenario files in-process: fmu-pack/tests/closed_loops.rs). The loop has the
+//! scenarios' timing (controller, then plant; h = 10 ms, the controllers' sample time), the Sec. 5
 //! reference `q_d = [10 sin(0.2 t + 8) + 25, 25 sin(0.2 t + 10.5) − 59.8]` deg and the 20 kg
 //! payload (the plant's default). Metrics are the paper's: Me = max |e|, μ = mean |e|,
 //! σ = standard deviation of |e| (Table 2), in degrees.
@@ -10,12 +12,6 @@ use fmu_core::{Ctx, Model, Value, Values, VariableSet};
 use fmu_plant::manip001::{Manip001, V as P};
 
 const DEG: f64 = core::f64::consts::PI / 180.0;
-/// The comparison's length here (s): one period of the 0.2 rad/s reference (the tests run
-/// unoptimised in the suite; the scenarios' two periods, 62.8 s, are run through the FMUs by
-/// tests/test_manip001.py).
-pub const PERIOD: f64 = 31.4;
-/// Length of the runs that only need to show convergence or divergence (s).
-pub const SHORT: f64 = 10.0;
 /// Communication step (s); `MANIP001_H` overrides it (a tuning aid).
 fn h() -> f64 {
     std::env::var("MANIP001_H")
@@ -255,66 +251,6 @@ impl Loop for Ppc {
     }
 }
 
-fn show(name: &str, m: &Metrics) {
-    println!(
-        "{name}: boom Me {:.4} mean {:.4} std {:.4}; arm Me {:.4} mean {:.4} std {:.4} (deg)",
-        m.me[0], m.mean[0], m.std[0], m.me[1], m.mean[1], m.std[1]
-    );
-}
-
-/// C2 on the plant: no error outside k_a1(t) at any sample, and better than C1 on every
-/// metric of both joints (the paper's Table 2 ordering; the figures are printed); C1 tracks
-/// within a few degrees (Table 2: Me 1.61 deg). `MANIP001_STOP` sets the length (a tuning aid;
-/// the scenarios' 62.8 s gives the figures `scripts/family manip001_sine` reports).
-#[test]
-fn ppc_tracks_within_its_bounds_and_beats_pi() {
-    let stop = std::env::var("MANIP001_STOP")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(PERIOD);
-    let mut c = Ppc::new(|_| {});
-    let noise = std::env::var("MANIP001_NOISE").is_ok();
-    let m = run(&mut c, stop, |v| v.set_boolean(P::noise_on, noise));
-    show("C2 PPC", &m);
-    let pi = run(&mut Pi::new(), stop, |v| v.set_boolean(P::noise_on, noise));
-    show("C1 PI", &pi);
-    for j in 0..2 {
-        assert!(pi.me[j] < 5.0 && pi.mean[j] > 0.01, "{pi:?}");
-    }
-    println!(
-        "C2 samples outside k_a1: {} (controller count {})",
-        c.outside,
-        c.v.integer(manip001_ppc::V::violations)
-    );
-    assert_eq!(c.outside, 0);
-    assert_eq!(c.v.integer(manip001_ppc::V::violations), 0);
-    for j in 0..2 {
-        assert!(m.me[j] < pi.me[j] && m.mean[j] < pi.mean[j] && m.std[j] < pi.std[j]);
-    }
-}
-
-/// The printed γ1 = 1.2 (which breaks 0 < γ1 < 1) with the printed k11 = 16: it diverges with
-/// the printed η_ϑ2 = 210 and holds its bounds with the force-level ϑ2 adaptation off. Both
-/// are asserted so that a change in the controller that alters either shows here.
-#[test]
-fn ppc_with_the_printed_gamma1() {
-    let printed = |v: &mut Values<manip001_ppc::V>| {
-        v.set_real(manip001_ppc::V::gamma1, 1.2);
-        v.set_real(manip001_ppc::V::k11, 16.0);
-    };
-    let mut c = Ppc::new(printed);
-    let m = run(&mut c, PERIOD, |_| {});
-    show("C2 PPC, gamma1 = 1.2, k11 = 16", &m);
-    assert!(c.outside > 100, "{}", c.outside);
-    let mut c = Ppc::new(|v| {
-        printed(v);
-        v.set_real(manip001_ppc::V::eta_v2, 0.0);
-    });
-    let m = run(&mut c, SHORT, |_| {});
-    show("C2 PPC, gamma1 = 1.2, k11 = 16, eta_theta2 = 0", &m);
-    assert_eq!(c.outside, 0);
-}
-
 /// Samples between trace lines (`MANIP001_EVERY`, default 100).
 fn trace_every() -> usize {
     std::env::var("MANIP001_EVERY")
@@ -374,62 +310,6 @@ fn ppc_weights_survive_a_state_round_trip() {
     assert_eq!(copy.c, c.c);
 }
 
-/// The rig's sensor noise (Sec. 5: ±0.5 mm on the cylinder displacements, ±0.07 MPa on the
-/// pressures): C1 still tracks (within 20 % of its noise-free mean |e|), and so does C2 with
-/// its defaults (γ1 = 0.9, angle observer τ_q = 0.04 s) on the scenarios' noise seed 1, inside
-/// k_a1(t) at every sample and better than C1 on the mean. Without the observer, with γ1 = 0.8
-/// (seed 000's value), or on noise seed 3 (one of the two of seeds 1-12, 3 and 8, whose
-/// start-up transient it does not survive; measured when the noise came to be drawn per sensor
-/// sample, which moved the failing seeds from 7 and two others) C2 diverges. Asserted both ways, so that a change that
-/// breaks, or makes unneeded, the observer or the choice of γ1, or that fixes the start-up,
-/// shows here.
-#[test]
-fn sensor_noise_needs_c2s_observer_and_gamma1() {
-    let noisy = |v: &mut Values<P>| v.set_boolean(P::noise_on, true);
-    let clean = run(&mut Pi::new(), SHORT, |_| {});
-    let pi = run(&mut Pi::new(), SHORT, noisy);
-    show("C1 PI, rig noise", &pi);
-    for j in 0..2 {
-        assert!(
-            (pi.mean[j] / clean.mean[j] - 1.0).abs() < 0.2,
-            "{pi:?} {clean:?}"
-        );
-    }
-    let mut c = Ppc::new(|_| {});
-    let m = run(&mut c, PERIOD, noisy);
-    show("C2 PPC, rig noise", &m);
-    assert_eq!(c.outside, 0);
-    for j in 0..2 {
-        assert!(m.mean[j] < 0.6 * pi.mean[j], "{m:?} {pi:?}");
-    }
-    type Set = fn(&mut Values<manip001_ppc::V>);
-    for (what, set, seed) in [
-        (
-            "no observer",
-            (|v| v.set_real(manip001_ppc::V::tau_q, 0.0)) as Set,
-            1,
-        ),
-        (
-            "gamma1 = 0.8",
-            |v| v.set_real(manip001_ppc::V::gamma1, 0.8),
-            1,
-        ),
-        ("noise seed 3", |_| {}, 3),
-    ] {
-        let mut c = Ppc::new(set);
-        let m = run(&mut c, 3.0, |v| {
-            noisy(v);
-            v.set_integer(P::noise_seed, seed);
-        });
-        show(&format!("C2 PPC, rig noise, {what}"), &m);
-        assert!(
-            c.outside > 200,
-            "{what}: {} of 300 samples outside",
-            c.outside
-        );
-    }
-}
-
 /// C3 (`manip001_ac`) in the loop, with the shipped offline weights.
 pub struct Ac {
     c: crate::manip001_ac::Manip001Ac,
@@ -485,41 +365,5 @@ impl Loop for Ac {
             );
         }
         [self.v.real(C::u1), self.v.real(C::u2)]
-    }
-}
-
-/// C3 with F_D held at zero (`fd_max` tiny, adaptation off) is C2: the same commands sample
-/// by sample (C2's code runs on C3's values). And C3 with the shipped weights, online and
-/// frozen, stays inside k_a1(t) over a short run (2 s, cheap in debug; `MANIP001_STOP` sets
-/// the length; `scripts/family manip001_sine` reports the scenarios' 62.8 s through the
-/// FMUs).
-#[test]
-fn ac_reduces_to_c2_and_holds_its_bounds() {
-    use crate::manip001_ac::V as A;
-    let short = 0.5;
-    let mut c2 = Ppc::new(|_| {});
-    let m2 = run(&mut c2, short, |_| {});
-    let mut c3 = Ac::new(|v| {
-        v.set_real(A::fd_max, 1e-6);
-        v.set_boolean(A::adapt_online, false);
-    });
-    let m3 = run(&mut c3, short, |_| {});
-    for j in 0..2 {
-        assert!(
-            (m2.mean[j] - m3.mean[j]).abs() < 1e-4 * m2.mean[j],
-            "{m2:?} {m3:?}"
-        );
-    }
-    let stop = std::env::var("MANIP001_STOP")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(2.0);
-    for adapt in [true, false] {
-        let mut c = Ac::new(|v| v.set_boolean(A::adapt_online, adapt));
-        let m = run(&mut c, stop, |_| {});
-        show(&format!("C3 adapt_online = {adapt}"), &m);
-        assert_eq!(c.outside, 0);
-        assert_eq!(c.v.integer(A::violations), 0);
-        assert!(c.v.real(A::fd1).abs() <= 0.05 && c.v.real(A::fd2).abs() <= 0.05);
     }
 }

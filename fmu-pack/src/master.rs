@@ -41,6 +41,8 @@ pub struct Setup {
     pub jacobi: bool,
     /// Debug logging on in every instance, so that the run's log holds the models' events.
     pub log_events: bool,
+    /// A stop time before the scenario's (s), for a shorter run.
+    pub stop_time: Option<f64>,
 }
 
 impl Setup {
@@ -48,6 +50,11 @@ impl Setup {
     pub fn with(mut self, component: &str, variable: &str, value: Param) -> Setup {
         self.overrides
             .push((component.to_owned(), variable.to_owned(), value));
+        self
+    }
+    /// Runs to `stop` (s) instead of the scenario's stop time.
+    pub fn until(mut self, stop: f64) -> Setup {
+        self.stop_time = Some(stop);
         self
     }
     /// Extra recorded signals.
@@ -230,6 +237,24 @@ pub fn run(
 /// Runs `sc` in-process as `setup` says (see [`run`] and [`Setup`]).
 pub fn run_with(sc: &Scenario, models: &[Entry], root: &Path, setup: &Setup) -> Result<Run> {
     let (overrides, extra) = (&setup.overrides, &setup.extra);
+    let shortened;
+    let sc = match setup.stop_time {
+        Some(stop) if stop < sc.stop_time => {
+            shortened = {
+                let mut s = sc.clone();
+                s.stop_time = stop;
+                s
+            };
+            &shortened
+        }
+        Some(stop) if stop > sc.stop_time => {
+            return Err(Error(format!(
+                "{}: a stop time of {stop} s is past the scenario's {} s",
+                sc.id, sc.stop_time
+            )))
+        }
+        _ => sc,
+    };
     let n = n_steps(sc)?;
     let h = sc.step;
     let mut insts: Vec<Instance> = Vec::new();

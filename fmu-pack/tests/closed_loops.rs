@@ -476,3 +476,207 @@ fn cyl004_feed_forward_helps_the_pid() {
     assert!(pid.max < 5e-3 && ff.max < 5e-3);
     assert!(poly.max < 5e-3, "{poly:?}");
 }
+
+// ----- seed 001: C1 (PI), C2 (PPC) and C3 (actor-critic) on manip001 ----------------------
+
+/// One period of the 0.2 rad/s reference (s); the scenarios run two.
+const MANIP_PERIOD: f64 = 31.4;
+/// Long enough to show convergence (s).
+const MANIP_SHORT: f64 = 10.0;
+
+/// Me, μ, σ of |e| per joint (deg, Table 2), of the plant's true angles against the
+/// references, and what the controller saw: samples (after t0) with |e_i| ≥ k_a1(t), and its
+/// own count of violations at the end.
+#[derive(Debug, Clone, Copy)]
+struct Manip {
+    joints: [Stats; 2],
+    outside: usize,
+    violations: f64,
+}
+
+fn manip001(id: &str, setup: Setup, barrier: bool) -> (Run, Manip) {
+    let signals: &[&str] = if barrier {
+        &[
+            "plant.q1",
+            "plant.q2",
+            "reference1.r",
+            "reference2.r",
+            "controller.e1",
+            "controller.e2",
+            "controller.k_a1",
+            "controller.violations",
+        ]
+    } else {
+        &["plant.q1", "plant.q2", "reference1.r", "reference2.r"]
+    };
+    let (_, run) = run_setup(id, setup.record(signals));
+    let deg = |s: Stats| Stats {
+        max: s.max / DEG,
+        mean: s.mean / DEG,
+        std_abs: s.std_abs / DEG,
+    };
+    let joints = [
+        deg(stats(&run, "reference1.r", "plant.q1", -1.0)),
+        deg(stats(&run, "reference2.r", "plant.q2", -1.0)),
+    ];
+    let (outside, violations) = if barrier {
+        let (e1, e2, ka) = (
+            run.signal("controller.e1"),
+            run.signal("controller.e2"),
+            run.signal("controller.k_a1"),
+        );
+        let outside = (1..e1.len())
+            .filter(|&k| e1[k].abs() >= ka[k] || e2[k].abs() >= ka[k])
+            .count();
+        (
+            outside,
+            *run.signal("controller.violations").last().unwrap(),
+        )
+    } else {
+        (0, 0.0)
+    };
+    let m = Manip {
+        joints,
+        outside,
+        violations,
+    };
+    println!("{id}: {m:?}");
+    (run, m)
+}
+
+/// C2 on the plant: no error outside k_a1(t) at any sample, and better than C1 on every
+/// metric of both joints (the paper's Table 2 ordering); C1 tracks within a few degrees
+/// (Table 2: Me 1.61 deg).
+#[test]
+fn manip001_ppc_tracks_within_its_bounds_and_beats_pi() {
+    let (_, c2) = manip001(
+        "manip001_sine_ppc",
+        Setup::default().until(MANIP_PERIOD),
+        true,
+    );
+    let (_, c1) = manip001(
+        "manip001_sine_pi",
+        Setup::default().until(MANIP_PERIOD),
+        false,
+    );
+    for j in 0..2 {
+        assert!(c1.joints[j].max < 5.0 && c1.joints[j].mean > 0.01, "{c1:?}");
+    }
+    assert_eq!(c2.outside, 0);
+    assert_eq!(c2.violations, 0.0);
+    for j in 0..2 {
+        let (a, b) = (c2.joints[j], c1.joints[j]);
+        assert!(
+            a.max < b.max && a.mean < b.mean && a.std_abs < b.std_abs,
+            "{a:?} {b:?}"
+        );
+    }
+}
+
+/// The printed γ1 = 1.2 (which breaks 0 < γ1 < 1) with the printed k11 = 16: it leaves its
+/// bounds with the printed η_ϑ2 = 210 and holds them with the force-level ϑ2 adaptation off.
+/// Both are asserted so that a change in the controller that alters either shows here.
+#[test]
+fn manip001_ppc_with_the_printed_gamma1() {
+    let printed = || {
+        Setup::default()
+            .with("controller", "gamma1", Param::Real(1.2))
+            .with("controller", "k11", Param::Real(16.0))
+    };
+    let (_, m) = manip001("manip001_sine_ppc", printed().until(MANIP_PERIOD), true);
+    assert!(m.outside > 100, "{m:?}");
+    let (_, m) = manip001(
+        "manip001_sine_ppc",
+        printed()
+            .with("controller", "eta_v2", Param::Real(0.0))
+            .until(MANIP_SHORT),
+        true,
+    );
+    assert_eq!(m.outside, 0, "{m:?}");
+}
+
+/// The rig's sensor noise (Sec. 5: ±0.5 mm on the cylinder displacements, ±0.07 MPa on the
+/// pressures; the rig scenarios, noise seed 1): C1 still tracks (within 20 % of its noise-free
+/// mean |e|), and so does C2 with its defaults (γ1 = 0.9, angle observer τ_q = 0.04 s), inside
+/// k_a1(t) at every sample and better than C1 on the mean. Without the observer, with γ1 = 0.8
+/// (seed 000's value), or on noise seed 3 (one of the two of seeds 1-12, 3 and 8, whose
+/// start-up transient it does not survive; measured when the noise came to be drawn per sensor
+/// sample, which moved the failing seeds from 7 and two others) C2 leaves its bounds. Asserted
+/// both ways, so that a change that breaks, or makes unneeded, the observer or the choice of
+/// γ1, or that fixes the start-up, shows here.
+#[test]
+fn manip001_sensor_noise_needs_c2s_observer_and_gamma1() {
+    let short = || Setup::default().until(MANIP_SHORT);
+    let (_, clean) = manip001("manip001_sine_pi", short(), false);
+    let (_, pi) = manip001("manip001_rig_pi", short(), false);
+    for j in 0..2 {
+        let ratio = pi.joints[j].mean / clean.joints[j].mean;
+        assert!((ratio - 1.0).abs() < 0.2, "{pi:?} {clean:?}");
+    }
+    let (_, c2) = manip001(
+        "manip001_rig_ppc",
+        Setup::default().until(MANIP_PERIOD),
+        true,
+    );
+    assert_eq!(c2.outside, 0, "{c2:?}");
+    for j in 0..2 {
+        assert!(c2.joints[j].mean < 0.6 * pi.joints[j].mean, "{c2:?} {pi:?}");
+    }
+    for (what, setup) in [
+        (
+            "no observer",
+            Setup::default().with("controller", "tau_q", Param::Real(0.0)),
+        ),
+        (
+            "gamma1 = 0.8",
+            Setup::default().with("controller", "gamma1", Param::Real(0.8)),
+        ),
+        (
+            "noise seed 3",
+            Setup::default().with("plant", "noise_seed", Param::Integer(3)),
+        ),
+    ] {
+        let (_, m) = manip001("manip001_rig_ppc", setup.until(3.0), true);
+        assert!(
+            m.outside > 200,
+            "{what}: {} of 300 samples outside",
+            m.outside
+        );
+    }
+}
+
+/// C3 with F_D held at zero (`fd_max` tiny, adaptation off) is C2 (C2's code runs on C3's
+/// values), and C3 with the shipped weights, online and frozen, stays inside k_a1(t) with its
+/// compensation small.
+#[test]
+fn manip001_ac_reduces_to_c2_and_holds_its_bounds() {
+    let (_, c2) = manip001("manip001_sine_ppc", Setup::default().until(0.5), true);
+    let (_, c3) = manip001(
+        "manip001_sine_ac",
+        Setup::default()
+            .with("controller", "fd_max", Param::Real(1e-6))
+            .with("controller", "adapt_online", Param::Boolean(false))
+            .until(0.5),
+        true,
+    );
+    for j in 0..2 {
+        let (a, b) = (c2.joints[j].mean, c3.joints[j].mean);
+        assert!((a - b).abs() < 1e-4 * a, "{c2:?} {c3:?}");
+    }
+    for adapt in [true, false] {
+        let (run, m) = manip001(
+            "manip001_sine_ac",
+            Setup::default()
+                .with("controller", "adapt_online", Param::Boolean(adapt))
+                .record(&["controller.fd1", "controller.fd2"])
+                .until(2.0),
+            true,
+        );
+        assert_eq!(m.outside, 0, "adapt_online = {adapt}: {m:?}");
+        assert_eq!(m.violations, 0.0);
+        for s in ["controller.fd1", "controller.fd2"] {
+            let fd = *run.signal(s).last().unwrap();
+            assert!(fd.abs() <= 0.05, "{s} = {fd}");
+        }
+    }
+}

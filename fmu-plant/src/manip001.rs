@@ -170,7 +170,7 @@ variables! {
         // of cylinder friction times J_ha^2 is about 340 N.m.s/rad). Light: 0.3 % and 0.4 % of
         // critical damping of the oil-column modes at the start pose (boom 42.6 rad/s on
         // 709 kg.m2, arm 72.6 rad/s on 170 kg.m2); under the PI the boom's mode runs in a
-        // 7 Hz limit cycle (manip001_test.rs), B1 = 4000 halves the PI's error
+        // 7 Hz limit cycle (measured in the seed-001 closed loop), B1 = 4000 halves the PI's error
         // (docs/modeling.md#seed-001-bucket-payload-and-friction).
         /// Viscous friction of the boom joint B1 (N.m.s/rad).
         b1 = Var::real(nominal::B[0]).parameter().unit(&units::N_M_S_PER_RAD).range(0.0, 1e6),
