@@ -21,6 +21,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "study": ("studies.robustness", "Monte Carlo robustness study on Dask ([studies])"),
     "report": ("studies.report", "the engineering report, Markdown and HTML ([studies])"),
     "conditions": ("conditions", "docs/results.md from the committed results/conditions"),
+    "seed000": ("seed000", "docs/seed000.md's tables from results/seed000"),
     "attribution": ("attribution", "which drawn quantity decides a rig family"),
     "swap": ("studies.swap", "the controller swap matrix ([studies])"),
     "bench": ("studies.bench", "real-time factors and the Dask speed-up ([studies])"),
