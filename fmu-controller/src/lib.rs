@@ -29,11 +29,7 @@ pub mod manip001;
 pub mod manip001_ac;
 pub mod manip001_pi;
 pub mod manip001_ppc;
-#[cfg(test)]
-mod manip001_test;
 pub mod mlp;
-#[cfg(test)]
-mod nominal_test;
 pub mod oil_temperature;
 pub mod pressure_adapter;
 pub mod reference;

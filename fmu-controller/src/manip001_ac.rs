@@ -686,7 +686,12 @@ mod tests {
     /// online adaptation moves the weights, frozen it does not.
     #[test]
     fn adaptation_moves_the_weights_only_when_on() {
-        use crate::manip001_test::reference;
+        // The Sec. 5 reference at t = 0 (rad): 10 sin(8) + 25 and 25 sin(10.5) - 59.8 deg.
+        let deg = core::f64::consts::PI / 180.0;
+        let r = [
+            [(25.0 + 10.0 * 8.0f64.sin()) * deg],
+            [(-59.8 + 25.0 * 10.5f64.sin()) * deg],
+        ];
         for adapt in [true, false] {
             let mut v = Values::<V>::start();
             v.set_boolean(V::adapt_online, adapt);
@@ -694,7 +699,6 @@ mod tests {
             let mut events = Vec::new();
             let mut ctx = Ctx::new(Some(&res), 0.0, &mut events);
             let mut c = Manip001Ac::instantiate(&v, &mut ctx).unwrap();
-            let r = reference(0.0);
             v.set_real(V::q1_d, r[0][0]);
             v.set_real(V::q2_d, r[1][0]);
             v.set_real(V::q1, r[0][0] + 0.001);

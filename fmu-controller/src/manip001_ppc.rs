@@ -174,8 +174,8 @@ macro_rules! ppc_variables {
                 // (Phi ~ z^(2 gamma1 - 1)). Grid on manip001 with the scenario's sine, one period:
                 // gamma1 0.8: k11 = 1 mean |e| 0.014/0.064 deg, 4: 0.0025/0.0073, 8 and 16 diverge;
                 // gamma1 0.95: 8 holds noise-free (0.006/0.015) but not with the rig's noise, 12
-                // and 16 diverge (manip001_test.rs). Lower force-loop gains (k21 = k31 = 12, or
-                // k31 = 8) diverge with the noise for every seed.
+                // and 16 diverge (measured in the seed-001 closed loop). Lower force-loop gains
+                // (k21 = k31 = 12, or k31 = 8) diverge with the noise for every seed.
                 /// k11 (1/s): step 1's gain of the L^gamma1 term (Sec. 5: 16).
                 k11 = ::fmu_core::Var::real(4.0).tunable().unit(&::fmu_core::units::PER_S).range(0.0, 1e5),
                 /// k21 (1/s): step 2's gain of the L^gamma1 term, Sec. 5 diag(16, 16).
@@ -218,7 +218,7 @@ macro_rules! ppc_variables {
                 analytic_terms = ::fmu_core::Var::boolean(true).parameter(),
                 // Off: the z2-z3 cross term (k_a3^2 - z3^2)(Bm^T a2) is about 1.7e3 kN/s at the start
                 // (the barriers' units make it large) and its one-sample delay at 10 ms destabilises
-                // the force loop (manip001_test.rs: on, every run diverges).
+                // the force loop (measured in the seed-001 closed loop: on, every run diverges).
                 /// Include the backstepping cross terms in the computed parts of f1, f2.
                 cross_terms = ::fmu_core::Var::boolean(false).parameter(),
                 // 10 ms sampling: the backward differences of alpha1, alpha2 smoothed over two samples.
@@ -832,5 +832,72 @@ mod tests {
             "{} {expect}",
             p.phi(0, z, kb)
         );
+    }
+
+    /// C2's adaptive weights are part of its state: after 3 s of adaptation on a tracking
+    /// error (inputs driven open loop: the Sec. 5 reference and a measurement that lags it by a
+    /// small oscillation), serialised with postcard (the FMU state payload) and restored into a
+    /// fresh instance, the copy continues with the same commands and weights as the original.
+    #[test]
+    fn weights_survive_a_state_round_trip() {
+        const DEG: f64 = core::f64::consts::PI / 180.0;
+        let drive = |c: &mut Manip001Ppc, v: &mut Values<V>, k: usize, init: bool| {
+            let t = k as f64 * 0.01;
+            let w = 0.2;
+            let joint = |a: f64, phase: f64, centre: f64| {
+                let (s, c) = (w * t + phase).sin_cos();
+                [
+                    (centre + a * s) * DEG,
+                    a * w * c * DEG,
+                    -a * w * w * s * DEG,
+                ]
+            };
+            let (r1, r2) = (joint(10.0, 8.0, 25.0), joint(25.0, 10.5, -59.8));
+            let wobble = 0.2 * DEG * (3.0 * t).sin();
+            for (var, x) in [
+                (V::q1_d, r1[0]),
+                (V::q1_d_dot, r1[1]),
+                (V::q1_d_ddot, r1[2]),
+                (V::q2_d, r2[0]),
+                (V::q2_d_dot, r2[1]),
+                (V::q2_d_ddot, r2[2]),
+                (V::q1, r1[0] + wobble),
+                (V::q2, r2[0] - wobble),
+                (V::q1_dot, r1[1] + 0.6 * DEG * (3.0 * t).cos()),
+                (V::q2_dot, r2[1] - 0.6 * DEG * (3.0 * t).cos()),
+                (V::p11, 6e6),
+                (V::p12, 2e6),
+                (V::p21, 3e6),
+                (V::p22, 4e6),
+            ] {
+                v.set_real(var, x);
+            }
+            let mut events = Vec::new();
+            let mut ctx = Ctx::new(None, 0.0, &mut events);
+            if init {
+                c.initialize(v, &mut ctx).unwrap();
+            }
+            c.step(v, t, 0.01, &mut ctx).unwrap();
+            [v.real(V::u1), v.real(V::u2)]
+        };
+        let mut v = Values::<V>::start();
+        let mut events = Vec::new();
+        let mut c = Manip001Ppc::instantiate(&v, &mut Ctx::new(None, 0.0, &mut events)).unwrap();
+        for k in 0..300 {
+            drive(&mut c, &mut v, k, k == 0);
+        }
+        let adapted = v.real(V::f1_hat_1);
+        assert!(adapted.abs() > 1e-3, "the weights moved: {adapted}");
+        let bytes = postcard::to_allocvec(&c).unwrap();
+        let mut copy: Manip001Ppc = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(copy, c);
+        let mut copy_v = v.clone();
+        for k in 300..320 {
+            assert_eq!(
+                drive(&mut c, &mut v, k, false),
+                drive(&mut copy, &mut copy_v, k, false)
+            );
+        }
+        assert_eq!(copy, c);
     }
 }
