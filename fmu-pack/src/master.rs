@@ -15,8 +15,14 @@
 //!    the latest outputs of their sources, then `fmi2DoStep(t, h)`; after all, the signals at
 //!    t + h (Gauss-Seidel).
 //!
-//! `tests/test_inprocess_master.py` holds its metrics equal to the harness's on the scenarios
-//! of every seed.
+//! [`Setup`] changes a run without touching the file: overrides, extra recorded signals
+//! (any Real or Integer variable), a shorter stop time, the models' events in the run's log,
+//! and Jacobi coupling instead (every component steps on the outputs of the previous
+//! communication point, as libcosim does, with the scenario's `jacobi_parameters`).
+//!
+//! `tests/conformance/test_third_master.py` holds its metrics equal to the harness's on every
+//! scenario; `fmu-pack/tests/closed_loops.rs` and `digests.rs` are the controllers' Rust
+//! closed-loop tests on it.
 
 use crate::metrics::{axis_metrics, Signals};
 use crate::registry::{self, Entry};

@@ -50,7 +50,7 @@ pub fn overshoot(reference: &[f64], measured: &[f64]) -> f64 {
     100.0 * peak.max(0.0) / step.abs()
 }
 
-/// Time from time[0] after which |e| <= band at every later sample (0: always inside;
+/// Time from `time[0]` after which |e| <= band at every later sample (0: always inside;
 /// infinity: the last sample is outside).
 pub fn settling_time(time: &[f64], e: &[f64], band: f64) -> f64 {
     match e.iter().rposition(|x| x.abs() > band) {
