@@ -209,12 +209,63 @@ impl Instance {
     }
 }
 
-/// The connected inputs of one component: (source instance, source vr) per target vr, in the
-/// order of the connections.
-struct Transfer {
-    sources: Vec<(usize, u32)>,
-    target_vrs: Vec<u32>,
+/// Reads a list of Real variables, each (instance, value reference), with one `fmi2GetReal`
+/// per instance (in the order the instances first appear), into `values` in list order.
+struct Gather {
+    groups: Vec<Group>,
     values: Vec<f64>,
+}
+
+/// One instance's share of a [`Gather`].
+struct Group {
+    inst: usize,
+    vrs: Vec<u32>,
+    /// Where each value goes in the gather's `values`.
+    positions: Vec<usize>,
+    buf: Vec<f64>,
+}
+
+impl Gather {
+    fn new(items: &[(usize, u32)]) -> Gather {
+        let mut groups: Vec<Group> = Vec::new();
+        for (pos, &(inst, vr)) in items.iter().enumerate() {
+            match groups.iter_mut().find(|g| g.inst == inst) {
+                Some(g) => {
+                    g.vrs.push(vr);
+                    g.positions.push(pos);
+                    g.buf.push(0.0);
+                }
+                None => groups.push(Group {
+                    inst,
+                    vrs: vec![vr],
+                    positions: vec![pos],
+                    buf: vec![0.0],
+                }),
+            }
+        }
+        Gather {
+            groups,
+            values: vec![0.0; items.len()],
+        }
+    }
+
+    fn read(&mut self, insts: &mut [Instance]) -> Result<()> {
+        for g in &mut self.groups {
+            let status = insts[g.inst].c.get_real(&g.vrs, &mut g.buf);
+            insts[g.inst].ok(status, "fmi2GetReal")?;
+            for (&p, &x) in g.positions.iter().zip(&g.buf) {
+                self.values[p] = x;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The connected inputs of one component: its sources' outputs, read in one call per source,
+/// and its value references in the order of the connections.
+struct Transfer {
+    sources: Gather,
+    target_vrs: Vec<u32>,
 }
 
 fn split(q: &str) -> Result<(&str, &str)> {
@@ -303,13 +354,9 @@ pub fn run_with(sc: &Scenario, models: &[Entry], root: &Path, setup: &Setup) -> 
             .position(|i| i == name)
             .ok_or_else(|| Error(format!("no component {name:?}")))
     };
-    let mut transfers: Vec<Transfer> = (0..insts.len())
-        .map(|_| Transfer {
-            sources: Vec::new(),
-            target_vrs: Vec::new(),
-            values: Vec::new(),
-        })
-        .collect();
+    // Per target: its sources (instance, value reference) and its inputs, in connection order.
+    let mut sources: Vec<Vec<(usize, u32)>> = vec![Vec::new(); insts.len()];
+    let mut inputs: Vec<Vec<u32>> = vec![Vec::new(); insts.len()];
     for conn in &sc.connections {
         let ((sc_name, sv), (tc_name, tv)) = (split(&conn.from)?, split(&conn.to)?);
         let (si, ti) = (index(sc_name)?, index(tc_name)?);
@@ -327,27 +374,25 @@ pub fn run_with(sc: &Scenario, models: &[Entry], root: &Path, setup: &Setup) -> 
                 conn.from, conn.to
             )));
         }
-        let t = &mut transfers[ti];
-        t.sources.push((si, svr));
-        t.target_vrs.push(tvr);
-        t.values.push(0.0);
+        sources[ti].push((si, svr));
+        inputs[ti].push(tvr);
     }
+    let mut transfers: Vec<Transfer> = sources
+        .iter()
+        .zip(inputs)
+        .map(|(s, target_vrs)| Transfer {
+            sources: Gather::new(s),
+            target_vrs,
+        })
+        .collect();
     // Reads a component's connected inputs from its sources' current outputs.
-    let read = |insts: &mut [Instance], t: &mut Transfer| -> Result<()> {
-        for (slot, &(si, vr)) in t.values.iter_mut().zip(&t.sources) {
-            let mut v = [0.0];
-            let status = insts[si].c.get_real(&[vr], &mut v);
-            insts[si].ok(status, "fmi2GetReal")?;
-            *slot = v[0];
-        }
-        Ok(())
-    };
+    let read = |insts: &mut [Instance], t: &mut Transfer| t.sources.read(insts);
     // Sets them, in one fmi2SetReal.
     let write = |insts: &mut [Instance], t: &Transfer, target: usize| -> Result<()> {
         if t.target_vrs.is_empty() {
             return Ok(());
         }
-        let status = insts[target].c.set_real(&t.target_vrs, &t.values);
+        let status = insts[target].c.set_real(&t.target_vrs, &t.sources.values);
         insts[target].ok(status, "fmi2SetReal of its inputs")
     };
     for inst in insts.iter_mut() {
@@ -376,20 +421,31 @@ pub fn run_with(sc: &Scenario, models: &[Entry], root: &Path, setup: &Setup) -> 
         columns.push((ci, vr, d.kind));
     }
     let mut data: Vec<Vec<f64>> = vec![Vec::with_capacity(n + 1); names.len()];
+    // The Real columns in one call per component; the (few) Integer ones one by one.
+    let reals: Vec<usize> = (0..columns.len())
+        .filter(|&i| columns[i].2 == Kind::Real)
+        .collect();
+    let mut gather = Gather::new(
+        &reals
+            .iter()
+            .map(|&i| (columns[i].0, columns[i].1))
+            .collect::<Vec<_>>(),
+    );
     let mut log = Vec::new();
     let mut sample = |insts: &mut [Instance],
                       log: &mut Vec<(String, fmu_core::host::LogRecord)>|
      -> Result<()> {
-        for (col, &(ci, vr, kind)) in data.iter_mut().zip(&columns) {
-            let (status, x) = if kind == Kind::Integer {
+        gather.read(insts)?;
+        for (&col, &x) in reals.iter().zip(&gather.values) {
+            data[col].push(x);
+        }
+        for (col, &(ci, vr, kind)) in columns.iter().enumerate() {
+            if kind == Kind::Integer {
                 let mut v = [0];
-                (insts[ci].c.get_integer(&[vr], &mut v), f64::from(v[0]))
-            } else {
-                let mut v = [0.0];
-                (insts[ci].c.get_real(&[vr], &mut v), v[0])
-            };
-            insts[ci].ok(status, "fmi2Get*")?;
-            col.push(x);
+                let status = insts[ci].c.get_integer(&[vr], &mut v);
+                insts[ci].ok(status, "fmi2GetInteger")?;
+                data[col].push(f64::from(v[0]));
+            }
         }
         for inst in insts.iter_mut() {
             log.extend(
