@@ -841,6 +841,93 @@ mod tests {
         );
     }
 
+    /// The rig plant's valve curve (`fmu_plant::cyl004::rig`) against the paper's network: on
+    /// the states of steady motion at 20-40 °C, Ω times the rig's secant gain `b_rig` (the
+    /// analytic `b` at the command the rig valve needs for that motion) lies within the paper's
+    /// δ = ±25 % (eq. (28)) in at least 85 % of the states (measured 90 %; the nominal valve
+    /// 59 %), and every state outside is a retraction: 8 of the 9 fast (>= 0.06 m/s) at 20 and
+    /// 40 °C, where the network's dependence on temperature (nominal Ω b from 1.40 at 20 °C to
+    /// 0.48 at 40 °C) is beyond the plant's oil model, and one slow one at the cap end, 40 °C. This is the calibration the rig values were fitted by (least squares of
+    /// log(Ω b_rig) over these states, docs/conditions.md); it does not involve any controller.
+    #[test]
+    fn rig_valve_against_the_paper_network() {
+        use fmu_plant::cyl004::{rig, RigEffects};
+        let w = paper();
+        let v = Values::<V>::start();
+        let (cp, vp) = (CascadeParams::read(&v), valve_params(&v));
+        let valve = RigEffects {
+            u_dz: rig::U_DZ,
+            kv_pos: rig::KV_POS,
+            kv_neg: rig::KV_NEG,
+            kv_rise_pos: rig::KV_RISE_POS,
+            kv_rise_neg: 0.0,
+            u_rise: rig::U_RISE,
+            c_leak: 0.0,
+            f_coulomb: 0.0,
+            k_breakaway: rig::K_BREAKAWAY,
+            v_stribeck: rig::V_STRIBECK,
+            v_friction_reg: 1e-3,
+        };
+        // The command (V) whose rig opening is `opening` (bisection; the opening is monotone).
+        let command = |opening: f64| {
+            let (mut lo, mut hi) = (0.0, U_MAX_TEST);
+            for _ in 0..200 {
+                let m = 0.5 * (lo + hi);
+                if valve.opening(m.copysign(opening)).abs() < opening.abs() {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            hi
+        };
+        let (mut inside_rig, mut inside_nominal, mut n) = (0, 0, 0);
+        let mut outside = Vec::new();
+        for t_c in [20.0, 30.0, 40.0] {
+            for speed in [
+                0.005, 0.01, 0.03, 0.06, 0.08, -0.005, -0.01, -0.03, -0.06, -0.075,
+            ] {
+                for y in [-0.08, 0.0, 0.08] {
+                    let s = steady_state(y, speed, t_c);
+                    let b = analytic_b(&cp, &vp, &s, speed >= 0.0);
+                    let nominal = omega(&w, &s, 0.0) * b;
+                    // The nominal valve's command for this motion: Q1 = K_v u g1 (eq. (5)).
+                    let q1 = cp.a1 * speed.abs();
+                    let g1 = if speed >= 0.0 {
+                        vp.p_s - s.p1 - vp.r[0] * q1
+                    } else {
+                        s.p1 - vp.r[2] * q1
+                    }
+                    .sqrt();
+                    let u_nominal = q1 / (vp.k_v * g1);
+                    let u_rig = command(u_nominal.copysign(speed));
+                    let ratio = nominal * u_nominal / u_rig;
+                    n += 1;
+                    inside_nominal += usize::from((nominal - 1.0).abs() <= 0.25);
+                    if (ratio - 1.0).abs() <= 0.25 {
+                        inside_rig += 1;
+                    } else {
+                        outside.push((t_c, speed, y, ratio));
+                    }
+                }
+            }
+        }
+        let (f_rig, f_nominal) = (
+            inside_rig as f64 / n as f64,
+            inside_nominal as f64 / n as f64,
+        );
+        println!("inside +/-25 %: rig valve {f_rig:.3}, nominal valve {f_nominal:.3}");
+        println!("outside: {outside:?}");
+        assert!(f_rig >= 0.85, "{f_rig}: {outside:?}");
+        assert!(f_nominal < 0.65, "{f_nominal}");
+        for (t_c, speed, y, ratio) in &outside {
+            assert!(*speed < 0.0, "{t_c} C, {speed} m/s, y {y}: {ratio}");
+        }
+    }
+
+    /// The command range of the calibration's bisection (V).
+    const U_MAX_TEST: f64 = 10.0;
+
     #[test]
     fn missing_or_malformed_weights_fail_initialisation_clearly() {
         let run = |file: &str, dir: Option<&Path>| {

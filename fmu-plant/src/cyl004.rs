@@ -61,6 +61,38 @@
 //!   millimetre (Table 8): the paper's own measurements exclude a strongly viscous loss, so the
 //!   couplers are taken as viscosity-independent minor losses. `n_line` is a parameter.
 //!
+//! **The rig's unmodelled effects** (Sec. 3.2; all off by default, so the default plant is
+//! eqs. (1)-(5) as printed; the rig condition of docs/conditions.md switches them on with the
+//! values of [`rig`]):
+//! - (a) command-dependent valve gain and (a) dead zone ("landings slightly wider than the
+//!   orifices"; "the relation between the voltage input applied to the valve and its
+//!   corresponding orifice areas can be rather specific for each given valve"; Fig. 3: the gain
+//!   is "highly variable, especially for smaller inputs"): the orifices see the opening
+//!   `x_eff(x) = sign(x) k± a (1 + κ± min(a, u_rise))` with `a = max(|x| − u_dz, 0)` (V), i.e.
+//!   a dead zone `u_dz` and a secant gain `k±` that rises by `κ±` per volt up to `u_rise`, each
+//!   for the extending (+) and retracting (−) spool edges. Units: `u_dz`, `u_rise` in V,
+//!   `kv_pos`, `kv_neg` in 1, `kv_rise_pos`, `kv_rise_neg` in 1/V.
+//! - (c) internal valve leakage ("significant in common-quality equipment"): each chamber is
+//!   connected to supply and to tank through the closed lands, laminar, `Q_leak,i = c_leak
+//!   ((p_s − p_i) − (p_i − p_t))` into chamber i (m³/s; c_leak in m³/(s·Pa), 0..1e-10).
+//! - friction (Sec. 2: F_D stands for "a generic disturbance force such as dry friction";
+//!   Sec. 7 names dry friction as not addressed): Coulomb with a Stribeck peak, on top of
+//!   eq. (4)'s viscous `B ẏ`: `F_fr = F_C (1 + (k_brk − 1) exp(−(ẏ/v_s)²)) tanh(ẏ/v_reg)`
+//!   (N; F_C 0..1e5 N, k_brk 1..5, v_s and v_reg in m/s).
+//! - Sec. 3.2 (b) (line losses uncertain) and (d) (temperature) are the existing `r1..r4`
+//!   and the oil model; the bulk modulus `beta` and the valve gains `k_v1`, `k_v2` are
+//!   parameters of the plant only: the controllers keep their own nominal copies.
+//!
+//! The rig values ([`rig`]) were fixed before any controller was run on them. The valve curve
+//! is calibrated against the paper's appendix network Ω, which the paper trained on its rig:
+//! fitted (least squares of log(Ω b_rig)) so that Ω comes out as the rig plant's inverse
+//! `1/b` within the paper's own δ = ±25 % (eq. (28)) on states of steady motion, 20-40 °C;
+//! 90 % of those states are inside (the nominal valve: 59 %), the rest are retraction at 20
+//! and 40 °C, mostly fast, where the network's temperature dependence is beyond the plant's
+//! oil model
+//! (the test `rig_valve_against_the_paper_network` of `fmu_controller::cyl004_fl`). Friction
+//! and leakage are engineering estimates (docs/conditions.md); the paper gives no figures.
+//!
 //! Numbers derived from the defaults (tested below):
 //! - hydraulic natural frequency at mid-stroke `ω_h = sqrt(β/M (A1²/V10 + A2²/V20))` = 415 rad/s
 //!   (66 Hz), `docs/modeling.md#seed-004-speeds-and-natural-frequency`;
@@ -78,7 +110,7 @@
 //! names the largest step accepted at that state; the instance keeps its state at `t`, so the
 //! master can retry with shorter steps.
 
-use crate::units::{M2_PER_S, PA_S_PER_M3, PER_K};
+use crate::units::{M2_PER_S, PA_S_PER_M3, PER_K, PER_V};
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
@@ -107,6 +139,34 @@ pub const T_REF: f64 = ZERO_CELSIUS + 30.0;
 pub const T_OIL_MIN: f64 = ZERO_CELSIUS + 10.0;
 /// See [`T_OIL_MIN`].
 pub const T_OIL_MAX: f64 = ZERO_CELSIUS + 70.0;
+
+/// The rig condition's values of the unmodelled effects (docs/conditions.md): the centres of
+/// the ranges the `cyl004_*_rig` families draw. Fixed before any controller ran on them.
+pub mod rig {
+    /// Dead zone half-width (V), 0.1 % of the rated command: the network does not resolve a
+    /// dead zone below 0.02 V (the fit is 89-90 % inside either way), so the middle of that.
+    pub const U_DZ: f64 = 0.01;
+    /// Secant gain of the extending edges at the dead zone's end (1), fitted to the network.
+    pub const KV_POS: f64 = 0.90;
+    /// Its rise per volt of command, up to [`U_RISE`] (1/V), fitted to the network.
+    pub const KV_RISE_POS: f64 = 0.71;
+    /// Secant gain of the retracting edges (1), fitted to the network (no rise: its fit is 0).
+    pub const KV_NEG: f64 = 1.38;
+    /// Command (beyond the dead zone) up to which the gain rises (V): the fit's states reach
+    /// 1.4 V extending; held above so that a full command is not over-rated.
+    pub const U_RISE: f64 = 2.0;
+    /// Internal leakage conductance per land (m³/(s·Pa)): 60 cm³/min from supply to tank
+    /// through the centred spool at 5 MPa (2 c p_s), an estimate for "common-quality
+    /// equipment" (Sec. 3.2 c gives no figure).
+    pub const C_LEAK: f64 = 1e-13;
+    /// Coulomb seal friction (N): about 1 % of the stall force A1 p_s = 2455 N (the ratio of
+    /// MODELING-NOTES' excavator cylinder, 1e-4 N/Pa on about 1e-2 m²).
+    pub const F_COULOMB: f64 = 25.0;
+    /// Breakaway ratio and Stribeck velocity (MODELING-NOTES: K_brk 1.2, v_brk 0.01 m/s).
+    pub const K_BREAKAWAY: f64 = 1.2;
+    /// See [`K_BREAKAWAY`].
+    pub const V_STRIBECK: f64 = 0.01;
+}
 
 /// Parameter sets whose stiffest mode is beyond this rate (1/s) are refused at initialisation:
 /// a fixed-step RK4 would need more than 1e5 sub-steps per 1 ms communication step (the same
@@ -279,6 +339,36 @@ variables! {
         // defaults 1/λ_max = 29 µs and this cap rules.
         /// Largest internal RK4 sub-step (s).
         max_substep = Var::real(2e-5).parameter().unit(&units::S).range(1e-8, 1e-3),
+
+        // ----- parameters: the rig's unmodelled effects (Sec. 3.2 a-c, Sec. 2/7 friction) ----
+        // All off by default (the paper's model, eqs. (1)-(5)); docs/conditions.md and the
+        // module documentation give the rig values and their sources.
+        // Sec. 3.2 (a): overlapped landings give a dead zone near zero command.
+        /// Valve dead zone: half-width in command volts, no flow for |x_v| below it (V).
+        u_dz = Var::real(0.0).parameter().unit(&units::V).range(0.0, 2.0),
+        // Sec. 3.2 (a), Fig. 3: the gain depends on the command and on the spool edge.
+        /// Secant gain of the opening for extending commands, at the dead zone's end (1).
+        kv_pos = Var::real(1.0).parameter().unit(&units::ONE).range(0.2, 5.0),
+        /// Secant gain of the opening for retracting commands, at the dead zone's end (1).
+        kv_neg = Var::real(1.0).parameter().unit(&units::ONE).range(0.2, 5.0),
+        /// Rise of the extending secant gain per volt beyond the dead zone, up to u_rise (1/V).
+        kv_rise_pos = Var::real(0.0).parameter().unit(&PER_V).range(0.0, 5.0),
+        /// Rise of the retracting secant gain per volt beyond the dead zone, up to u_rise (1/V).
+        kv_rise_neg = Var::real(0.0).parameter().unit(&PER_V).range(0.0, 5.0),
+        /// Command beyond the dead zone up to which the secant gain rises (V).
+        u_rise = Var::real(2.0).parameter().unit(&units::V).range(0.1, 10.0),
+        // Sec. 3.2 (c): internal leakage of the valve, laminar, each port to supply and tank.
+        /// Internal valve leakage conductance per port and land (m3/(s.Pa)); 0 = none.
+        c_leak = Var::real(0.0).parameter().unit(&units::M3_PER_S_PA).range(0.0, 1e-10),
+        // Sec. 2 (F_D "such as dry friction") and Sec. 7 (future work): seal friction.
+        /// Coulomb seal friction F_C (N); 0 = none (the paper's F_A = B y' only).
+        f_coulomb = Var::real(0.0).parameter().unit(&units::N).range(0.0, 1e5),
+        /// Breakaway-to-Coulomb friction ratio of the Stribeck curve (1).
+        k_breakaway = Var::real(1.2).parameter().unit(&units::ONE).range(1.0, 5.0),
+        /// Stribeck velocity v_s of the breakaway peak (m/s).
+        v_stribeck = Var::real(0.01).parameter().unit(&units::M_PER_S).range(1e-5, 1.0),
+        /// Velocity of the friction's tanh regularisation at zero speed (m/s).
+        v_friction_reg = Var::real(1e-3).parameter().unit(&units::M_PER_S).range(1e-6, 0.1),
     }
 }
 
@@ -313,6 +403,95 @@ struct Params {
     y_stop: f64,
     k_stop: f64,
     d_stop: f64,
+    rig: RigEffects,
+}
+
+/// The rig's unmodelled effects (all off by default): the valve's dead zone and command-
+/// dependent gain, its internal leakage, and Coulomb/Stribeck seal friction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigEffects {
+    pub u_dz: f64,
+    pub kv_pos: f64,
+    pub kv_neg: f64,
+    pub kv_rise_pos: f64,
+    pub kv_rise_neg: f64,
+    pub u_rise: f64,
+    pub c_leak: f64,
+    pub f_coulomb: f64,
+    pub k_breakaway: f64,
+    pub v_stribeck: f64,
+    pub v_friction_reg: f64,
+}
+
+impl RigEffects {
+    /// Reads the effects' parameters.
+    pub fn read(v: &Values<V>) -> RigEffects {
+        RigEffects {
+            u_dz: v.real(V::u_dz),
+            kv_pos: v.real(V::kv_pos),
+            kv_neg: v.real(V::kv_neg),
+            kv_rise_pos: v.real(V::kv_rise_pos),
+            kv_rise_neg: v.real(V::kv_rise_neg),
+            u_rise: v.real(V::u_rise),
+            c_leak: v.real(V::c_leak),
+            f_coulomb: v.real(V::f_coulomb),
+            k_breakaway: v.real(V::k_breakaway),
+            v_stribeck: v.real(V::v_stribeck),
+            v_friction_reg: v.real(V::v_friction_reg),
+        }
+    }
+
+    /// True when the valve curve is the ideal one (`x_eff = x`).
+    fn ideal_valve(&self) -> bool {
+        self.u_dz == 0.0
+            && self.kv_pos == 1.0
+            && self.kv_neg == 1.0
+            && self.kv_rise_pos == 0.0
+            && self.kv_rise_neg == 0.0
+    }
+
+    /// The effective valve opening (V of an ideal valve) at spool position `x` (V): zero inside
+    /// the dead zone, then `k± a (1 + κ± min(a, u_rise))` with `a = |x| − u_dz`, odd in `x`.
+    /// With the defaults exactly `x`.
+    pub fn opening(&self, x: f64) -> f64 {
+        if self.ideal_valve() {
+            return x;
+        }
+        let a = (x.abs() - self.u_dz).max(0.0);
+        let (k, rise) = if x >= 0.0 {
+            (self.kv_pos, self.kv_rise_pos)
+        } else {
+            (self.kv_neg, self.kv_rise_neg)
+        };
+        (k * (1.0 + rise * a.min(self.u_rise)) * a).copysign(x)
+    }
+
+    /// The largest effective opening over the command range (V): what the stiffness estimate
+    /// uses for the steepest orifice. `U_RATED` for the ideal valve.
+    pub fn max_opening(&self) -> f64 {
+        if self.ideal_valve() {
+            return U_RATED;
+        }
+        self.opening(U_RATED)
+            .abs()
+            .max(self.opening(-U_RATED).abs())
+    }
+
+    /// Internal leakage into chamber `i` at pressure `p` (m³/s): laminar through the closed
+    /// lands, `c_leak (p_s − p) − c_leak (p − p_t)`.
+    pub fn leak(&self, p: f64, p_s: f64, p_t: f64) -> f64 {
+        self.c_leak * ((p_s - p) - (p - p_t))
+    }
+
+    /// Seal friction (N) at velocity `v` (m/s), opposing the motion: `F_C (1 + (k_brk − 1)
+    /// exp(−(v/v_s)²)) tanh(v/v_reg)`; the viscous part is B of eq. (4).
+    pub fn friction(&self, v: f64) -> f64 {
+        if self.f_coulomb == 0.0 {
+            return 0.0;
+        }
+        let stribeck = 1.0 + (self.k_breakaway - 1.0) * (-(v / self.v_stribeck).powi(2)).exp();
+        self.f_coulomb * stribeck * (v / self.v_friction_reg).tanh()
+    }
 }
 
 impl Params {
@@ -353,6 +532,7 @@ impl Params {
             y_stop: v.real(V::y_stop),
             k_stop: v.real(V::k_stop),
             d_stop: v.real(V::d_stop),
+            rig: RigEffects::read(v),
         }
     }
 
@@ -408,6 +588,8 @@ impl Plant<'_> {
     /// position `x_v` (V).
     fn flows(&self, x_v: f64, p1: f64, p2: f64) -> (f64, f64) {
         let (p, h) = (self.p, &self.hot);
+        // The rig's dead zone and command-dependent gain (identity by default).
+        let x_v = p.rig.opening(x_v);
         let (a1, a2) = (h.k_v1 * x_v.abs(), h.k_v2 * x_v.abs());
         let [r1, r2, r3, r4] = h.r;
         if x_v >= 0.0 {
@@ -462,7 +644,7 @@ impl Plant<'_> {
             (p.v20 - p.a2 * p.y_stop).max(1e-3 * p.v20),
         );
         let slope = |k: f64, r: f64| {
-            let laminar = k * U_RATED / p.dp_reg.sqrt();
+            let laminar = k * p.rig.max_opening() / p.dp_reg.sqrt();
             if r > 0.0 {
                 laminar.min(1.0 / r)
             } else {
@@ -487,7 +669,16 @@ impl Plant<'_> {
         };
         // Every term is a rate magnitude; |.| keeps a degenerate set (a negative product of
         // extreme parameters) from cancelling another term.
-        [pressure, friction, stop, hydraulic, valve]
+        // The rig's effects (0 when off, so the defaults' sub-step is unchanged): the friction's
+        // steepest slope at zero speed over the mass, and the leakage's pressure pole.
+        let rig = &p.rig;
+        let dry = if rig.f_coulomb != 0.0 {
+            rig.f_coulomb * rig.k_breakaway / (rig.v_friction_reg * p.m)
+        } else {
+            0.0
+        };
+        let leak = 2.0 * rig.c_leak * (h.beta / v1 + h.beta / v2);
+        [pressure, friction, stop, hydraulic, valve, dry, leak]
             .iter()
             .map(|x| x.abs())
             .sum()
@@ -506,11 +697,18 @@ impl Plant<'_> {
         let (v1, v2) = self.volumes(y);
         // Eqs. (1), (4).
         let f_h = p1 * p.a1 - p2 * p.a2;
-        let y_ddot = (f_h - h.b * y_dot - f_d + self.stop_force(y, y_dot)) / p.m;
+        let mut y_ddot = (f_h - h.b * y_dot - f_d + self.stop_force(y, y_dot)) / p.m;
+        if p.rig.f_coulomb != 0.0 {
+            y_ddot -= p.rig.friction(y_dot) / p.m;
+        }
         // Eqs. (2), (3), with the anti-cavitation inflow below p_cav.
         let cav = |pi: f64| p.g_cav * (p.p_cav - pi).max(0.0);
-        let p1_dot = h.beta / v1 * (q1 - p.a1 * y_dot + cav(p1));
-        let p2_dot = h.beta / v2 * (-q2 + p.a2 * y_dot + cav(p2));
+        let mut p1_dot = h.beta / v1 * (q1 - p.a1 * y_dot + cav(p1));
+        let mut p2_dot = h.beta / v2 * (-q2 + p.a2 * y_dot + cav(p2));
+        if p.rig.c_leak != 0.0 {
+            p1_dot += h.beta / v1 * p.rig.leak(p1, p.p_s, p.p_t);
+            p2_dot += h.beta / v2 * p.rig.leak(p2, p.p_s, p.p_t);
+        }
         // Second-order spool; the static valve keeps x_v = u (set by the step).
         let x_v_ddot = if p.f_valve > 0.0 {
             let w = 2.0 * core::f64::consts::PI * p.f_valve;
@@ -1007,6 +1205,155 @@ mod tests {
         let mut m = Cyl004::instantiate(&values, &mut ctx).unwrap();
         let e = m.initialize(&mut values, &mut ctx).unwrap_err();
         assert!(e.contains("stiffest mode"), "{e}");
+    }
+
+    /// The defaults leave every rig effect off, and a run with them set explicitly to their
+    /// "off" values is bit for bit the same as before the effects existed (same state after a
+    /// closed sequence of commands and forces).
+    #[test]
+    fn rig_effects_off_by_default_bit_identical() {
+        let v = Values::<V>::start();
+        let e = RigEffects::read(&v);
+        assert_eq!(
+            (e.u_dz, e.kv_pos, e.kv_neg, e.kv_rise_pos, e.kv_rise_neg),
+            (0.0, 1.0, 1.0, 0.0, 0.0)
+        );
+        assert_eq!(
+            (e.c_leak, e.f_coulomb, e.max_opening()),
+            (0.0, 0.0, U_RATED)
+        );
+        for x in [-10.0, -3.7, -1e-9, 0.0, 2e-3, 0.5, 9.99, 10.0] {
+            assert_eq!(e.opening(x).to_bits(), x.to_bits());
+        }
+        assert_eq!(e.friction(0.03), 0.0);
+        let run = |set: &dyn Fn(&mut Values<V>)| {
+            let mut r = Run::new(|v| {
+                v.set_real(V::y_start, -0.05);
+                set(v);
+            });
+            for k in 0..400 {
+                let t = k as f64 * 5e-4;
+                r.values.set_real(V::u, 2.0 * (9.0 * t).sin());
+                r.values.set_real(V::f_d, 30.0 * (5.0 * t).cos());
+                r.step(5e-4);
+            }
+            r.model.state()
+        };
+        let base = run(&|_| {});
+        // Only the "off" switches matter: the other rig parameters may be anything.
+        let other = run(&|v| {
+            v.set_real(V::u_rise, 5.0);
+            v.set_real(V::k_breakaway, 2.0);
+            v.set_real(V::v_stribeck, 0.05);
+        });
+        assert_eq!(base.map(f64::to_bits), other.map(f64::to_bits));
+        let on = run(&|v| v.set_real(V::f_coulomb, 25.0));
+        assert_ne!(base, on);
+    }
+
+    /// Dead zone: no valve flow inside the band (either sign), flow beyond it; the opening is
+    /// continuous, its secant gain is k± at the band's edge, rises by κ± per volt up to u_rise
+    /// and is the edge's own on each side.
+    #[test]
+    fn dead_zone_and_command_dependent_gain() {
+        let mut r = Run::new(|v| {
+            v.set_real(V::u_dz, 0.5);
+            v.set_real(V::kv_pos, 0.9);
+            v.set_real(V::kv_neg, 1.4);
+            v.set_real(V::kv_rise_pos, 0.7);
+        });
+        for u in [0.49, -0.49, 0.2] {
+            r.values.set_real(V::u, u);
+            r.step(5e-4);
+            assert_eq!(r.get(V::q1), 0.0, "u = {u}");
+            assert_eq!(r.get(V::q2), 0.0, "u = {u}");
+        }
+        r.values.set_real(V::u, 0.6);
+        r.step(5e-4);
+        assert!(r.get(V::q1) > 0.0);
+        let e = RigEffects::read(&r.values);
+        // a = 0.1 V beyond the band: 0.9 (1 + 0.07) 0.1 extending, 1.4 * 0.1 retracting.
+        assert!((e.opening(0.6) - 0.9 * 1.07 * 0.1).abs() < 1e-12);
+        assert!((e.opening(-0.6) + 0.14).abs() < 1e-12);
+        assert_eq!(e.opening(0.5), 0.0);
+        assert!(e.opening(0.5 + 1e-9) < 1e-8);
+        // The rise stops at u_rise = 2 V beyond the band: the secant gain is then constant.
+        let at = |a: f64| e.opening(0.5 + a) / a;
+        assert!((at(2.0) - 0.9 * 2.4).abs() < 1e-12);
+        assert!((at(5.0) - 0.9 * (1.0 + 0.7 * 2.0)).abs() < 1e-12);
+        assert!(at(1.0) < at(2.0));
+        // Monotone in the command on both sides.
+        let mut last = f64::NEG_INFINITY;
+        for k in -100..=100 {
+            let o = e.opening(0.1 * k as f64);
+            assert!(o >= last, "{k}");
+            last = o;
+        }
+        assert!((e.max_opening() - 0.9 * 2.4 * 9.5).abs() < 1e-9);
+    }
+
+    /// Leakage: with the valve closed (u = 0) and the piston blocked at a stop, chamber 1's
+    /// pressure rate is beta/V c_leak ((p_s - p) - (p - p_t)): proportional to the pressure
+    /// differences, zero at p = (p_s + p_t)/2, where both chambers settle.
+    #[test]
+    fn leakage_flow_is_proportional_to_the_pressure_difference() {
+        let rate = |p1: f64, c: f64| {
+            let mut v = Values::<V>::start();
+            v.set_real(V::c_leak, c);
+            let p = Params::read(&v);
+            let plant = Plant {
+                p: &p,
+                hot: p.at(T_REF),
+            };
+            plant.derivatives(&[0.0, 0.0, p1, 1e6, 0.0, 0.0], 0.0, 0.0)[2]
+        };
+        let c = 1e-12;
+        let k = 1e9 / 1.2446e-4 * c;
+        for p1 in [0.0, 1e6, 2.5e6, 4e6] {
+            let expect = k * ((5e6 - p1) - p1);
+            assert!((rate(p1, c) - expect).abs() < 1e-9 * k * 5e6, "{p1}");
+            assert_eq!(rate(p1, 0.0), 0.0);
+        }
+        assert!(rate(2.5e6, c).abs() < 1e-6);
+        // Doubling the conductance doubles the flow.
+        assert!((rate(1e6, 2.0 * c) / rate(1e6, c) - 2.0).abs() < 1e-12);
+    }
+
+    /// Friction: odd in the velocity, opposing it, the breakaway peak k_brk F_C near v_s/few,
+    /// falling to F_C at speeds well beyond v_s (the Stribeck shape), zero at rest.
+    #[test]
+    fn friction_sign_and_stribeck_shape() {
+        let mut v = Values::<V>::start();
+        v.set_real(V::f_coulomb, 25.0);
+        let e = RigEffects::read(&v);
+        assert_eq!(e.friction(0.0), 0.0);
+        for s in [1e-3, 5e-3, 0.02, 0.1] {
+            assert!(e.friction(s) > 0.0 && e.friction(-s) == -e.friction(s));
+        }
+        // Near the peak (v = 3 v_reg): about k_brk F_C = 30 N; at 10 v_s: F_C.
+        let peak = e.friction(3e-3);
+        assert!(peak > 28.5 && peak < 30.0, "{peak}");
+        assert!((e.friction(0.1) - 25.0).abs() < 1e-6);
+        // Monotone fall between the peak and F_C (the negative-slope Stribeck branch).
+        let mut last = peak;
+        for k in 1..20 {
+            let f = e.friction(3e-3 + 1.5e-3 * k as f64);
+            assert!(f < last + 1e-12, "{k}: {f} > {last}");
+            last = f;
+        }
+        // In a run: the piston at a constant small command moves slower with friction.
+        let speed = |fc: f64| {
+            let mut r = Run::new(|v| {
+                v.set_real(V::f_coulomb, fc);
+                v.set_real(V::y_start, -0.05);
+            });
+            r.values.set_real(V::u, 0.3);
+            for _ in 0..400 {
+                r.step(5e-4);
+            }
+            r.get(V::y_dot)
+        };
+        assert!(speed(25.0) < speed(0.0));
     }
 
     #[test]

@@ -33,3 +33,10 @@ pub const PER_K: Unit = Unit {
     base: [0, 0, 0, 0, -1, 0, 0, 0],
     display: &[],
 };
+
+/// Relative change per volt of command, 1/V (V = kg.m2/(s3.A)).
+pub const PER_V: Unit = Unit {
+    name: "1/V",
+    base: [-1, -2, 3, 1, 0, 0, 0, 0],
+    display: &[],
+};
