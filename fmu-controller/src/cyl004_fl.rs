@@ -863,10 +863,12 @@ mod tests {
             kv_rise_neg: 0.0,
             u_rise: rig::U_RISE,
             c_leak: 0.0,
-            f_coulomb: 0.0,
-            k_breakaway: rig::K_BREAKAWAY,
-            v_stribeck: rig::V_STRIBECK,
-            v_friction_reg: 1e-3,
+            friction: hydraulics::friction::Stribeck {
+                f_coulomb: 0.0,
+                k_breakaway: rig::K_BREAKAWAY,
+                v_stribeck: rig::V_STRIBECK,
+                v_reg: 1e-3,
+            },
         };
         // The command (V) whose rig opening is `opening` (bisection; the opening is monotone).
         let command = |opening: f64| {

@@ -9,6 +9,10 @@
 //! (issue 18, item 8); that move itself was pinned bit for bit by the model-level loop these
 //! replace (fmu-controller's nominal_test, against digests recorded before it at 4626f56). A
 //! model change that is meant to change behaviour re-records them (the test prints them).
+//! The seed-001 digests were re-recorded when manip001 gained its rig parameters (seal
+//! friction, spool lag; issue 19): the digest over the variables it had before was first
+//! checked to be the one recorded at bd3bcc0, so with those effects off the loops are
+//! unchanged bit for bit; the new digests only add the new parameters' values.
 //!
 //! The digest is FNV-1a over the values' bits (it guards against accidents, not adversaries).
 
@@ -182,15 +186,15 @@ const RECORDED: &[(&str, u64)] = &[
     ("boom003_sine_arc as declared", 0x8540426dc12ca462),
     ("boom003_sine_arc_nodbi as declared", 0x53d6c0ba8e42b30f),
     ("boom003_sine_pid as declared", 0x359321ccc053eb56),
-    ("manip001_sine_pi as declared", 0x90a8e72a4de7e774),
-    ("manip001_sine_ppc as declared", 0xa3a2a6eccfc03582),
-    ("manip001_sine_ac as declared", 0x4c10cb22e59f1f0e),
+    ("manip001_sine_pi as declared", 0xaefdaf78ebf001f4),
+    ("manip001_sine_ppc as declared", 0xc83ac256b1a2950a),
+    ("manip001_sine_ac as declared", 0xd113b96fee9c2d76),
     ("boom003_sine_arc perturbed", 0x3679a48932e7d879),
     ("boom003_sine_arc_nodbi perturbed", 0xb1c937b7169e08ab),
     ("boom003_sine_pid perturbed", 0x49eb321ce6091822),
-    ("manip001_sine_pi perturbed", 0x54f3b97fd55ca703),
-    ("manip001_sine_ppc perturbed", 0x22f2cae21b6897cf),
-    ("manip001_sine_ac perturbed", 0x32b95ca5daf3a9fe),
+    ("manip001_sine_pi perturbed", 0x83d32d5f6eeee3c3),
+    ("manip001_sine_ppc perturbed", 0xa9d1ea490130dbff),
+    ("manip001_sine_ac perturbed", 0x5803817762b4df4e),
 ];
 
 #[test]

@@ -114,6 +114,7 @@ use crate::units::{M2_PER_S, PA_S_PER_M3, PER_K, PER_V};
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
+use hydraulics::friction::Stribeck;
 use hydraulics::oil::{self, ZERO_CELSIUS};
 use hydraulics::{dead_zone, integrate, orifice_line_flow, saturate};
 use serde::{Deserialize, Serialize};
@@ -417,10 +418,8 @@ pub struct RigEffects {
     pub kv_rise_neg: f64,
     pub u_rise: f64,
     pub c_leak: f64,
-    pub f_coulomb: f64,
-    pub k_breakaway: f64,
-    pub v_stribeck: f64,
-    pub v_friction_reg: f64,
+    /// Seal friction on top of eq. (4)'s viscous B.
+    pub friction: Stribeck,
 }
 
 impl RigEffects {
@@ -434,10 +433,12 @@ impl RigEffects {
             kv_rise_neg: v.real(V::kv_rise_neg),
             u_rise: v.real(V::u_rise),
             c_leak: v.real(V::c_leak),
-            f_coulomb: v.real(V::f_coulomb),
-            k_breakaway: v.real(V::k_breakaway),
-            v_stribeck: v.real(V::v_stribeck),
-            v_friction_reg: v.real(V::v_friction_reg),
+            friction: Stribeck {
+                f_coulomb: v.real(V::f_coulomb),
+                k_breakaway: v.real(V::k_breakaway),
+                v_stribeck: v.real(V::v_stribeck),
+                v_reg: v.real(V::v_friction_reg),
+            },
         }
     }
 
@@ -481,16 +482,6 @@ impl RigEffects {
     /// lands, `c_leak (p_s − p) − c_leak (p − p_t)`.
     pub fn leak(&self, p: f64, p_s: f64, p_t: f64) -> f64 {
         self.c_leak * ((p_s - p) - (p - p_t))
-    }
-
-    /// Seal friction (N) at velocity `v` (m/s), opposing the motion: `F_C (1 + (k_brk − 1)
-    /// exp(−(v/v_s)²)) tanh(v/v_reg)`; the viscous part is B of eq. (4).
-    pub fn friction(&self, v: f64) -> f64 {
-        if self.f_coulomb == 0.0 {
-            return 0.0;
-        }
-        let stribeck = 1.0 + (self.k_breakaway - 1.0) * (-(v / self.v_stribeck).powi(2)).exp();
-        self.f_coulomb * stribeck * (v / self.v_friction_reg).tanh()
     }
 }
 
@@ -672,11 +663,7 @@ impl Plant<'_> {
         // The rig's effects (0 when off, so the defaults' sub-step is unchanged): the friction's
         // steepest slope at zero speed over the mass, and the leakage's pressure pole.
         let rig = &p.rig;
-        let dry = if rig.f_coulomb != 0.0 {
-            rig.f_coulomb * rig.k_breakaway / (rig.v_friction_reg * p.m)
-        } else {
-            0.0
-        };
+        let dry = rig.friction.max_slope() / p.m;
         let leak = 2.0 * rig.c_leak * (h.beta / v1 + h.beta / v2);
         [pressure, friction, stop, hydraulic, valve, dry, leak]
             .iter()
@@ -698,8 +685,8 @@ impl Plant<'_> {
         // Eqs. (1), (4).
         let f_h = p1 * p.a1 - p2 * p.a2;
         let mut y_ddot = (f_h - h.b * y_dot - f_d + self.stop_force(y, y_dot)) / p.m;
-        if p.rig.f_coulomb != 0.0 {
-            y_ddot -= p.rig.friction(y_dot) / p.m;
+        if p.rig.friction.f_coulomb != 0.0 {
+            y_ddot -= p.rig.friction.force(y_dot) / p.m;
         }
         // Eqs. (2), (3), with the anti-cavitation inflow below p_cav.
         let cav = |pi: f64| p.g_cav * (p.p_cav - pi).max(0.0);
@@ -1219,13 +1206,13 @@ mod tests {
             (0.0, 1.0, 1.0, 0.0, 0.0)
         );
         assert_eq!(
-            (e.c_leak, e.f_coulomb, e.max_opening()),
+            (e.c_leak, e.friction.f_coulomb, e.max_opening()),
             (0.0, 0.0, U_RATED)
         );
         for x in [-10.0, -3.7, -1e-9, 0.0, 2e-3, 0.5, 9.99, 10.0] {
             assert_eq!(e.opening(x).to_bits(), x.to_bits());
         }
-        assert_eq!(e.friction(0.03), 0.0);
+        assert_eq!(e.friction.force(0.03), 0.0);
         let run = |set: &dyn Fn(&mut Values<V>)| {
             let mut r = Run::new(|v| {
                 v.set_real(V::y_start, -0.05);
@@ -1319,28 +1306,22 @@ mod tests {
         assert!((rate(1e6, 2.0 * c) / rate(1e6, c) - 2.0).abs() < 1e-12);
     }
 
-    /// Friction: odd in the velocity, opposing it, the breakaway peak k_brk F_C near v_s/few,
-    /// falling to F_C at speeds well beyond v_s (the Stribeck shape), zero at rest.
+    /// Friction (`hydraulics::friction` tests its shape): the parameters reach it, and in a
+    /// run the piston at a constant small command moves slower with it.
     #[test]
-    fn friction_sign_and_stribeck_shape() {
+    fn seal_friction_slows_the_piston() {
         let mut v = Values::<V>::start();
         v.set_real(V::f_coulomb, 25.0);
         let e = RigEffects::read(&v);
-        assert_eq!(e.friction(0.0), 0.0);
-        for s in [1e-3, 5e-3, 0.02, 0.1] {
-            assert!(e.friction(s) > 0.0 && e.friction(-s) == -e.friction(s));
-        }
-        // Near the peak (v = 3 v_reg): about k_brk F_C = 30 N; at 10 v_s: F_C.
-        let peak = e.friction(3e-3);
-        assert!(peak > 28.5 && peak < 30.0, "{peak}");
-        assert!((e.friction(0.1) - 25.0).abs() < 1e-6);
-        // Monotone fall between the peak and F_C (the negative-slope Stribeck branch).
-        let mut last = peak;
-        for k in 1..20 {
-            let f = e.friction(3e-3 + 1.5e-3 * k as f64);
-            assert!(f < last + 1e-12, "{k}: {f} > {last}");
-            last = f;
-        }
+        assert_eq!(
+            e.friction,
+            Stribeck {
+                f_coulomb: 25.0,
+                k_breakaway: 1.2,
+                v_stribeck: 0.01,
+                v_reg: 1e-3
+            }
+        );
         // In a run: the piston at a constant small command moves slower with friction.
         let speed = |fc: f64| {
             let mut r = Run::new(|v| {

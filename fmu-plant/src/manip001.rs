@@ -54,6 +54,16 @@
 //! `q` as `n_x / J_ha` (the first-order inverse of the hinge). The 10 ms sampling belongs to
 //! the controllers.
 //!
+//! **Rig effects (off by default; the rig condition of docs/conditions.md draws them).** The
+//! paper's eq. (5) valve is static and its friction only the joint term B: on a real machine
+//! each cylinder has seal friction (Coulomb with a Stribeck peak, `hydraulics::friction`,
+//! `f_coulomb1`, `f_coulomb2` with the shared `k_breakaway`, `v_stribeck`, `v_friction_reg`;
+//! the force opposes the piston's velocity `J_ha q̇`), and each proportional valve's spool
+//! lags its command, `ẋ_v = (sat(u) − x_v)/τ` (`tau_valve`; the valves then open to `x_v`,
+//! two more states). With `f_coulomb* = 0` and `tau_valve = 0` the plant is the paper's, bit
+//! for bit (`fmu-pack/tests/digests.rs`). Errors on βe and k_v are the parameters `beta_e`,
+//! `kv1`, `kv2`, which the controllers keep at their nominal values.
+//!
 //! # Work per communication step
 //!
 //! One `fmi2DoStep` takes at most `hydraulics::MAX_SUBSTEPS` = 10^6 RK4 sub-steps (about a
@@ -67,8 +77,10 @@ use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
 use hydraulics::cylinder::EndStops;
+use hydraulics::friction::Stribeck;
 use hydraulics::manipulator::{self as nominal, Nominal};
 pub use hydraulics::manipulator::{Kinematics, Manipulator};
+use hydraulics::signal::saturate;
 use hydraulics::valve::{clamp, limit_rate};
 use hydraulics::{integrate, uniform_noise};
 use nalgebra::Vector2;
@@ -261,6 +273,22 @@ variables! {
         /// Sample period of the sensors (s): one noise draw per period, held. Sec. 5: 10 ms.
         noise_period = Var::real(0.01).parameter().unit(&units::S).range(1e-6, 10.0),
 
+        // ----- parameters: the rig's effects (issue 19; off by default: the paper's model) ---
+        // Seal friction of each cylinder (hydraulics::friction), on top of the joints' B, and a
+        // first-order lag of each proportional valve's spool; docs/conditions.md, seed 001.
+        /// Coulomb seal friction F_C of the boom cylinder (N); 0 = none.
+        f_coulomb1 = Var::real(0.0).parameter().unit(&units::N).range(0.0, 1e6),
+        /// Coulomb seal friction F_C of the arm cylinder (N); 0 = none.
+        f_coulomb2 = Var::real(0.0).parameter().unit(&units::N).range(0.0, 1e6),
+        /// Breakaway-to-Coulomb ratio of both cylinders' Stribeck friction (1).
+        k_breakaway = Var::real(1.2).parameter().unit(&units::ONE).range(1.0, 5.0),
+        /// Stribeck velocity v_s of the breakaway peak (m/s).
+        v_stribeck = Var::real(0.01).parameter().unit(&units::M_PER_S).range(1e-5, 1.0),
+        /// Velocity of the friction's tanh regularisation at zero speed (m/s).
+        v_friction_reg = Var::real(1e-3).parameter().unit(&units::M_PER_S).range(1e-6, 0.1),
+        /// Time constant of both valves' spools (s): x_v' = (u - x_v) / tau; 0 = static (eq. (5)).
+        tau_valve = Var::real(0.0).parameter().unit(&units::S).range(0.0, 1.0),
+
         // ----- parameters: start and numerics ----------------------------------------------
         // Default: the Sec. 5 reference at t = 0, 25 + 10 sin 8 = 34.894 deg and
         // -59.8 + 25 sin 10.5 = -81.793 deg.
@@ -290,6 +318,10 @@ struct Plant {
     p_relief: f64,
     dist_amp: [f64; 2],
     dist_seed: u64,
+    /// Each cylinder's seal friction (off when F_C = 0).
+    friction: [Stribeck; 2],
+    /// The spools' time constant (s); 0: the valve is static, x_v = u.
+    tau_valve: f64,
 }
 
 /// Reads the manipulator of the plant's parameters (`hydraulics::manipulator`, whose defaults
@@ -340,6 +372,13 @@ impl Plant {
             p_relief: v.real(V::p_relief),
             dist_amp: [v.real(V::dist_amp1), v.real(V::dist_amp2)],
             dist_seed: v.integer(V::dist_seed) as u64,
+            friction: [V::f_coulomb1, V::f_coulomb2].map(|f| Stribeck {
+                f_coulomb: v.real(f),
+                k_breakaway: v.real(V::k_breakaway),
+                v_stribeck: v.real(V::v_stribeck),
+                v_reg: v.real(V::v_friction_reg),
+            }),
+            tau_valve: v.real(V::tau_valve),
         }
     }
 
@@ -367,8 +406,10 @@ impl Plant {
     }
 
     /// Eqs. (1)-(5): the state derivative for the commands `u` (V) and disturbance torques
-    /// `d` (N m).
-    fn derivatives(&self, x: &[f64; 8], u: [f64; 2], d: [f64; 2]) -> Result<[f64; 8], String> {
+    /// `d` (N m). With a spool lag the valves open to the spool states `x[8..10]` (V), which
+    /// follow the commands, clamped to ±U_MAX, with the time constant `tau_valve`; without,
+    /// to the commands themselves.
+    fn derivatives(&self, x: &[f64; 10], u: [f64; 2], d: [f64; 2]) -> Result<[f64; 10], String> {
         let m = &self.man;
         let (q, qd) = ([x[0], x[1]], [x[2], x[3]]);
         let k = m.kinematics(q, qd)?;
@@ -378,11 +419,13 @@ impl Plant {
             let c = &m.cyls[i];
             let (p1, p2) = (x[4 + 2 * i], x[5 + 2 * i]);
             let x_dot = k.j[i] * qd[i];
-            // Eq. (3) plus the end stops.
-            let f = c.force(p1, p2) + self.stops.force(k.x[i], x_dot, c.stroke);
+            // Eq. (3) plus the end stops, less the seal friction (0 when off).
+            let f = c.force(p1, p2) + self.stops.force(k.x[i], x_dot, c.stroke)
+                - self.friction[i].force(x_dot);
             tau[i] = k.j[i] * f + d[i] - m.b[i] * qd[i];
-            // Eqs. (4)-(5): inflows Q1 and −Q2.
-            let (q1, q2) = m.valve_flows(i, u[i], p1, p2);
+            // Eqs. (4)-(5): inflows Q1 and −Q2, through the spool's opening.
+            let spool = if self.tau_valve > 0.0 { x[8 + i] } else { u[i] };
+            let (q1, q2) = m.valve_flows(i, spool, p1, p2);
             let (r1, r2) = c.pressure_rates(m.beta, k.x[i], x_dot, q1, -q2);
             // Relief above, cavitation floor at the return pressure below.
             dp[2 * i] = limit_rate(p1, r1, m.p_tank, self.p_relief);
@@ -395,7 +438,25 @@ impl Plant {
             .cholesky()
             .ok_or("the inertia matrix is not positive definite")?
             .solve(&(tau - k.two.c_qd - k.two.g));
-        Ok([qd[0], qd[1], qdd[0], qdd[1], dp[0], dp[1], dp[2], dp[3]])
+        let lag = |i: usize| {
+            if self.tau_valve > 0.0 {
+                (saturate(u[i], -U_MAX, U_MAX) - x[8 + i]) / self.tau_valve
+            } else {
+                0.0
+            }
+        };
+        Ok([
+            qd[0],
+            qd[1],
+            qdd[0],
+            qdd[1],
+            dp[0],
+            dp[1],
+            dp[2],
+            dp[3],
+            lag(0),
+            lag(1),
+        ])
     }
 
     /// An upper estimate of the stiffest rate |λ| (1/s): the orifices' laminar slopes on the
@@ -413,8 +474,12 @@ impl Plant {
             let inv = k.two.m.try_inverse().ok_or("singular inertia matrix")?;
             let spring =
                 ((c.max_stiffness(m.beta) + self.stops.stiffness) * j2 * inv[(i, i)]).sqrt();
-            let damping = (m.b[i] + self.stops.damping * j2) * inv[(i, i)];
+            let damping =
+                (m.b[i] + (self.stops.damping + self.friction[i].max_slope()) * j2) * inv[(i, i)];
             rate = rate.max(pressure + spring + damping);
+        }
+        if self.tau_valve > 0.0 {
+            rate = rate.max(1.0 / self.tau_valve);
         }
         Ok(rate)
     }
@@ -433,14 +498,21 @@ fn sample_index(t: f64, period: f64) -> u64 {
 /// The seed-001 manipulator plant. The state array is the whole model state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Manip001 {
-    /// `[q1, q2 (rad), q̇1, q̇2 (rad/s), P11, P12, P21, P22 (Pa)]`.
-    x: [f64; 8],
+    /// `[q1, q2 (rad), q̇1, q̇2 (rad/s), P11, P12, P21, P22 (Pa), x_v1, x_v2 (V)]`; the spools
+    /// are the commands when the valve is static (`tau_valve` = 0).
+    x: [f64; 10],
 }
 
 impl Manip001 {
-    /// The state `[q1, q2, q̇1, q̇2, P11, P12, P21, P22]`.
+    /// The mechanical and hydraulic state `[q1, q2, q̇1, q̇2, P11, P12, P21, P22]`.
     pub fn state(&self) -> [f64; 8] {
-        self.x
+        let x = self.x;
+        [x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]]
+    }
+
+    /// The spool positions `[x_v1, x_v2]` (V).
+    pub fn spools(&self) -> [f64; 2] {
+        [self.x[8], self.x[9]]
     }
 
     fn write_outputs(&self, values: &mut Values<V>, p: &Plant, t: f64) -> Result<(), String> {
@@ -502,7 +574,7 @@ impl Model for Manip001 {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 1,
+        state_version: 2,
         documentation: "M(q) q'' + C q' + B q' + G = J_ha (A1 P1 - A2 P2) + tau_d (1)-(3), with \
             M, C, G of the three-link planar arm (Table 1: L 1.806/1.151/0.535 m, m 86.6/64/43 \
             kg, I 28/10.2/1.95 kg.m2) and the bucket locked at q_bucket; the payload (20 kg) a \
@@ -515,7 +587,9 @@ impl Model for Manip001 {
             irregular disturbance (four seeded sines, peak dist_amp, off by default) plus the \
             inputs tau_d1, tau_d2. Sensor noise (noise_on, off by default): uniform +/-0.5 mm on \
             each cylinder's displacement (reaching q as n/J_ha) and +/-0.07 MPa on each \
-            pressure. Chamber pressures stay in [P_r, p_relief]; end stops at both stroke ends. \
+            pressure. Rig effects, off by default: Stribeck seal friction per cylinder \
+            (f_coulomb1, f_coulomb2) and a first-order spool lag tau_valve. Chamber pressures \
+            stay in [P_r, p_relief]; end stops at both stroke ends. \
             Starts at rest at q1_start, q2_start with holding pressures. RK4 in sub-steps of at \
             most max_substep. One step takes at most \
             10^6 sub-steps (at most 100 s with the default max_substep); a longer step is \
@@ -523,7 +597,7 @@ impl Model for Manip001 {
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
-        Ok(Manip001 { x: [0.0; 8] })
+        Ok(Manip001 { x: [0.0; 10] })
     }
 
     fn initialize(&mut self, values: &mut Values<V>, ctx: &mut Ctx<'_>) -> Result<(), String> {
@@ -538,7 +612,20 @@ impl Model for Manip001 {
                  p_relief] = [{lo}, {hi}] Pa"
             ));
         }
-        self.x = [q[0], q[1], 0.0, 0.0, pr[0], pr[1], pr[2], pr[3]];
+        // The spools start where the commands are (closed for the usual u = 0).
+        let spool = |v: V| saturate(values.real(v), -U_MAX, U_MAX);
+        self.x = [
+            q[0],
+            q[1],
+            0.0,
+            0.0,
+            pr[0],
+            pr[1],
+            pr[2],
+            pr[3],
+            spool(V::u1),
+            spool(V::u2),
+        ];
         self.write_outputs(values, &p, ctx.start_time)
     }
 
@@ -558,16 +645,21 @@ impl Model for Manip001 {
             .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
         let dt = values.real(V::max_substep).min(1.0 / rate);
         // A stage off the linkage's reach is reported as NaN and the step discarded below.
-        let rhs = |s: f64, x: &[f64; 8]| {
+        let rhs = |s: f64, x: &[f64; 10]| {
             let d = p.disturbance(s);
             p.derivatives(x, u, [d[0] + ext[0], d[1] + ext[1]])
-                .unwrap_or([f64::NAN; 8])
+                .unwrap_or([f64::NAN; 10])
         };
         let mut x1 = integrate(&rhs, t, &self.x, h, dt)
             .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
         // RK4 may step a limited pressure a little past its limit; the limit holds it.
-        for xi in x1.iter_mut().skip(4) {
+        for xi in x1.iter_mut().skip(4).take(4) {
             *xi = clamp(*xi, p.man.p_tank, p.p_relief);
+        }
+        if p.tau_valve == 0.0 {
+            // The static valve: the spool is the (clamped) command of this step.
+            x1[8] = saturate(u[0], -U_MAX, U_MAX);
+            x1[9] = saturate(u[1], -U_MAX, U_MAX);
         }
         self.x = x1;
         self.write_outputs(values, &p, t + h)
@@ -885,6 +977,8 @@ mod tests {
             v.set_real(V::u2, -1.0);
             v.set_real(V::dist_amp1, 200.0);
             v.set_boolean(V::noise_on, true);
+            v.set_real(V::tau_valve, 0.02);
+            v.set_real(V::f_coulomb1, 500.0);
         };
         let mut r = Run::new(set);
         for _ in 0..100 {
@@ -903,7 +997,66 @@ mod tests {
             s.step(1e-3);
         }
         assert_eq!(s.model.state(), r.model.state());
+        assert_eq!(s.model.spools(), r.model.spools());
         assert_eq!(s.get(V::q1), r.get(V::q1));
+    }
+
+    /// The spool lag: after a command step the spools follow `u (1 - exp(-t/tau))` (RK4 on a
+    /// linear lag, to 1e-6), clamped at ±U_MAX, and the boom starts later than on the static
+    /// valve; with tau = 0 the spool is the clamped command at once.
+    #[test]
+    fn valve_spool_lag() {
+        let run = |tau: f64, u: f64, n: usize| {
+            let mut r = Run::new(|v| v.set_real(V::tau_valve, tau));
+            r.values.set_real(V::u1, u);
+            r.values.set_real(V::u2, -u);
+            for _ in 0..n {
+                r.step(1e-3);
+            }
+            r
+        };
+        let r = run(0.02, 2.0, 20);
+        let want = 2.0 * (1.0 - (-1.0f64).exp());
+        let [s1, s2] = r.model.spools();
+        assert!(
+            (s1 - want).abs() < 1e-6 && (s2 + want).abs() < 1e-6,
+            "{s1} {s2}"
+        );
+        let r = run(0.02, 25.0, 200);
+        assert!((r.model.spools()[0] - U_MAX).abs() < 1e-3);
+        assert_eq!(run(0.0, 25.0, 1).model.spools(), [U_MAX, -U_MAX]);
+        // 10 ms after the step the lagged boom has moved less.
+        let moved = |tau: f64| (run(tau, 2.0, 10).get(V::q1_true) - 34.894 * DEG).abs();
+        assert!(
+            moved(0.02) < 0.5 * moved(0.0),
+            "{} {}",
+            moved(0.02),
+            moved(0.0)
+        );
+    }
+
+    /// Seal friction reaches each cylinder and slows it: the same command moves the boom less
+    /// with 2 kN of Coulomb friction on its cylinder, and only the boom's cylinder has it.
+    #[test]
+    fn seal_friction_slows_its_cylinder() {
+        let p = Plant::read(&Values::<V>::start());
+        assert_eq!(p.friction.map(|f| f.f_coulomb), [0.0, 0.0]);
+        let run = |f1: f64| {
+            let mut r = Run::new(|v| v.set_real(V::f_coulomb1, f1));
+            r.values.set_real(V::u1, 1.0);
+            for _ in 0..300 {
+                r.step(1e-3);
+            }
+            r
+        };
+        let (free, stuck) = (run(0.0), run(2000.0));
+        let dq = |r: &Run| (r.get(V::q1_true) - 34.894 * DEG).abs();
+        assert!(dq(&stuck) < dq(&free), "{} {}", dq(&stuck), dq(&free));
+        let p = Plant::read(&stuck.values);
+        assert_eq!(
+            (p.friction[0].f_coulomb, p.friction[1].f_coulomb),
+            (2000.0, 0.0)
+        );
     }
 
     /// Bad start poses and supply pressures are refused at initialisation, not panics.

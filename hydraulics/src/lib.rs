@@ -13,6 +13,7 @@
 pub mod arm;
 pub mod boom003;
 pub mod cylinder;
+pub mod friction;
 pub mod hinge;
 pub mod integrate;
 pub mod ludv;
