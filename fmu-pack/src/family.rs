@@ -7,7 +7,7 @@
 //! runs its scenarios, prints the table next to the paper's and checks the comparisons.
 
 use crate::expect::{Expect, Expectations, Side};
-use crate::scenario::{Limit, Metric, Scenario};
+use crate::scenario::{Limit, Metric, Param, Scenario};
 use crate::{write_atomic, Error, Result};
 use serde_json::{json, Value as Json};
 use std::path::{Path, PathBuf};
@@ -130,6 +130,15 @@ pub struct Uncertain {
     pub source: String,
 }
 
+/// A setting of every run of a `rig` family, draws and nominal run alike: an effect of the rig
+/// that is not drawn (seed 001: the sensor noise switched on). `target` as for [`Uncertain`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fixed {
+    pub target: String,
+    pub value: Param,
+    pub source: String,
+}
+
 /// The least number of draws a `rig` claim is decided over.
 pub const MIN_DRAWS: usize = 20;
 
@@ -152,6 +161,8 @@ pub struct Family {
     pub draws: usize,
     pub draw_seed: u64,
     pub uncertainty: Vec<Uncertain>,
+    /// Settings of every run of a `rig` family (not drawn).
+    pub fixed: Vec<Fixed>,
     /// The least relative margin by which an ordering must hold over the draws (the median
     /// of the paired ratios below `1 - margin`), besides the paired test.
     pub margin: f64,
@@ -175,6 +186,7 @@ impl Family {
             draws: 0,
             draw_seed: 0,
             uncertainty: Vec::new(),
+            fixed: Vec::new(),
             margin: 0.0,
             orphan_expectations: Vec::new(),
         }
@@ -306,8 +318,11 @@ impl Family {
         }
         match self.condition {
             Condition::Paper => {
-                if self.draws != 0 || !self.uncertainty.is_empty() {
-                    p.push("a paper family has no draws and no uncertainty".to_owned());
+                if self.draws != 0 || !self.uncertainty.is_empty() || !self.fixed.is_empty() {
+                    p.push(
+                        "a paper family has no draws, no uncertainty and no fixed settings"
+                            .to_owned(),
+                    );
                 }
             }
             Condition::Rig => {
@@ -325,6 +340,19 @@ impl Family {
                 }
             }
         }
+        let in_every_scenario =
+            |target: &str, at: &str, p: &mut Vec<String>| match target.split_once('.') {
+                Some((comp, _)) => {
+                    for id in &self.scenarios {
+                        if let Some(s) = find(id) {
+                            if !s.components.iter().any(|c| c.name == comp) {
+                                p.push(format!("{at}: scenario {id:?} has no component {comp:?}"));
+                            }
+                        }
+                    }
+                }
+                None => p.push(format!("{at}: not component.variable")),
+            };
         for (i, u) in self.uncertainty.iter().enumerate() {
             let at = format!("uncertain {}", u.target);
             if self.uncertainty[..i].iter().any(|o| o.target == u.target) {
@@ -347,18 +375,26 @@ impl Family {
             if !ok {
                 p.push(format!("{at}: bad distribution {:?}", u.dist));
             }
-            match u.target.split_once('.') {
-                Some((comp, _)) => {
-                    for id in &self.scenarios {
-                        if let Some(s) = find(id) {
-                            if !s.components.iter().any(|c| c.name == comp) {
-                                p.push(format!("{at}: scenario {id:?} has no component {comp:?}"));
-                            }
-                        }
-                    }
-                }
-                None => p.push(format!("{at}: not component.variable")),
+            in_every_scenario(&u.target, &at, &mut p);
+        }
+        for (i, x) in self.fixed.iter().enumerate() {
+            let at = format!("fixed {}", x.target);
+            if self.fixed[..i].iter().any(|o| o.target == x.target)
+                || self.uncertainty.iter().any(|u| u.target == x.target)
+            {
+                p.push(format!("{at}: listed twice (fixed or uncertain)"));
             }
+            if x.source.trim().is_empty() {
+                p.push(format!("{at}: the source is missing"));
+            }
+            match &x.value {
+                Param::Real(v) if !v.is_finite() => p.push(format!("{at}: {v} is not finite")),
+                Param::String(_) => {
+                    p.push(format!("{at}: a fixed setting is a number or a Boolean"))
+                }
+                _ => {}
+            }
+            in_every_scenario(&x.target, &at, &mut p);
         }
         for key in &self.orphan_expectations {
             p.push(format!(
@@ -517,6 +553,15 @@ impl Family {
                     Dist::Seed { base } => json!({ "kind": "seed", "base": base }),
                 };
                 json!({ "target": u.target, "distribution": dist, "source": u.source })
+            }).collect::<Vec<_>>(),
+            "fixed": self.fixed.iter().map(|x| {
+                let value = match &x.value {
+                    Param::Real(v) => json!(v),
+                    Param::Integer(v) => json!(v),
+                    Param::Boolean(v) => json!(v),
+                    Param::String(v) => json!(v),
+                };
+                json!({ "target": x.target, "value": value, "source": x.source })
             }).collect::<Vec<_>>(),
         }))
     }

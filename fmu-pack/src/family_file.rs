@@ -11,9 +11,9 @@
 //! key or a wrong type at the line the parser reports; a problem of the family at the first
 //! line quoting a name the message quotes.
 
-use crate::family::{Condition, Dist, Family, Ordering, PaperRow, Ratio, Uncertain};
+use crate::family::{Condition, Dist, Family, Fixed, Ordering, PaperRow, Ratio, Uncertain};
 use crate::functions::Context;
-use crate::scenario::{Limit, Metric, Scenario};
+use crate::scenario::{Limit, Metric, Param, Scenario};
 use crate::scenario_file::{
     at_line, eval, expectations, line_of, metric_named, to_args, ExpectFile, Number,
 };
@@ -45,6 +45,8 @@ struct File {
     ratio: Vec<RatioFile>,
     #[serde(default)]
     uncertain: Vec<UncertainFile>,
+    #[serde(default)]
+    fixed: Vec<FixedFile>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -97,6 +99,14 @@ struct RatioFile {
     expect: Option<ExpectFile>,
     #[serde(default)]
     expect_by_master: Vec<ExpectFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FixedFile {
+    target: String,
+    value: toml::Value,
+    source: String,
 }
 
 #[derive(Debug, Deserialize)]
@@ -290,6 +300,29 @@ pub fn parse(path: &Path, text: &str) -> Result<Family> {
             target: u.target,
             dist,
             source: u.source,
+        });
+    }
+    for x in file.fixed {
+        let value = match x.value {
+            toml::Value::Float(v) => Param::Real(v),
+            toml::Value::Integer(v) => Param::Integer(i32::try_from(v).map_err(|_| {
+                fail(format!(
+                    "fixed {:?}: {v} is out of the Integer range",
+                    x.target
+                ))
+            })?),
+            toml::Value::Boolean(v) => Param::Boolean(v),
+            other => {
+                return Err(fail(format!(
+                    "fixed {:?}: the value {other} must be a number or a Boolean",
+                    x.target
+                )))
+            }
+        };
+        f.fixed.push(Fixed {
+            target: x.target,
+            value,
+            source: x.source,
         });
     }
     Ok(f)
@@ -594,8 +627,45 @@ reason = "why"
         assert_eq!(f.uncertainty[0].dist, Dist::Uniform(0.9, 1.1));
         let e = err(&(rig.clone() + &uncertain.replace("lo = 0.9", "lo = 0.9\nmean = 1.0")));
         assert!(e.contains("takes exactly lo, hi"), "{e}");
-        let e = err(&(rig + &uncertain.replace("uniform", "beta")));
+        let e = err(&(rig.clone() + &uncertain.replace("uniform", "beta")));
         assert!(e.contains("\"beta\""), "{e}");
+        // A fixed setting of every run: a number or a Boolean, once, not also drawn, never in a
+        // paper family.
+        let fixed = |target: &str, value: &str| {
+            format!("\n[[fixed]]\ntarget = \"{target}\"\nvalue = {value}\nsource = \"s\"\n")
+        };
+        let f = parse(
+            Path::new("x.toml"),
+            &(rig.clone() + uncertain + &fixed("r.on", "true") + &fixed("r.n", "3")),
+        )
+        .unwrap();
+        assert_eq!(f.problems(&scenarios()), Vec::<String>::new());
+        assert_eq!(
+            f.fixed.iter().map(|x| x.value.clone()).collect::<Vec<_>>(),
+            [Param::Boolean(true), Param::Integer(3)]
+        );
+        let j = f.to_json(&scenarios()).unwrap();
+        assert_eq!(j["fixed"][0]["value"], serde_json::json!(true));
+        let e = err(&(rig.clone() + uncertain + &fixed("r.on", "\"yes\"")));
+        assert!(e.contains("must be a number or a Boolean"), "{e}");
+        let twice = parse(
+            Path::new("x.toml"),
+            &(rig.clone() + uncertain + &fixed("r.gain", "1.0")),
+        )
+        .unwrap();
+        assert!(twice
+            .problems(&scenarios())
+            .iter()
+            .any(|p| p.contains("listed twice")));
+        let paper = parse(
+            Path::new("x.toml"),
+            &(GOOD.to_owned() + &fixed("r.on", "true")),
+        )
+        .unwrap();
+        assert!(paper
+            .problems(&scenarios())
+            .iter()
+            .any(|p| p.contains("no fixed settings")));
     }
 
     /// A record must miss its check on its side; a family belongs in `<seed>/families/<id>`.

@@ -22,6 +22,7 @@ from typing import Any
 from . import metrics, rig
 from .family import Family, load_family
 from .scenario import split_var
+from .studies import montecarlo
 from .studies.loop import Overrides, cached_loop
 
 
@@ -38,7 +39,14 @@ def attribution(fam: Family, metric: str) -> dict[str, Any]:
             return math.inf
         return metrics.compute_metrics(res, loop.sc)[axis][name]
 
-    nominal = {sc.id: run(str(sc.path), {}) for sc in fam.scenarios}
+    fixed = montecarlo.overrides_of(rig.fixed_values(fam))
+
+    def with_fixed(comp: str, var: str, value: float) -> Overrides:
+        out = {c: dict(vs) for c, vs in fixed.items()}
+        out.setdefault(comp, {})[var] = value
+        return out
+
+    nominal = {sc.id: run(str(sc.path), fixed) for sc in fam.scenarios}
     alone = []
     for s in specs:
         comp, var = split_var(s.target)
@@ -46,7 +54,7 @@ def attribution(fam: Family, metric: str) -> dict[str, Any]:
         assert sup is not None
         for end, value in (("lo", sup[0]), ("hi", sup[1])):
             alone.append({"target": s.target, "end": end, "at": value,
-                          "value": {sc.id: run(str(sc.path), {comp: {var: value}})
+                          "value": {sc.id: run(str(sc.path), with_fixed(comp, var, value))
                                     for sc in fam.scenarios}})
     return {"family": fam.id, "metric": metric, "nominal": nominal, "alone": alone}
 

@@ -83,6 +83,8 @@ class Family:
     draw_seed: int = 0
     margin: float = 0.0
     uncertainty: list[dict[str, Any]] = field(default_factory=list)
+    # A rig family's settings of every run, not drawn: [{target, value, source}].
+    fixed: list[dict[str, Any]] = field(default_factory=list)
 
 
 def load_family(path: str | Path) -> Family:
@@ -108,7 +110,7 @@ def load_family(path: str | Path) -> Family:
         notes=d.get("notes", ""), path=path,
         condition=str(d.get("condition", "paper")), draws=int(d.get("draws", 0)),
         draw_seed=int(d.get("draw_seed", 0)), margin=float(d.get("margin", 0.0)),
-        uncertainty=list(d.get("uncertainty", [])),
+        uncertainty=list(d.get("uncertainty", [])), fixed=list(d.get("fixed", [])),
     )
 
 

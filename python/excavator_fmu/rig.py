@@ -32,9 +32,10 @@ import fmpy
 import numpy as np
 
 from . import checks
+from . import overrides as ov
 from .checks import Check, Verdict
-from .family import Family, FamilyRun, run_family
-from .scenario import Scenario, split_var
+from .family import Family, FamilyRun, check_settings, run_family
+from .scenario import ParamValue, Scenario, split_var
 from .ssp import extracted_ssp
 from .studies import montecarlo
 
@@ -85,6 +86,23 @@ def uncertainty(fam: Family) -> list[Uncertain]:
         out.append(Uncertain(str(u["target"]), kind, {k: float(v) for k, v in d.items()},
                              str(u["source"])))
     return out
+
+
+def fixed_settings(fam: Family) -> list[ov.Setting]:
+    """The family's fixed settings as ``--set`` settings (checked like them against every
+    scenario's model descriptions: causality, type, range)."""
+    out = []
+    for x in fam.fixed:
+        comp, var = split_var(str(x["target"]))
+        v = x["value"]
+        out.append(ov.Setting(comp, var, str(v).lower() if isinstance(v, bool) else repr(v)))
+    return out
+
+
+def fixed_values(fam: Family) -> dict[str, ParamValue]:
+    """``comp.var`` -> value of every fixed setting, checked against every scenario."""
+    checked = check_settings(fam, fixed_settings(fam)) if fam.fixed else {}
+    return {f"{c}.{v}": val for c, vs in checked.items() for v, val in vs.items()}
 
 
 def draw_table(specs: Sequence[Uncertain], n: int, seed: int) -> list[Draw]:
@@ -307,9 +325,10 @@ def run_rig(fam: Family, n: int | None = None, workers: int = 1, scheduler: str 
     problems = [p for sc in fam.scenarios for p in target_problems(sc, specs)]
     if problems:
         raise ValueError(f"family {fam.id}: " + "; ".join(problems))
+    fixed = fixed_values(fam)
     n = fam.draws if n is None else n
     table = draw_table(specs, n, fam.draw_seed)
-    tasks = montecarlo.make_tasks(fam.scenarios, table)
+    tasks = montecarlo.make_tasks(fam.scenarios, table, fixed)
     if workers <= 1 and scheduler is None:
         rows = montecarlo.run_serial(tasks, progress)
     else:
@@ -323,7 +342,7 @@ def run_rig(fam: Family, n: int | None = None, workers: int = 1, scheduler: str 
             inside = sum(1 for r in mine if r["status"] == "ok"
                          and r["bands_held"] == r["bands_total"])
             shares[sc.id] = inside / len(mine)
-    nom = run_family(fam) if nominal else None
+    nom = run_family(fam, settings=fixed_settings(fam)) if nominal else None
     return RigRun(fam, "fmpy", specs, table, rows, samples, cs, stats, nom, shares)
 
 
@@ -346,6 +365,8 @@ def markdown(run: RigRun) -> str:
              f"{run.failed_runs} failed runs. Paper: {fam.paper_source}", "",
              "| drawn | distribution | source |", "|---|---|---|"]
     lines += [f"| `{s.target}` | {s.describe()} | {s.source} |" for s in run.specs]
+    lines += [f"| `{x['target']}` | fixed at {x['value']} in every run | {x['source']} |"
+              for x in fam.fixed]
     lines.append("")
     for ax in fam.scenarios[0].axes:
         unit, k = _scale(ax.unit)
@@ -407,6 +428,7 @@ def declaration(fam: Family) -> dict[str, Any]:
         "draw_seed": fam.draw_seed, "margin": fam.margin, "uncertainty": fam.uncertainty,
         "orderings": [o.key for o in fam.orderings],
         "ratios": [[r.key, list(r.range)] for r in fam.ratios],
+        **({"fixed": fam.fixed} if fam.fixed else {}),
     }
 
 
