@@ -4,6 +4,7 @@ against the current declarations and records, with the generated results page.""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -14,6 +15,8 @@ import pytest
 from excavator_fmu import checks, conditions, rig
 from excavator_fmu.checks import Expect
 from excavator_fmu.family import Family, Ordering, Ratio, load_family
+from excavator_fmu.overrides import OverrideError
+from excavator_fmu.studies import montecarlo
 
 REPO = Path(__file__).resolve().parent.parent
 COMMITTED = REPO / "results" / "conditions"
@@ -155,3 +158,63 @@ def test_committed_rig_results_are_current_and_as_recorded(dist: Path) -> None:
 def test_the_results_page_is_generated_from_the_committed_results(dist: Path) -> None:
     """docs/results.md is the generator's output from results/conditions/, never typed."""
     assert (REPO / "docs" / "results.md").read_text() == conditions.page(dist, COMMITTED)
+
+
+@pytest.mark.fmu
+def test_the_readme_summary_is_generated_from_the_committed_results(dist: Path) -> None:
+    """The README's table of which claims hold in which condition is the generator's output,
+    one row per paper / rig pair, and each row counts every claim of the rig family."""
+    readme = (REPO / "README.md").read_text()
+    table = conditions.summary(dist, COMMITTED)
+    assert conditions.with_summary(readme, table) == readme
+    rows = [r for r in table.splitlines()[2:] if r]
+    assert len(rows) == len(conditions.pairs(dist))
+    for (paper, rigf), row in zip(conditions.pairs(dist), rows):
+        n = len(rigf.orderings) + len(rigf.ratios)
+        assert row.startswith(f"| `{paper.id}` / `{rigf.id}` |")
+        assert row.count(f" of {n}") == 2, row
+
+
+def test_the_readme_summary_needs_its_markers() -> None:
+    with pytest.raises(ValueError, match="no lines"):
+        conditions.with_summary("# README\n", "| t |\n")
+    text = f"a\n{conditions.README_BEGIN}\nold\n{conditions.README_END}\nb\n"
+    assert conditions.with_summary(text, "new\n") == \
+        f"a\n{conditions.README_BEGIN}\nnew\n{conditions.README_END}\nb\n"
+
+
+@pytest.mark.fmu
+@pytest.mark.parametrize("family", ["cyl004_sine_30c_rig", "manip001_sine_rig"])
+def test_a_quick_rig_run_of_seeds_001_and_004(dist: Path, family: str) -> None:
+    """The quick version of one rig family of seeds 001 and 004 (2 draws): matched draws, the
+    drawn effects reach the plant (a controller's error differs between the draws), and the
+    family's fixed settings are in every run and in the nominal run."""
+    f = load_family(dist / f"{family}.family.json")
+    run = rig.run_rig(f, n=2, workers=1)
+    assert run.failed_runs == 0
+    targets = [u["target"] for u in f.uncertainty]
+    for d in (0, 1):
+        rows = [r for r in run.rows if int(r["draw"]) == d]
+        assert len(rows) == len(f.scenarios)
+        assert len({tuple(r[t] for t in targets) for r in rows}) == 1
+    first = f.scenarios[0].id
+    metric = f"{f.scenarios[0].axes[0].name}.rmse"
+    assert len(set(run.samples[first][metric])) == 2
+    assert run.nominal is not None
+    fixed = rig.fixed_values(f)
+    assert run.nominal.overrides == montecarlo.overrides_of(fixed)
+    if family.startswith("manip001"):
+        assert fixed == {"plant.noise_on": True}
+    else:
+        assert fixed == {}
+
+
+@pytest.mark.fmu
+def test_a_fixed_setting_is_checked_like_a_set(dist: Path) -> None:
+    """A fixed setting of a rig family is checked against every scenario's model description
+    before anything runs: a Boolean given a number, or an unknown variable, is refused."""
+    f = load_family(dist / "manip001_sine_rig.family.json")
+    for bad in ({"target": "plant.noise_on", "value": 5, "source": "s"},
+                {"target": "plant.nope", "value": 1.0, "source": "s"}):
+        with pytest.raises(OverrideError):
+            rig.run_rig(dataclasses.replace(f, fixed=[bad]), n=1)

@@ -57,11 +57,12 @@ mod tests {
             );
         }
         let count = |seed: &str| families.iter().filter(|f| f.seed == seed).count();
-        // 000: rig, paper, pose 2, nominal, planners; 001: sine, rig; 002: 2 x (paper, rig);
-        // 003: paper, rig; 004: 2 trajectories x 3 temperatures.
+        // 000: rig, paper, pose 2, nominal, planners; 001: sine, its rig condition, and the
+        // one-run noise family manip001_rig; 002: 2 x (paper, rig); 003: paper, rig; 004: 2
+        // trajectories x 3 temperatures x (paper, rig).
         assert_eq!(
             ["000", "001", "002", "003", "004"].map(count),
-            [5, 2, 4, 2, 6]
+            [5, 3, 4, 2, 12]
         );
     }
 
@@ -150,8 +151,9 @@ mod tests {
                 checked += 1;
             }
         }
-        // 002: 2 x 2 (paper and rig each); 004: 6 x 3; 001: 2 x 2 joints x 2 metrics x 3.
-        assert_eq!(checked, 8 + 18 + 24);
+        // 002: 2 x 2 (paper and rig each); 004: 6 x 3 (paper and rig each); 001: 3 families
+        // (paper, rig, noise) x 2 joints x 2 metrics x 3.
+        assert_eq!(checked, 8 + 2 * 18 + 36);
     }
 
     /// The table rows are the papers' tables: seed 001's Table 2 (boom, deg), seed 003's peak
@@ -161,7 +163,7 @@ mod tests {
     fn paper_rows_are_the_tables() {
         let families = all();
         let deg = std::f64::consts::PI / 180.0;
-        for id in ["manip001_sine", "manip001_rig"] {
+        for id in ["manip001_sine", "manip001_sine_rig", "manip001_rig"] {
             let f = find(&families, id);
             for (row, r) in [0, 1, 2, 2].into_iter().zip(&f.paper) {
                 let want: Vec<f64> = seed001::TABLE2[row][0].iter().map(|x| x * deg).collect();
@@ -201,12 +203,13 @@ mod tests {
         for f in families.iter().filter(|f| f.seed == "004") {
             assert_eq!(f.orderings.len(), 1, "{}", f.id);
             let o = &f.orderings[0];
+            let paper = f.id.strip_suffix("_rig").unwrap_or(&f.id);
             let suffixes: Vec<&str> = o
                 .ascending
                 .iter()
-                .map(|s| s.strip_prefix(&format!("{}_", f.id)).unwrap())
+                .map(|s| s.strip_prefix(&format!("{paper}_")).unwrap())
                 .collect();
-            let want = if f.id == "cyl004_sine_20c" {
+            let want = if paper == "cyl004_sine_20c" {
                 ["fl_nn", "pidff", "fl", "pid"]
             } else {
                 ["fl_nn", "fl", "pidff", "pid"]
@@ -235,6 +238,13 @@ mod tests {
             ("servo_sine", "servo_sine_rig"),
             ("servo_multisine", "servo_multisine_rig"),
             ("boom003_sine", "boom003_sine_rig"),
+            ("cyl004_poly_20c", "cyl004_poly_20c_rig"),
+            ("cyl004_poly_30c", "cyl004_poly_30c_rig"),
+            ("cyl004_poly_40c", "cyl004_poly_40c_rig"),
+            ("cyl004_sine_20c", "cyl004_sine_20c_rig"),
+            ("cyl004_sine_30c", "cyl004_sine_30c_rig"),
+            ("cyl004_sine_40c", "cyl004_sine_40c_rig"),
+            ("manip001_sine", "manip001_sine_rig"),
         ] {
             let (p, r) = (find(&families, paper), find(&families, rig));
             assert_eq!(p.condition, Condition::Paper);
@@ -251,6 +261,12 @@ mod tests {
             find(&families, "servo_sine_rig").uncertainty,
             find(&families, "servo_multisine_rig").uncertainty
         );
+        // Seed 004: one declaration of the rig at every trajectory and temperature.
+        let first = &find(&families, "cyl004_poly_20c_rig").uncertainty;
+        for t in ["poly_30c", "poly_40c", "sine_20c", "sine_30c", "sine_40c"] {
+            let id = format!("cyl004_{t}_rig");
+            assert_eq!(&find(&families, &id).uncertainty, first, "{id}");
+        }
     }
 
     /// The seed-000 trench families rank as Sec. V-B: the mean over the joints of the error

@@ -9,7 +9,7 @@
 //! of the peak, `v_reg` the velocity of the tanh regularisation (well below `v_s`). The viscous
 //! part is the plant's own (each plant already has a viscous B). The shape and the figures
 //! `k_brk` = 1.2, `v_s` = 0.01 m/s are those of a cylinder friction model in common use for
-//! excavator cylinders (docs/modeling.md#rig-effects-friction-leakage-valve-lag).
+//! excavator cylinders (docs/modeling.md, "Rig effects: friction, leakage, valve lag").
 
 use serde::{Deserialize, Serialize};
 
