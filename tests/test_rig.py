@@ -184,11 +184,11 @@ def test_the_readme_summary_needs_its_markers() -> None:
 
 
 @pytest.mark.fmu
-@pytest.mark.parametrize("family", ["cyl004_sine_30c_rig", "manip001_sine_rig"])
-def test_a_quick_rig_run_of_seeds_001_and_004(dist: Path, family: str) -> None:
-    """The quick version of one rig family of seeds 001 and 004 (2 draws): matched draws, the
-    drawn effects reach the plant (a controller's error differs between the draws), and the
-    family's fixed settings are in every run and in the nominal run."""
+@pytest.mark.parametrize("family", ["boom003_sine_rig", "cyl004_sine_30c_rig", "manip001_sine_rig"])
+def test_a_quick_rig_run_of_seeds_001_003_004(dist: Path, family: str) -> None:
+    """The quick version of one rig family of seeds 001, 003 and 004 (2 draws; seed 002 above):
+    matched draws, the drawn effects reach the plant (a controller's error differs between the
+    draws), and the family's fixed settings are in every run and in the nominal run."""
     f = load_family(dist / f"{family}.family.json")
     run = rig.run_rig(f, n=2, workers=1)
     assert run.failed_runs == 0
