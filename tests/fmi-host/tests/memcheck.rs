@@ -2,9 +2,11 @@
 //! deserialise / set / free, a refused call, reset, terminate, free; every FMU in `dist/`)
 //! under valgrind's memcheck: no invalid access, and zero bytes definitely or indirectly lost.
 //!
-//! Cycles per FMU: `FMI_HOST_MEMCHECK_CYCLES`; by default 30,000 life cycles are shared among
-//! the FMUs of `dist/` (10,000 each for three FMUs, about 80 s under valgrind; at least 1,000
-//! each however many FMUs there are). The full 10,000 per FMU whatever their number:
+//! Cycles per FMU: `FMI_HOST_MEMCHECK_CYCLES`; by default 10,000 life cycles are shared among
+//! the FMUs of `dist/` (at least 300 each however many FMUs there are: about 400 each for the
+//! 24 of `dist/`). A leak of one life cycle is a leak of every cycle, so a few hundred cycles
+//! show it as plainly as thousands (the test wants zero bytes lost); the many-cycle run is
+//! for an allocator's slow drift. The full 10,000 per FMU whatever their number:
 //!
 //! ```text
 //! FMI_HOST_MEMCHECK_CYCLES=10000 cargo test -p fmi-host --test memcheck -- --nocapture
@@ -20,8 +22,8 @@ use std::process::Command;
 use std::time::Instant;
 
 /// Life cycles shared among the FMUs by default, and the least per FMU.
-const DEFAULT_TOTAL: usize = 30_000;
-const MIN_PER_FMU: usize = 1_000;
+const DEFAULT_TOTAL: usize = 10_000;
+const MIN_PER_FMU: usize = 300;
 
 fn cycles(fmus: usize) -> usize {
     std::env::var("FMI_HOST_MEMCHECK_CYCLES")
