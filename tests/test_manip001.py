@@ -1,5 +1,5 @@
 """Seed 001 (the two-joint manipulator: C1 PI, C2 prescribed performance + RBF, C3 C2 +
-actor-critic): the `manip001_sine` (noise-free) and `manip001_rig` (the rig's sensor noise)
+actor-critic): the `manip001_sine` (noise-free) and `manip001_sine_noise` (the sensor noise of Sec. 5)
 families in both masters, every check as recorded with its declaration (the family files); C2's and C3's
 prescribed band q_d +/- k_a1(t) at every sample; the JAX trainer against C3's own update laws.
 ``pytest -k 001`` runs only these."""
@@ -14,7 +14,7 @@ import pytest
 
 from excavator_fmu.family import FamilyRun, load_family, run_family
 
-FAMILIES = ("manip001_sine", "manip001_rig")
+FAMILIES = ("manip001_sine", "manip001_sine_noise")
 
 
 @functools.cache
@@ -28,7 +28,7 @@ def _run(dist: Path, which: str, family: str) -> FamilyRun:
 
 @pytest.mark.fmu
 @pytest.mark.parametrize("family,which", [
-    ("manip001_sine", "fmpy"), ("manip001_sine", "libcosim"), ("manip001_rig", "fmpy"),
+    ("manip001_sine", "fmpy"), ("manip001_sine", "libcosim"), ("manip001_sine_noise", "fmpy"),
 ])
 def test_001_family_checks(dist: Path, which: str, family: str) -> None:
     """Bands, orderings and ratios of the family: each holds or misses exactly as recorded for
@@ -39,14 +39,14 @@ def test_001_family_checks(dist: Path, which: str, family: str) -> None:
 
 # With the rig's sensor noise and libcosim's extra step of loop delay (a Jacobi master) C2 and
 # C3 leave their bounds at the start and diverge; each alone they hold (manip001_sine in
-# libcosim, manip001_rig in the harness master). The PI holds. The comparison checks mean
+# libcosim, manip001_sine_noise in the harness master). The PI holds. The comparison checks mean
 # nothing on a diverged loop, so the divergence itself is asserted.
 DIVERGED_DEG = 5.0  # mean |e| above this (deg) on either joint: measured 13 / 36 deg
 
 
 @pytest.mark.fmu
 def test_001_rig_in_libcosim_c2_and_c3_diverge_and_the_pi_holds(dist: Path) -> None:
-    run = _run(dist, "libcosim", "manip001_rig")
+    run = _run(dist, "libcosim", "manip001_sine_noise")
     deg = np.degrees(1.0)
     for c in ("ppc", "ac", "ac_frozen"):
         m = run.metrics[f"manip001_rig_{c}"]
@@ -172,7 +172,7 @@ def test_001_plots_show_the_papers_figures(dist: Path, tmp_path: Path) -> None:
     only where the controller has it; the family figure is written."""
     from excavator_fmu.plots import plot_family, plotted_signals
 
-    run = _run(dist, "fmpy", "manip001_rig")
+    run = _run(dist, "fmpy", "manip001_sine_noise")
     scs = {sc.id: sc for sc in run.family.scenarios}
     want = {
         "manip001_rig_pi": ["controller.u1"],
@@ -184,7 +184,7 @@ def test_001_plots_show_the_papers_figures(dist: Path, tmp_path: Path) -> None:
         assert plotted_signals(sc, run.results[sid], sc.axis("q1")) == signals
     fd = run.results["manip001_rig_ac"]["controller.fd1"]
     assert np.max(np.abs(fd)) <= 0.02 + 1e-12 and np.max(np.abs(fd)) > 0.0
-    paths = plot_family("manip001_rig", run.family.scenarios, run.results,
+    paths = plot_family("manip001_sine_noise", run.family.scenarios, run.results,
                         [sc.id for sc in run.family.scenarios], tmp_path)
-    assert [p.name for p in paths] == ["manip001_rig_q1.png", "manip001_rig_q2.png"]
+    assert [p.name for p in paths] == ["manip001_sine_noise_q1.png", "manip001_sine_noise_q2.png"]
     assert all(p.stat().st_size > 10_000 for p in paths)

@@ -58,7 +58,7 @@ mod tests {
         }
         let count = |seed: &str| families.iter().filter(|f| f.seed == seed).count();
         // 000: rig, paper, pose 2, nominal, planners; 001: sine, its rig condition, and the
-        // one-run noise family manip001_rig; 002: 2 x (paper, rig); 003: paper, rig; 004: 2
+        // one-run noise family manip001_sine_noise; 002: 2 x (paper, rig); 003: paper, rig; 004: 2
         // trajectories x 3 temperatures x (paper, rig).
         assert_eq!(
             ["000", "001", "002", "003", "004"].map(count),
@@ -163,7 +163,7 @@ mod tests {
     fn paper_rows_are_the_tables() {
         let families = all();
         let deg = std::f64::consts::PI / 180.0;
-        for id in ["manip001_sine", "manip001_sine_rig", "manip001_rig"] {
+        for id in ["manip001_sine", "manip001_sine_rig", "manip001_sine_noise"] {
             let f = find(&families, id);
             for (row, r) in [0, 1, 2, 2].into_iter().zip(&f.paper) {
                 let want: Vec<f64> = seed001::TABLE2[row][0].iter().map(|x| x * deg).collect();
