@@ -218,3 +218,25 @@ def test_a_fixed_setting_is_checked_like_a_set(dist: Path) -> None:
                 {"target": "plant.nope", "value": 1.0, "source": "s"}):
         with pytest.raises(OverrideError):
             rig.run_rig(dataclasses.replace(f, fixed=[bad]), n=1)
+
+
+@pytest.mark.fmu
+def test_a_family_run_with_its_rig_writes_both_conditions_side_by_side(dist: Path,
+                                                                       tmp_path: Path) -> None:
+    """``excavator-fmu family X X_rig`` (scripts/family) writes ``X_conditions.md``: the
+    paper's figures, ours under the paper's assumptions and ours on the rig, per claim."""
+    from excavator_fmu import family
+
+    rc = family.main([str(dist / "servo_sine.family.json"),
+                      str(dist / "servo_sine_rig.family.json"), "--draws", "2", "--no-plot",
+                      "--results", str(tmp_path)])
+    assert rc == 0
+    text = (tmp_path / "servo_sine_conditions.md").read_text()
+    assert "rig family `servo_sine_rig` (2 draws" in text
+    assert "| claim | paper condition | rig condition (over the draws) |" in text
+    assert text.count("`ordering:") == 3 and text.count("`ratio:") == 2
+    # Run alone, a family gets no side-by-side page.
+    other = tmp_path / "alone"
+    assert family.main([str(dist / "servo_sine.family.json"), "--no-plot", "--results",
+                        str(other)]) == 0
+    assert not (other / "servo_sine_conditions.md").exists()

@@ -342,8 +342,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"error: {e} (or --no-plot)", file=sys.stderr)
             return 2
     failed = False
+    done: dict[str, Family] = {}
     for path in args.families:
         fam = load_family(path)
+        done[fam.id] = fam
         if fam.condition == "rig":
             if settings:
                 print(f"error: family {fam.id}: --set is for paper families (a rig family "
@@ -365,7 +367,26 @@ def main(argv: list[str] | None = None) -> int:
         print(markdown(run))
         print("wrote " + ", ".join(str(f) for f in files))
         failed = failed or bool(run.failures)
+    if not settings and args.master == "fmpy":
+        _side_by_side(done, args.results)
     return 1 if failed and args.check else 0
+
+
+def _side_by_side(done: dict[str, Family], results: Path) -> None:
+    """For each paper family run here together with its ``<family>_rig``: the two conditions
+    side by side (the paper's figure, ours under the paper's assumptions, ours on the rig) in
+    ``<results>/<family>_conditions.md``, as docs/results.md has them."""
+    from . import conditions
+
+    for rid, rigf in done.items():
+        paper = done.get(rid.removesuffix("_rig"))
+        if rigf.condition != "rig" or paper is None or paper.condition != "paper":
+            continue
+        pres = json.loads((results / f"{paper.id}.json").read_text())
+        rres = json.loads((results / f"{rid}.json").read_text())
+        path = results / f"{paper.id}_conditions.md"
+        path.write_text(conditions.section(paper, rigf, pres, rres) + "\n")
+        print(f"wrote {path} (both conditions side by side)")
 
 
 def _run_rig(fam: Family, args: argparse.Namespace) -> bool:
