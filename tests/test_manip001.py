@@ -63,8 +63,8 @@ def test_001_ppc_stays_inside_its_band_and_pi_has_none(dist: Path, family: str) 
     0.8 deg, noise-free and with the rig's sensor noise; the band's edges are recorded signals,
     and C1 declares none."""
     run = _run(dist, "fmpy", family)
-    kind = family.removeprefix("manip001_")
-    res = run.results[f"manip001_{kind}_ppc"]
+    ids = {sc.id.rsplit("_", 1)[-1]: sc.id for sc in run.family.scenarios}
+    res = run.results[ids["ppc"]]
     for q in ("q1", "q2"):
         ref, meas = res[f"controller.{q}_ref"], res[f"controller.{q}_meas"]
         lo, hi = res[f"controller.{q}_lower"], res[f"controller.{q}_upper"]
@@ -72,7 +72,7 @@ def test_001_ppc_stays_inside_its_band_and_pi_has_none(dist: Path, family: str) 
         half = hi - ref
         assert abs(half[1] - np.radians(1.6)) < np.radians(0.01)
         assert abs(half[-1] - np.radians(0.8)) < np.radians(0.001)
-    assert "controller.q1_lower" not in run.results[f"manip001_{kind}_pi"]
+    assert "controller.q1_lower" not in run.results[ids["pi"]]
 
 
 @pytest.mark.fmu
@@ -81,8 +81,9 @@ def test_001_ac_stays_inside_its_band_online_and_frozen(dist: Path, family: str)
     """C3 (online adaptation and the frozen ablation), noise-free and with the rig's sensor
     noise: its errors lie inside +/- k_a1(t) at every sample."""
     run = _run(dist, "fmpy", family)
-    kind = family.removeprefix("manip001_")
-    for sc in (f"manip001_{kind}_ac", f"manip001_{kind}_ac_frozen"):
+    c3 = [s.id for s in run.family.scenarios if s.id.endswith(("_ac", "_ac_frozen"))]
+    assert len(c3) == 2
+    for sc in c3:
         res = run.results[sc]
         for q in ("q1", "q2"):
             meas = res[f"controller.{q}_meas"]
