@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import re
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -229,10 +230,18 @@ def _family_ids(dist_dir: Path) -> list[str]:
                   if load_family(p).condition != "rig")
 
 
+def _run_one(path: Path) -> FamilyRun:
+    return run_family(load_family(path))
+
+
 @pytest.fixture(scope="module")
 def family_runs(dist: Path) -> dict[str, FamilyRun]:
-    return {fid: run_family(load_family(dist / f"{fid}.family.json"))
-            for fid in _family_ids(dist)}
+    """Every paper family's run, two families at a time (the runs are independent processes'
+    work; the suite has two cores)."""
+    ids = _family_ids(dist)
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        runs = list(pool.map(_run_one, [dist / f"{fid}.family.json" for fid in ids]))
+    return dict(zip(ids, runs))
 
 
 @pytest.mark.fmu
