@@ -161,9 +161,11 @@ pub mod rig {
     /// equipment" (Sec. 3.2 c gives no figure).
     pub const C_LEAK: f64 = 1e-13;
     /// Coulomb seal friction (N): about 1 % of the stall force A1 p_s = 2455 N (the ratio of
-    /// MODELING-NOTES' excavator cylinder, 1e-4 N/Pa on about 1e-2 m²).
+    /// Simscape excavator example's cylinder friction, 1e-4 N/Pa on about 1e-2 m²; docs/modeling.md,
+    /// "Rig effects").
     pub const F_COULOMB: f64 = 25.0;
-    /// Breakaway ratio and Stribeck velocity (MODELING-NOTES: K_brk 1.2, v_brk 0.01 m/s).
+    /// Breakaway ratio and Stribeck velocity (k_brk 1.2, v_s 0.01 m/s; docs/modeling.md, "Rig
+    /// effects").
     pub const K_BREAKAWAY: f64 = 1.2;
     /// See [`K_BREAKAWAY`].
     pub const V_STRIBECK: f64 = 0.01;
@@ -458,7 +460,7 @@ impl RigEffects {
         if self.ideal_valve() {
             return x;
         }
-        let a = (x.abs() - self.u_dz).max(0.0);
+        let a = dead_zone(x, self.u_dz).abs();
         let (k, rise) = if x >= 0.0 {
             (self.kv_pos, self.kv_rise_pos)
         } else {
