@@ -193,7 +193,8 @@ pub fn axis_metrics(run: &dyn Signals, axis: &Axis) -> Result<BTreeMap<String, f
                 let total: f64 = u.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
                 (
                     if u.len() < 2 { 0.0 } else { total / duration },
-                    reversals(&u, REVERSAL_DEADBAND) as f64 / duration,
+                    reversals(&u, axis.command_deadband.unwrap_or(REVERSAL_DEADBAND)) as f64
+                        / duration,
                 )
             };
             variation = variation.max(tv);

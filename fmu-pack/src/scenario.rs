@@ -110,6 +110,9 @@ pub struct Axis {
     /// model; plotted too): the `command_variation` and `command_reversals` metrics (valve
     /// activity) are computed over them. Empty: those metrics are not computed.
     pub commands: Vec<String>,
+    /// Dead band of a direction reversal of the commands, in their unit (`None`:
+    /// [`crate::metrics::REVERSAL_DEADBAND`], 1 % of the range of a command in [-1, 1]).
+    pub command_deadband: Option<f64>,
 }
 
 /// The metrics a band can limit.
@@ -320,6 +323,7 @@ impl Scenario {
             window: None,
             plot: Vec::new(),
             commands: Vec::new(),
+            command_deadband: None,
         });
         self
     }
@@ -635,6 +639,15 @@ impl Scenario {
                     ));
                 }
             }
+            if let Some(d) = a.command_deadband {
+                if !(d.is_finite() && d > 0.0) || a.commands.is_empty() {
+                    p.push(format!(
+                        "axis {}: command_deadband {d} must be finite and > 0, on an axis that \
+                         names its commands",
+                        a.name
+                    ));
+                }
+            }
             let mut signals = vec![("reference", &a.reference), ("measured", &a.measured)];
             for (what, bound) in [("lower", &a.lower), ("upper", &a.upper)] {
                 match bound {
@@ -924,6 +937,8 @@ struct AxisJson<'a> {
     plot: &'a [String],
     #[serde(skip_serializing_if = "<[String]>::is_empty")]
     commands: &'a [String],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    command_deadband: Option<f64>,
 }
 
 fn bound_json(b: &Option<Bound>) -> Option<Json> {
@@ -945,6 +960,7 @@ impl<'a> From<&'a Axis> for AxisJson<'a> {
             window: a.window.map(|(from, to)| [from, to]),
             plot: &a.plot,
             commands: &a.commands,
+            command_deadband: a.command_deadband,
         }
     }
 }
@@ -1168,6 +1184,15 @@ mod tests {
             &toy().band(Metric::CommandReversals, "y", Limit::Max(8.0), "s"),
             "names no command",
         );
+        let mut s = toy();
+        s.axes[0].command_deadband = Some(0.1);
+        assert_problem(&s, "on an axis that names its commands");
+        for bad in [0.0, -0.1, f64::NAN] {
+            let mut s = toy();
+            s.axes[0].commands.push("plant.y".into());
+            s.axes[0].command_deadband = Some(bad);
+            assert_problem(&s, "must be finite and > 0");
+        }
         let s = toy()
             .axis("y2", "ref.r", "plant.y", "m")
             .barriers(

@@ -105,6 +105,7 @@ struct AxisFile {
     plot: Vec<String>,
     #[serde(default)]
     commands: Vec<String>,
+    command_deadband: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -475,6 +476,7 @@ pub fn parse(path: &Path, text: &str, models: &[Entry]) -> Result<Scenario> {
             window: a.window.map(|[f, t]| (f, t)),
             plot,
             commands: a.commands,
+            command_deadband: a.command_deadband,
         });
     }
     for b in file.band {
@@ -773,6 +775,9 @@ pub fn to_toml(s: &Scenario, header: &str, numbers: Numbers) -> String {
         }
         if !a.commands.is_empty() {
             let _ = writeln!(o, "commands = {}", strings(&a.commands));
+        }
+        if let Some(d) = a.command_deadband {
+            let _ = writeln!(o, "command_deadband = {}", float(d));
         }
     }
     for b in &s.bands {

@@ -15,11 +15,12 @@ overshoot        % of the step by which measured passes the final reference (ste
 settling_time    time from start after which |e| stays within the settling band
 barrier_violations  number of samples with measured outside [lower, upper]
 command_variation   valve activity: max over the axis's commands u of sum_i |u_i - u_(i-1)| / T,
-                 T the duration of the axis's window (1/s; a command in [-1, 1] moving once
-                 from one end to the other adds 2)
+                 T the duration of the axis's window (the command's unit per s; a command
+                 in [-1, 1] moving once from one end to the other adds 2)
 command_reversals   valve activity: max over the axis's commands of the number of direction
                  reversals / T (1/s). A reversal is counted with a dead band d
-                 (REVERSAL_DEADBAND = 0.02, 1 % of the [-1, 1] stroke): the command's
+                 (the axis's command_deadband, in the command's unit; by default
+                 REVERSAL_DEADBAND = 0.02, 1 % of the [-1, 1] stroke): the command's
                  direction is the sign of its last move of more than d away from its last
                  extreme; a reversal is a change of that direction. Moves smaller than d
                  (numerical dither, a sample-and-hold ripple) never count, and a slow monotone
@@ -227,7 +228,8 @@ def axis_metrics(result: SimResult, axis: Axis, settle_fraction: float = 0.02) -
     if axis.commands:
         us = [np.asarray(result[c])[keep] for c in axis.commands]
         out["command_variation"] = max(total_variation_rate(time, u) for u in us)
-        out["command_reversals"] = max(reversal_rate(time, u) for u in us)
+        d = REVERSAL_DEADBAND if axis.command_deadband is None else axis.command_deadband
+        out["command_reversals"] = max(reversal_rate(time, u, d) for u in us)
     if axis.lower is not None or axis.upper is not None:
         def cut(b: Signal | None) -> Signal | None:
             return b[keep] if isinstance(b, np.ndarray) else b

@@ -48,6 +48,9 @@ class Axis:
     plot: tuple[str, ...] = ()
     # The actuator commands behind the axis (valve activity metrics); empty: none computed.
     commands: tuple[str, ...] = ()
+    # Dead band of a command's direction reversal, in the command's unit (None: 0.02, 1 % of
+    # the range of a command in [-1, 1]).
+    command_deadband: float | None = None
 
 
 @dataclass(frozen=True)
@@ -171,6 +174,8 @@ def _axis(d: dict[str, Any]) -> Axis:
         window=_window(d["window"]) if "window" in d else None,
         plot=tuple(str(x) for x in d.get("plot", ())),
         commands=tuple(str(x) for x in d.get("commands", ())),
+        command_deadband=(None if d.get("command_deadband") is None
+                          else float(d["command_deadband"])),
     )
 
 
