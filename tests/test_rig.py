@@ -67,6 +67,21 @@ def test_a_failed_run_is_the_worst_result() -> None:
     assert not c.holds
 
 
+def test_equal_infinite_figures_are_ties() -> None:
+    """Two runs that never settle (settling time inf in both) tie: their ratio is 1, not NaN,
+    so an ordering over such draws misses at a figure, and a record of an infinite figure
+    matches only an infinite one."""
+    assert list(rig.paired_ratios([math.inf, 0.0, 2.0], [math.inf, 0.0, 0.0])) == \
+        [1.0, 1.0, math.inf]
+    o = Ordering("mean_abs_error", "y", ["a", "b"], "paper")
+    [c], [st] = rig.rig_checks(fam([o], []), samples(a=[math.inf] * 20, b=[math.inf] * 20))
+    assert not c.holds and c.side == "above" and c.value == pytest.approx(1 / 0.95)
+    assert st.p_value == 1.0
+    assert checks._close(math.inf, math.inf, 1e-3)
+    assert not checks._close(1e300, math.inf, 1e-3)
+    assert not checks._close(math.inf, 1.0, 1e-3)
+
+
 def test_a_ratio_is_decided_by_its_median_and_keeps_its_record() -> None:
     r = Ratio("mean_abs_error", "y", "a", "b", 0.38, (0.25, 0.57), "Table 2",
               expect={None: Expect("fail", "why", "above", 30.0, 0.05)})
@@ -141,7 +156,7 @@ def test_committed_rig_results_are_current_and_as_recorded(dist: Path) -> None:
     """Every rig family has its full result committed (scripts/conditions), computed for its
     current declaration, and each claim in it holds or misses as its record says."""
     fams = [f for f in _rig_families(dist) if (COMMITTED / f"{f.id}.json").exists()
-            or f.id.removesuffix("_rig") in {p.id for p, _ in conditions.pairs(dist)}]
+            or f.paper_family in {p.id for p, _ in conditions.pairs(dist)}]
     assert fams
     problems = []
     for f in fams:

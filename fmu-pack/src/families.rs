@@ -57,12 +57,12 @@ mod tests {
             );
         }
         let count = |seed: &str| families.iter().filter(|f| f.seed == seed).count();
-        // 000: rig, paper, pose 2, nominal, planners; 001: sine, its rig condition, and the
+        // 000: rig (one run), rig (draws), paper, pose 2, nominal, planners; 001: sine, its rig condition, and the
         // one-run noise family manip001_sine_noise; 002: 2 x (paper, rig); 003: paper, rig; 004: 2
         // trajectories x 3 temperatures x (paper, rig).
         assert_eq!(
             ["000", "001", "002", "003", "004"].map(count),
-            [5, 3, 4, 2, 12]
+            [6, 3, 4, 2, 12]
         );
     }
 
@@ -261,6 +261,20 @@ mod tests {
             find(&families, "servo_sine_rig").uncertainty,
             find(&families, "servo_multisine_rig").uncertainty
         );
+        // Seed 000: the trench's rig draws are the paper family's comparison, named as its
+        // paper family, with the draws declared in docs/seed000.md (20 from seed 20).
+        let (p, r) = (
+            find(&families, "excavator000_trench_paper"),
+            find(&families, "excavator000_trench_rig"),
+        );
+        assert_eq!(r.paper_id().as_deref(), Some(p.id.as_str()));
+        assert_eq!(p.paper_id(), None);
+        assert_eq!(
+            (r.condition, r.draws, r.draw_seed, r.margin),
+            (Condition::Rig, 20, 20, 0.05)
+        );
+        assert_eq!(strip(p), strip(r));
+        assert!(r.notes.starts_with("Condition rig: "));
         // Seed 004: one declaration of the rig at every trajectory and temperature.
         let first = &find(&families, "cyl004_poly_20c_rig").uncertainty;
         for t in ["poly_30c", "poly_40c", "sine_20c", "sine_30c", "sine_40c"] {

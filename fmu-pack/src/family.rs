@@ -166,6 +166,8 @@ pub struct Family {
     /// The least relative margin by which an ordering must hold over the draws (the median
     /// of the paired ratios below `1 - margin`), besides the paired test.
     pub margin: f64,
+    /// A rig family's paper family, when it is not the rig family's id without `_rig`.
+    pub paper_family: Option<String>,
     /// Expectations given for a key that names no check of the family: problems.
     orphan_expectations: Vec<String>,
 }
@@ -187,8 +189,21 @@ impl Family {
             draw_seed: 0,
             uncertainty: Vec::new(),
             fixed: Vec::new(),
+            paper_family: None,
             margin: 0.0,
             orphan_expectations: Vec::new(),
+        }
+    }
+    /// The paper family a rig family is compared with: its `paper_family`, or its id without
+    /// `_rig`; `None` for a paper family.
+    pub fn paper_id(&self) -> Option<String> {
+        match self.condition {
+            Condition::Paper => None,
+            Condition::Rig => Some(
+                self.paper_family
+                    .clone()
+                    .unwrap_or_else(|| self.id.strip_suffix("_rig").unwrap_or(&self.id).to_owned()),
+            ),
         }
     }
     /// Adds a scenario with the paper's figures for it (`label` is the controller's name in
@@ -544,6 +559,7 @@ impl Family {
             "draws": self.draws,
             "draw_seed": self.draw_seed,
             "margin": self.margin,
+            "paper_family": self.paper_id(),
             "uncertainty": self.uncertainty.iter().map(|u| {
                 let dist = match u.dist {
                     Dist::Uniform(lo, hi) => json!({ "kind": "uniform", "lo": lo, "hi": hi }),

@@ -36,6 +36,7 @@ struct File {
     draws: Option<usize>,
     draw_seed: Option<u64>,
     margin: Option<f64>,
+    paper_family: Option<String>,
     paper: PaperFile,
     #[serde(default)]
     scenario: Vec<ScenarioFile>,
@@ -199,9 +200,13 @@ pub fn parse(path: &Path, text: &str) -> Result<Family> {
     f.paper_source = file.paper.source;
     match file.condition.as_deref() {
         None | Some("paper") => {
-            if file.draws.is_some() || file.draw_seed.is_some() || file.margin.is_some() {
+            if file.draws.is_some()
+                || file.draw_seed.is_some()
+                || file.margin.is_some()
+                || file.paper_family.is_some()
+            {
                 return Err(fail(
-                    "a paper family has no draws, draw_seed or margin".to_owned(),
+                    "a paper family has no draws, draw_seed, margin or paper_family".to_owned(),
                 ));
             }
         }
@@ -210,6 +215,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Family> {
             f.draws = file.draws.unwrap_or(0);
             f.draw_seed = file.draw_seed.unwrap_or(0);
             f.margin = file.margin.unwrap_or(0.0);
+            f.paper_family = file.paper_family;
         }
         Some(other) => {
             return Err(fail(format!(
@@ -490,6 +496,21 @@ pub fn load_dir(dir: &Path, scenarios: &[Scenario]) -> Result<Vec<Family>> {
         }
         out.push(f);
     }
+    // A named paper family must be one (the suffix rule needs none: a rig family may stand
+    // alone).
+    for f in &out {
+        if let Some(want) = &f.paper_family {
+            if !out
+                .iter()
+                .any(|o| &o.id == want && o.condition == crate::family::Condition::Paper)
+            {
+                errors.push(format!(
+                    "family {:?}: paper_family {want:?} is not a paper family",
+                    f.id
+                ));
+            }
+        }
+    }
     if errors.is_empty() {
         Ok(out)
     } else {
@@ -617,6 +638,8 @@ reason = "why"
         assert!(e.contains("exactly one of factor, range"), "{e}");
         let e = err(&GOOD.replace("title = \"test\"", "title = \"test\"\ndraws = 20"));
         assert!(e.contains("a paper family has no draws"), "{e}");
+        let e = err(&GOOD.replace("title = \"test\"", "title = \"test\"\npaper_family = \"p\""));
+        assert!(e.contains("paper_family"), "{e}");
         let rig = GOOD.replace(
             "title = \"test\"",
             "title = \"test\"\ncondition = \"rig\"\ndraws = 20\ndraw_seed = 1\nmargin = 0.05",
@@ -625,6 +648,11 @@ reason = "why"
         let f = parse(Path::new("x.toml"), &(rig.clone() + uncertain)).unwrap();
         assert_eq!(f.problems(&scenarios()), Vec::<String>::new());
         assert_eq!(f.uncertainty[0].dist, Dist::Uniform(0.9, 1.1));
+        // A rig family is compared with `<id>` less `_rig`, or the paper family it names.
+        assert_eq!(f.paper_id().as_deref(), Some("f"));
+        let named = rig.replace("margin = 0.05", "margin = 0.05\npaper_family = \"other\"");
+        let f = parse(Path::new("x.toml"), &(named + uncertain)).unwrap();
+        assert_eq!(f.paper_id().as_deref(), Some("other"));
         let e = err(&(rig.clone() + &uncertain.replace("lo = 0.9", "lo = 0.9\nmean = 1.0")));
         assert!(e.contains("takes exactly lo, hi"), "{e}");
         let e = err(&(rig.clone() + &uncertain.replace("uniform", "beta")));
@@ -696,5 +724,34 @@ reason = "why"
             "{e}"
         );
         assert!(e.contains(&format!("{g}: family id \"f\" twice")), "{e}");
+    }
+
+    /// A rig family's `paper_family` must name a paper family of the folder.
+    #[test]
+    fn a_named_paper_family_must_exist() {
+        let dir = std::env::temp_dir().join(format!("family_paper_test_{}", std::process::id()));
+        let families = dir.join("002").join(DIR);
+        std::fs::create_dir_all(&families).unwrap();
+        std::fs::write(families.join("f.toml"), GOOD).unwrap();
+        let rig = |paper: &str| {
+            GOOD.replace("id = \"f\"", "id = \"g_rig\"").replace(
+                "title = \"test\"",
+                &format!(
+                    "title = \"test\"\ncondition = \"rig\"\ndraws = 20\ndraw_seed = 1\n\
+                     margin = 0.05\npaper_family = \"{paper}\""
+                ),
+            ) + "\n[[uncertain]]\ntarget = \"r.gain\"\ndist = \"uniform\"\nlo = 0.9\nhi = 1.1\n\
+                 source = \"s\"\n"
+        };
+        std::fs::write(families.join("g_rig.toml"), rig("f")).unwrap();
+        let ok = load_dir(&dir, &scenarios()).map(|f| f.len());
+        std::fs::write(families.join("g_rig.toml"), rig("nope")).unwrap();
+        let e = load_dir(&dir, &scenarios()).unwrap_err().0;
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert_eq!(ok.unwrap(), 2);
+        assert!(
+            e.contains("family \"g_rig\": paper_family \"nope\" is not a paper family"),
+            "{e}"
+        );
     }
 }

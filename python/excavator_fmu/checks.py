@@ -125,6 +125,10 @@ class Verdict:
 
 
 def _close(value: float, recorded: float, tolerance: float) -> bool:
+    """Within the relative tolerance; an infinite figure (a time that never comes) only equals
+    itself."""
+    if math.isinf(recorded) or math.isinf(value):
+        return value == recorded
     return abs(value - recorded) <= tolerance * max(abs(recorded), 1e-300)
 
 

@@ -31,12 +31,13 @@ SHORT = {"max_abs_error": "Me", "mean_abs_error": "mu", "std_abs_error": "sigma"
 
 
 def pairs(dist: Path) -> list[tuple[Family, Family]]:
-    """(paper family, rig family) for every rig family ``X_rig`` with a paper family ``X``."""
+    """(paper family, rig family) for every rig family ``X_rig`` with its paper family (``X``
+    unless the rig family names another)."""
     out = []
     for p in sorted(dist.glob("*_rig.family.json")):
         r = load_family(p)
-        base = dist / f"{r.id.removesuffix('_rig')}.family.json"
-        if r.condition == "rig" and base.exists():
+        base = dist / f"{r.paper_family}.family.json"
+        if r.condition == "rig" and r.paper_family and base.exists():
             out.append((load_family(base), r))
     return out
 
@@ -66,10 +67,17 @@ def section(paper: Family, rigf: Family, pres: dict[str, Any], rres: dict[str, A
         metrics = [m for m in METRICS
                    if any(m in paper.paper.get(sc.id, ("", {}))[1] for sc in paper.scenarios)]
         metrics = metrics or ["mean_abs_error"]
+        # Valve activity next to the tracking error, where both runs have it.
+        act = "command_reversals"
+        activity = bool(ax.commands) and all(
+            act in pres["metrics"][sc.id][ax.name]
+            and f"{ax.name}.{act}" in rres["metrics"][sc.id] for sc in paper.scenarios)
         head = " | ".join(f"{SHORT[m]} paper | {SHORT[m]} ours, paper | "
                           f"{SHORT[m]} ours, rig median (p5-p95)" for m in metrics)
+        if activity:
+            head += " | reversals /s, paper | reversals /s, rig median (p5-p95)"
         lines += [f"Axis `{ax.name}` ({unit}):", "", f"| controller | {head} |",
-                  "|---|" + "---|---|---|" * len(metrics)]
+                  "|---|" + "---|---|---|" * len(metrics) + "---|---|" * activity]
         for sc in paper.scenarios:
             label, figures = paper.paper.get(sc.id, (sc.controller, {}))
             cells = []
@@ -79,6 +87,10 @@ def section(paper: Family, rigf: Family, pres: dict[str, Any], rres: dict[str, A
                 sp = rres["metrics"][sc.id][f"{ax.name}.{m}"]
                 cells.append(f"{pf} | {ours:.4g} | {sp['p50'] * k:.4g} "
                              f"({sp['p05'] * k:.4g}-{sp['p95'] * k:.4g})")
+            if activity:
+                sp = rres["metrics"][sc.id][f"{ax.name}.{act}"]
+                cells.append(f"{pres['metrics'][sc.id][ax.name][act]:.3g} | {sp['p50']:.3g} "
+                             f"({sp['p05']:.3g}-{sp['p95']:.3g})")
             lines.append(f"| {label} | {' | '.join(cells)} |")
         lines.append("")
     # Judged here with the current records, not with those the runs were made under.

@@ -85,6 +85,8 @@ class Family:
     uncertainty: list[dict[str, Any]] = field(default_factory=list)
     # A rig family's settings of every run, not drawn: [{target, value, source}].
     fixed: list[dict[str, Any]] = field(default_factory=list)
+    # A rig family's paper family (by default its id without ``_rig``); None for a paper family.
+    paper_family: str | None = None
 
 
 def load_family(path: str | Path) -> Family:
@@ -111,6 +113,7 @@ def load_family(path: str | Path) -> Family:
         condition=str(d.get("condition", "paper")), draws=int(d.get("draws", 0)),
         draw_seed=int(d.get("draw_seed", 0)), margin=float(d.get("margin", 0.0)),
         uncertainty=list(d.get("uncertainty", [])), fixed=list(d.get("fixed", [])),
+        paper_family=d.get("paper_family"),
     )
 
 
@@ -379,7 +382,7 @@ def _side_by_side(done: dict[str, Family], results: Path) -> None:
     from . import conditions
 
     for rid, rigf in done.items():
-        paper = done.get(rid.removesuffix("_rig"))
+        paper = done.get(rigf.paper_family or "")
         if rigf.condition != "rig" or paper is None or paper.condition != "paper":
             continue
         pres = json.loads((results / f"{paper.id}.json").read_text())

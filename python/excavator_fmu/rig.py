@@ -166,10 +166,11 @@ def wilcoxon_greater(d: Sequence[float]) -> float:
 
 
 def paired_ratios(x: Sequence[float], y: Sequence[float]) -> np.ndarray:
-    """x[i] / y[i], with 0/0 = 1 and x/0 = inf (a failed run is inf)."""
+    """x[i] / y[i], with equal values a tie (0/0 and inf/inf = 1: neither run settles, say)
+    and x/0 = inf (a failed run is inf)."""
     out = []
     for a, b in zip(x, y):
-        out.append(a / b if b != 0 else (1.0 if a == 0 else math.inf))
+        out.append(1.0 if a == b else a / b if b != 0 else math.inf)
     return np.asarray(out, dtype=float)
 
 
@@ -237,7 +238,7 @@ def rig_checks(fam: Family, samples: Samples, alpha: float = ALPHA
         for a, b in zip(o.ascending, o.ascending[1:]):
             x, y = _values(samples, a, o.axis, o.metric), _values(samples, b, o.axis, o.metric)
             r = paired_ratios(x, y)
-            p = wilcoxon_greater(np.asarray(y) - np.asarray(x))
+            p = wilcoxon_greater([0.0 if u == v else v - u for u, v in zip(x, y)])
             med = float(np.median(r))
             v = med / need
             ok = p < alpha and v < 1.0
@@ -268,11 +269,16 @@ def rig_checks(fam: Family, samples: Samples, alpha: float = ALPHA
 
 # --- running ------------------------------------------------------------------------------------
 
+TRACKING = ("max_abs_error", "mean_abs_error", "std_abs_error", "rmse", "error_range",
+            "overshoot", "settling_time", "relative_rmse", "barrier_violations")
+ACTIVITY = ("command_variation", "command_reversals")
+
+
 def metric_names(scenarios: Sequence[Scenario]) -> list[str]:
+    """Every ``axis.metric`` kept per draw: the tracking metrics, and the valve activity of
+    an axis that names its commands."""
     return list(dict.fromkeys(f"{ax.name}.{m}" for sc in scenarios for ax in sc.axes
-                              for m in ("max_abs_error", "mean_abs_error", "std_abs_error",
-                                        "rmse", "error_range", "overshoot", "settling_time",
-                                        "relative_rmse", "barrier_violations")))
+                              for m in TRACKING + (ACTIVITY if ax.commands else ())))
 
 
 def samples_of(rows: Sequence[montecarlo.Row], scenarios: Sequence[Scenario],
