@@ -21,10 +21,21 @@
 //!   paper; at the printed values the bias estimate swings between its projection bounds).
 //! - **e3 in units of 10 MPa** of cap-side pressure (`x3_scale`).
 //! - The test `printed_gains_leave_the_bound` keeps the printed set's failure on record.
+//! - **Valve-bandwidth rule** (`valve_bandwidth`, on; issue 20, stated before it was first
+//!   run). The step-3 cross term `c23` that cancels the step-2 coupling closes, with it, a
+//!   coupled mode of frequency `k √r` (linearised: `K` the joint's acceleration per unit of e3,
+//!   `r = (F3/F2)²` for the barrier laws, 1 for the SMC): about 1.8e3 rad/s on the bucket under
+//!   the barrier laws. No valve with a 20 ms lag follows that; with the full cancellation the
+//!   stick's and bucket's commands switch bang-bang between their limits. The rule scales `c23`
+//!   by `min(1, (ω_v / K √r)²)`, `ω_v = 1/tau_valve`: the same rule for the three laws, each
+//!   with its own `r`, inactive with static valves (`tau_valve = 0`) and on a joint that is
+//!   slow enough already. What it leaves uncancelled is outside the proof of eq. (44).
 //!
-//! With these defaults all three controllers keep `|e1| < F1(t)` on every joint at every sample,
-//! nominal and disturbed; e2 and e3 still leave their bounds (the bucket's e2 in about a third
-//! of the samples, its valves bang-bang at about 8 Hz under the barrier laws).
+//! With these defaults all three controllers keep `|e1| < F1(t)` on every joint at every sample
+//! of the rig trench, and their commands reverse below the valve's corner frequency
+//! (`seed000_valve_bandwidth_rule_stops_the_rig_trenchs_chatter` in fmu-pack/tests; with
+//! `valve_bandwidth = false` the stick's and bucket's commands reverse tens of times a
+//! second).
 //!
 //! # Design
 //!
@@ -369,6 +380,12 @@ variables! {
         tau_valve = Var::real(0.02).parameter().unit(&units::S).range(0.0, 1.0),
         /// Time constant the compensated valve is made to follow with (s).
         tau_close = Var::real(1e-2).parameter().unit(&units::S).range(1e-6, 1.0),
+        // Not in the paper (issue 20, the valve-bandwidth rule; module docs). Off, the step-3
+        // cross term cancels the step-2 coupling in full, as eq. (40) does; with tau_valve = 0
+        // (static valves) the rule does nothing.
+        /// Valve-bandwidth rule: scale each joint's step-3 cross term so that the steps 2-3
+        /// coupling it closes is no faster than the valve's corner 1/tau_valve.
+        valve_bandwidth = Var::boolean(true).parameter(),
     }
 }
 
@@ -483,6 +500,7 @@ struct Params {
     ts: f64,
     tau_valve: f64,
     tau_close: f64,
+    valve_bandwidth: bool,
 }
 
 impl Params {
@@ -538,6 +556,7 @@ impl Params {
             ts: v.real(V::ts),
             tau_valve: v.real(V::tau_valve),
             tau_close: v.real(V::tau_close),
+            valve_bandwidth: v.boolean(V::valve_bandwidth),
         }
     }
 }
@@ -560,6 +579,34 @@ impl Params {
     /// The stabilising term of this controller's law for one error.
     fn stabiliser(&self, b: &Barrier) -> f64 {
         b.stabiliser(self.k1, self.k2, self.g1, self.g2, self.k_lin)
+    }
+
+    /// The factor on the step-3 cross term `c23` at time `t` for a joint whose force error
+    /// moves its acceleration by `k` (rad/s² per unit of e3): 1 (the paper's full
+    /// cancellation) unless the valve-bandwidth rule is on and the valves lag.
+    ///
+    /// Linearised at zero error, steps 2 and 3 with the cancellation are
+    /// `ė2 = −k_2 e2 + k e3`, `ė3 = −k_3 e3 − r k e2`, with `r = (F3/F2)²` for both barrier
+    /// laws (`b ≈ π² e / 4F²` for the secant, `e / F²` for the logarithm) and `r = 1` for the
+    /// SMC (`b = e`): a coupled mode of frequency `ω = k √r`. The rule scales `c23` by
+    /// `min(1, (ω_v / ω)²)`, `ω_v = 1/tau_valve`, so that this mode is no faster than the
+    /// valve's corner; the part of `b2 k e3` it leaves uncancelled is the price (the proof of
+    /// eq. (44) no longer covers it).
+    fn cross_scale(&self, k: f64, t: f64) -> f64 {
+        if !self.valve_bandwidth || self.tau_valve <= 0.0 {
+            return 1.0;
+        }
+        let r = match self.law {
+            Law::Plain => 1.0,
+            Law::Secant | Law::Log => (self.f[2].value(t) / self.f[1].value(t)).powi(2),
+        };
+        let omega_sq = k * k * r;
+        let omega_v = 1.0 / self.tau_valve;
+        if omega_sq > omega_v * omega_v {
+            omega_v * omega_v / omega_sq
+        } else {
+            1.0
+        }
     }
 }
 
@@ -773,7 +820,7 @@ impl<const LAW: u8> Excavator000Ctl<LAW> {
             let a2_dot = (ap[i] - am[i]) / (2.0 * DIFF_STEP) / scale;
             let k = minv[(i, i)] * st.jac[i] * scale;
             // The cross term b2 K e3 of step 2, cancelled: -b2 K e3 / b3.
-            let c23 = -v.s2[i].drive() * k * s3.e_over_drive();
+            let c23 = -v.s2[i].drive() * k * s3.e_over_drive() * p.cross_scale(k, t);
             let phi2 = p.layer.phi(inp.qd[i]);
             let f2hat = self.nn2[i].output(&phi2);
             let e3_rate = a2_dot + s3.bound_rate_term(df3) - p.stabiliser(&s3) + c23 - f2hat;
@@ -1361,5 +1408,39 @@ mod tests {
         let bytes = postcard::to_allocvec(&m).unwrap();
         let back: Excavator000Tsblf = postcard::from_bytes(&bytes).unwrap();
         assert_eq!(back, m);
+    }
+
+    /// The valve-bandwidth rule: the coupled steps 2-3 mode `k √r` is brought down to the
+    /// valve's corner 1/tau_valve (r = (F3/F2)² for the barrier laws, 1 for the SMC), a slow
+    /// joint keeps the full cancellation, and the rule is off with static valves or unset.
+    #[test]
+    fn the_valve_bandwidth_rule_caps_the_coupled_mode_at_the_valve_corner() {
+        let v = Values::<V>::start();
+        let (ts, tl, smc) = (
+            Excavator000Tsblf::params(&v),
+            Excavator000Tlblf::params(&v),
+            Excavator000Smc::params(&v),
+        );
+        let t = 3.0;
+        let r = (ts.f[2].value(t) / ts.f[1].value(t)).powi(2);
+        let omega_v = 1.0 / ts.tau_valve;
+        for k in [164.0, 20.0] {
+            let mode = |p: &Params, r: f64| k * r.sqrt() * p.cross_scale(k, t).sqrt();
+            assert!((mode(&ts, r) - omega_v).abs() < 1e-9 * omega_v, "{k}");
+            assert!((mode(&tl, r) - omega_v).abs() < 1e-9 * omega_v, "{k}");
+        }
+        assert!((164.0 * smc.cross_scale(164.0, t).sqrt() - omega_v).abs() < 1e-9);
+        assert_eq!(smc.cross_scale(20.0, t), 1.0);
+        assert_eq!(ts.cross_scale(1.0, t), 1.0);
+        let off = Params {
+            valve_bandwidth: false,
+            ..ts
+        };
+        let static_valves = Params {
+            tau_valve: 0.0,
+            ..ts
+        };
+        assert_eq!(off.cross_scale(164.0, t), 1.0);
+        assert_eq!(static_valves.cross_scale(164.0, t), 1.0);
     }
 }

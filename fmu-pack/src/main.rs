@@ -28,7 +28,7 @@ usage:
   fmu-pack scenarios --dist DIR
   fmu-pack scenario FILE.toml --dist DIR
   fmu-pack functions
-  fmu-pack run [SCENARIO ...] [--set comp.var=value ...]
+  fmu-pack run [SCENARIO ...] [--set comp.var=value ...] [--jacobi] [--step H]
   fmu-pack list
 
   descriptions --out    writes DIR/<identifier>.xml for every registered model
@@ -47,7 +47,9 @@ usage:
                         scenario) in the in-process master, with --set overrides, and prints
                         one JSON line {id: {'steps': n, 'metrics': {axis: {metric: value}}}}
                         (non-finite values as the strings NaN, Infinity, -Infinity);
-                        a scenario that fails is reported on stderr as `fmu-pack run: ID: why`
+                        a scenario that fails is reported on stderr as `fmu-pack run: ID: why`;
+                        --jacobi couples as libcosim and ecos do (every component on the
+                        previous point's outputs), --step H runs as many steps of H seconds
   --root                the workspace root holding fmu-plant/resources etc. (default: the
                         source tree fmu-pack was built from)";
 
@@ -331,6 +333,7 @@ fn parse_set(
 
 fn cmd_run(args: &[String]) -> Result<bool> {
     let (mut wanted, mut sets) = (Vec::new(), Vec::new());
+    let mut setup = fmu_pack::master::Setup::default();
     let mut it = args.iter();
     while let Some(a) = it.next() {
         if a == "--set" {
@@ -338,6 +341,14 @@ fn cmd_run(args: &[String]) -> Result<bool> {
                 return usage("--set needs comp.var=value".to_owned());
             };
             sets.push(spec.clone());
+        } else if a == "--jacobi" {
+            setup.jacobi = true;
+        } else if a == "--step" {
+            let h = it.next().and_then(|x| x.parse::<f64>().ok());
+            match h {
+                Some(h) if h.is_finite() && h > 0.0 => setup.step = Some(h),
+                _ => return usage("--step needs a step in seconds, > 0".to_owned()),
+            }
         } else if a.starts_with("--") {
             return usage(format!("unexpected argument {a:?}"));
         } else {
@@ -370,7 +381,11 @@ fn cmd_run(args: &[String]) -> Result<bool> {
                 .iter()
                 .map(|spec| parse_set(spec, s, &models))
                 .collect::<fmu_pack::Result<Vec<_>>>()?;
-            let run = fmu_pack::master::run(s, &models, &root, &overrides, &[])?;
+            let setup = fmu_pack::master::Setup {
+                overrides,
+                ..setup.clone()
+            };
+            let run = fmu_pack::master::run_with(s, &models, &root, &setup)?;
             let metrics = run.metrics(s)?;
             Ok((run.time.len() - 1, metrics))
         });

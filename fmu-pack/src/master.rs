@@ -49,6 +49,10 @@ pub struct Setup {
     pub log_events: bool,
     /// A stop time before the scenario's (s), for a shorter run.
     pub stop_time: Option<f64>,
+    /// A communication step other than the scenario's (s), for as many steps: the run ends at
+    /// `start + n step` (the experiment's stop time moves with it). A step perturbed in its
+    /// last bits shows how far a loop amplifies a master's time arithmetic.
+    pub step: Option<f64>,
 }
 
 impl Setup {
@@ -313,7 +317,18 @@ pub fn run_with(sc: &Scenario, models: &[Entry], root: &Path, setup: &Setup) -> 
         _ => sc,
     };
     let n = n_steps(sc)?;
-    let h = sc.step;
+    let h = match setup.step {
+        Some(h) if !(h.is_finite() && h > 0.0) => {
+            return Err(Error(format!("{}: a step of {h} s is not > 0", sc.id)))
+        }
+        Some(h) => h,
+        None => sc.step,
+    };
+    let stop_time = if setup.step.is_some() {
+        sc.start_time + h * n as f64
+    } else {
+        sc.stop_time
+    };
     let mut insts: Vec<Instance> = Vec::new();
     for name in &sc.coupling_order {
         let comp = sc
@@ -327,7 +342,7 @@ pub fn run_with(sc: &Scenario, models: &[Entry], root: &Path, setup: &Setup) -> 
             name: name.clone(),
             c: entry.host(name, root, setup.log_events)?,
         };
-        let status = inst.c.setup_experiment(sc.start_time, Some(sc.stop_time));
+        let status = inst.c.setup_experiment(sc.start_time, Some(stop_time));
         inst.ok(status, "fmi2SetupExperiment")?;
         for (var, value) in &comp.parameters {
             inst.set(var, value)?;

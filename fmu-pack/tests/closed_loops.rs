@@ -680,3 +680,39 @@ fn manip001_ac_reduces_to_c2_and_holds_its_bounds() {
         }
     }
 }
+
+/// Seed 000, the rig trench (20 ms valve lag, 1 ms sample): the valve-bandwidth rule
+/// (`valve_bandwidth`, on by default) keeps every barrier law's and the SMC's valve commands
+/// below the valve's corner (the scenarios' band: 1/(2π 20 ms) = 7.96 reversals per second) and
+/// every joint inside F1; with the paper's full cross-term cancellation the stick's and bucket's
+/// commands chatter far above it (measured 63-83 /s for the barrier laws, 20-29 /s for the SMC).
+#[test]
+fn seed000_valve_bandwidth_rule_stops_the_rig_trenchs_chatter() {
+    let band = 1.0 / (2.0 * core::f64::consts::PI * 0.02);
+    for law in ["tsblf", "tlblf", "smc"] {
+        let id = format!("excavator000_trench_{law}");
+        let (sc, ruled) = run(&id, &[], &[]);
+        let (_, full) = run(
+            &id,
+            &[("controller", "valve_bandwidth", Param::Boolean(false))],
+            &[],
+        );
+        for joint in ["boom", "stick", "bucket"] {
+            let axis = format!("q_{joint}");
+            let rev = metric(&sc, &ruled, &axis, "command_reversals");
+            assert!(rev < band, "{id} {joint}: {rev} reversals/s with the rule");
+            assert_eq!(
+                metric(&sc, &ruled, &axis, "barrier_violations"),
+                0.0,
+                "{id}"
+            );
+            if joint != "boom" {
+                let rev = metric(&sc, &full, &axis, "command_reversals");
+                assert!(
+                    rev > 2.0 * band,
+                    "{id} {joint}: {rev} reversals/s without it"
+                );
+            }
+        }
+    }
+}
