@@ -154,28 +154,27 @@ def trench_runs(dist: Path) -> tuple[Scenario, SimResult, SimResult]:
         return sc, master.run(sc, system), cosim.run(sc, system)
 
 
-def test_trench_transient_agrees_in_both_masters(
+def test_trench_agrees_in_both_masters(
         trench_runs: tuple[Scenario, SimResult, SimResult]) -> None:
     """libcosim runs the excavator SSP (three FMUs, 30 connections) and agrees with the harness
-    master on every joint's transient within ``AGREEMENT``."""
+    master on every joint, in the transient and the steady phase, within ``AGREEMENT`` (the
+    valve-bandwidth rule; with the paper's full cancellation libcosim's run left F1 from about
+    2.5 s, docs/seed000.md)."""
     sc, ours, theirs = trench_runs
     a, b = metrics.compute_metrics(ours, sc), metrics.compute_metrics(theirs, sc)
     for joint in ("boom", "stick", "bucket"):
-        axis = f"q_{joint}_transient"
-        for k in COMPARED:
-            assert b[axis][k] == pytest.approx(a[axis][k], rel=AGREEMENT), (axis, k)
+        for axis in (f"q_{joint}", f"q_{joint}_transient", f"q_{joint}_steady"):
+            for k in COMPARED:
+                assert b[axis][k] == pytest.approx(a[axis][k], rel=AGREEMENT), (axis, k)
 
 
 def test_trench_bands_are_as_recorded_in_libcosim(
         trench_runs: tuple[Scenario, SimResult, SimResult]) -> None:
-    """Exactly the bands recorded for libcosim miss there, each on its side at its figure (the
-    TSBLF leaves F1 from about 2.5 s under the Jacobi master's extra step of delay), and the
-    others hold; in the harness master every barrier band holds."""
+    """Exactly the bands recorded for each master miss there, each on its side at its figure,
+    and in both masters every barrier and valve-activity band holds."""
     sc, ours, theirs = trench_runs
-    assert checks.problems(_bands_as_recorded(sc, theirs, "libcosim")) == []
-    assert checks.problems(_bands_as_recorded(sc, ours, "fmpy")) == []
-    missed = {v.check.key for v in _bands_as_recorded(sc, theirs, "libcosim")
-              if not v.check.holds}
-    assert f"{TRENCH}:q_boom.barrier_violations" in missed
-    assert all(v.check.holds for v in _bands_as_recorded(sc, ours, "fmpy")
-               if v.check.key.endswith("barrier_violations"))
+    for res, name in ((theirs, "libcosim"), (ours, "fmpy")):
+        verdicts = _bands_as_recorded(sc, res, name)
+        assert checks.problems(verdicts) == []
+        assert all(v.check.holds for v in verdicts
+                   if v.check.key.endswith(("barrier_violations", "command_reversals"))), name

@@ -40,14 +40,20 @@ COMPARED = ("max_abs_error", "mean_abs_error", "rmse")
 BLF_TRENCH = ("the barrier-Lyapunov trench controllers (TSBLF, TLBLF) are on the edge of "
               "stability in a Jacobi master: the two masters' runs part in the steady phase "
               "(see test_tsblf_trench_agrees_only_before_libcosims_oscillation)")
+RULE_TRENCH = ("under the valve-bandwidth rule the rig TSBLF's joints agree between the two "
+               "masters to 2e-6 rad over the whole run, but its estimate of the boom's force "
+               "rate (axis f2_boom) integrates the force error and parts by 0.1-0.3 % (cause "
+               "not found out; see test_rig_tsblf_trench_joints_agree_over_the_whole_run)")
 # (reason, measured worst relative difference). A scenario here must still part, by about its
 # recorded figure (within a factor FACTOR: the parting is an amplified last-bit difference,
 # so its size is known to an order of magnitude, not to a digit).
 DISAGREE: dict[str, tuple[str, float]] = {
-    "excavator000_trench_tlblf": (BLF_TRENCH, 0.18),
-    "excavator000_trench_tlblf_nominal": (BLF_TRENCH, 0.25),
-    "excavator000_trench_tsblf_nominal": (BLF_TRENCH, 59.0),
-    "excavator000_trench_ssa_tsblf": (BLF_TRENCH, 8.4),
+    # The rig trench under the valve-bandwidth rule (issue 20): the TLBLF and SMC agree; the
+    # TSBLF's network estimate of the boom's force rate parts by a few 1e-3 (measured after the
+    # rule, which made the runs agree to 2e-6 rad on every joint).
+    "excavator000_trench_tsblf": (RULE_TRENCH, 0.0027),
+    "excavator000_trench_tsblf_nominal": (RULE_TRENCH, 0.0011),
+    "excavator000_trench_ssa_tsblf": (RULE_TRENCH, 0.0015),
     # The paper-condition trench (static valves, 0.1 ms), both start poses: measured once
     # after the families of issue 20 were added.
     "excavator000_trench_paper_tlblf": (BLF_TRENCH, 0.0015),
@@ -59,10 +65,10 @@ FACTOR = 3.0
 
 
 def _scenario_ids() -> list[str | None]:
-    """Every scenario in dist/ (the TSBLF trench has its own test below)."""
+    """Every scenario in dist/."""
     ids = sorted(p.name[: -len(".json")] for p in dist_dir().glob("*.json")
                  if not p.name.endswith(".family.json")) if dist_dir().is_dir() else []
-    return [sid for sid in ids if sid != TSBLF] or [None]
+    return ids or [None]
 
 
 def _runs(dist: Path, scenario_id: str) -> tuple[Scenario, SimResult, SimResult]:
@@ -125,21 +131,15 @@ def test_ecos_without_the_parameter_set_disagrees(dist: Path) -> None:
     assert mean > 10 * metrics.compute_metrics(a, sc)["y"]["mean_abs_error"]
 
 
-TSBLF_REASON = ("the TSBLF trench is on the edge of stability in a Jacobi master: from about 1.5 s "
-                "libcosim's run grows an oscillation and leaves F1 (a strict expected failure in "
-                "test_closed_loop.py) that ecos's run does not grow. Up to 1.5 s the joints agree "
-                "to 1e-6 rad; that difference is there from the start, more than the 1e-13 s "
-                "offset of the communication points explains, so the two masters' "
-                "initialisation differs slightly (not found out which way); the steady phase "
-                "cannot agree")
-
-
-def test_tsblf_trench_agrees_only_before_libcosims_oscillation(dist: Path) -> None:
+def test_rig_tsblf_trench_joints_agree_over_the_whole_run(dist: Path) -> None:
+    """The main job's scenario, the rig TSBLF trench under the valve-bandwidth rule: ecos and
+    libcosim agree on every joint to 1e-5 rad at every communication point, the steady phase
+    included (with the paper's full cancellation libcosim's run grew an oscillation from about
+    1.5 s and left F1, and ecos's did not; docs/seed000.md)."""
     sc, a, b = _runs(dist, TSBLF)
     joints = [ax.measured for ax in sc.axes if ax.name in ("q_boom", "q_stick", "q_bucket")]
     assert len(joints) == 3
-    early = a.time <= 1.5
     for q in joints:
-        assert np.max(np.abs(a[q][early] - b[q][early])) < 1e-5, q
+        assert np.max(np.abs(a[q] - b[q])) < 1e-5, q
     steady = [ax.name for ax in sc.axes if ax.name.endswith("_steady")]
-    assert _disagreements(sc, a, b, steady), f"the steady phase agrees now ({TSBLF_REASON})"
+    assert len(steady) == 3 and _disagreements(sc, a, b, steady) == []
