@@ -4,8 +4,9 @@
 //! Here the communication step is perturbed by 1e-12 s (the same number of steps) in the
 //! in-process master, Gauss-Seidel (the harness's coupling) and Jacobi (libcosim's and
 //! ecos's), and every tracking and valve-activity metric of the joints must move by less than
-//! 1 %. With the paper's full cross-term cancellation (`valve_bandwidth` off) the TSBLF's loop
-//! amplifies that difference: the test shows it.
+//! 1 %, on the rig trench (1 ms) and under the paper condition (0.1 ms; one recorded
+//! exception). With the paper's full cross-term cancellation (`valve_bandwidth` off) the rig
+//! TSBLF's loop amplifies that difference: the test shows it.
 
 use fmu_pack::master::{self, Setup};
 use fmu_pack::registry;
@@ -54,26 +55,47 @@ fn moved(a: &Metrics, b: &Metrics) -> Vec<String> {
         .collect()
 }
 
-fn perturbed(setup: Setup) -> Setup {
+fn perturbed(setup: Setup, h: f64) -> Setup {
     Setup {
-        step: Some(1e-3 + PERTURBATION),
+        step: Some(h + PERTURBATION),
         ..setup
     }
 }
 
+/// The metrics that a perturbed step moves by more than 1 %, recorded: (scenario, Jacobi,
+/// metric). Under the paper condition the TSBLF's stick command chatters at the 0.1 ms sample,
+/// and its steady-phase reversal rate follows the last bits (measured 235 against 229.7 /s);
+/// nothing else moves.
+const AMPLIFIED: &[(&str, bool, &str)] = &[(
+    "excavator000_trench_paper_tsblf",
+    false,
+    "q_stick_steady.command_reversals",
+)];
+
 #[test]
-fn the_rig_trench_does_not_amplify_the_masters_time_arithmetic() {
-    for law in ["tsblf", "tlblf", "smc"] {
-        let id = format!("excavator000_trench_{law}");
-        for jacobi in [false, true] {
-            let setup = Setup {
-                jacobi,
-                ..Setup::default()
-            };
-            let a = joint_metrics(&id, setup.clone());
-            let b = joint_metrics(&id, perturbed(setup));
-            assert_eq!(a.len(), 9 * METRICS.len(), "{id}");
-            assert_eq!(moved(&a, &b), Vec::<String>::new(), "{id}, jacobi {jacobi}");
+fn the_trench_does_not_amplify_the_masters_time_arithmetic() {
+    for (condition, h) in [("", 1e-3), ("paper_", 1e-4)] {
+        for law in ["tsblf", "tlblf", "smc"] {
+            let id = format!("excavator000_trench_{condition}{law}");
+            for jacobi in [false, true] {
+                let setup = Setup {
+                    jacobi,
+                    ..Setup::default()
+                };
+                let a = joint_metrics(&id, setup.clone());
+                let b = joint_metrics(&id, perturbed(setup, h));
+                assert_eq!(a.len(), 9 * METRICS.len(), "{id}");
+                let got: Vec<String> = moved(&a, &b)
+                    .into_iter()
+                    .map(|m| m.split(':').next().unwrap_or("").to_owned())
+                    .collect();
+                let want: Vec<&str> = AMPLIFIED
+                    .iter()
+                    .filter(|(s, j, _)| *s == id && *j == jacobi)
+                    .map(|(_, _, m)| *m)
+                    .collect();
+                assert_eq!(got, want, "{id}, jacobi {jacobi}: {:?}", moved(&a, &b));
+            }
         }
     }
 }
@@ -91,7 +113,7 @@ fn the_full_cancellation_amplifies_the_last_bit() {
     }
     .with("controller", "valve_bandwidth", Param::Boolean(false));
     let a = joint_metrics(id, setup.clone());
-    let b = joint_metrics(id, perturbed(setup));
+    let b = joint_metrics(id, perturbed(setup, 1e-3));
     let steady = |m: &Metrics| {
         ["boom", "stick", "bucket"]
             .iter()
