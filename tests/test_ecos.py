@@ -37,9 +37,12 @@ COMPARED = ("max_abs_error", "mean_abs_error", "rmse")
 # difference of max|e|, mean|e| or RMSE over the axes, ecos against libcosim. The other
 # scenarios agree within 1e-7, except the seed-003 PID (4e-7), the seed-000 SMC trench
 # (3e-4, nominal and not) and the servo-PID-on-cylinder swap on the poly reference (7e-4).
-BLF_TRENCH = ("the barrier-Lyapunov trench controllers (TSBLF, TLBLF) are on the edge of "
-              "stability in a Jacobi master: the two masters' runs part in the steady phase "
-              "(see test_tsblf_trench_agrees_only_before_libcosims_oscillation)")
+BLF_TRENCH = ("under the paper condition (static valves, 0.1 ms) the barrier laws' stick and "
+              "bucket commands chatter at the sample (hundreds of reversals per second, "
+              "docs/seed000.md) and the held bucket chamber's pressure follows the chatter: "
+              "what parts between the two masters is that pressure (p_back_bucket, up to 65 % "
+              "for the TSBLF) and the bucket's network estimate; the joints agree to 2e-4 rad "
+              "(measured on excavator000_trench_paper_tsblf and _pose2_tlblf)")
 RULE_TRENCH = ("under the valve-bandwidth rule the rig TSBLF's joints agree between the two "
                "masters to 2e-6 rad over the whole run, but its estimate of the boom's force "
                "rate (axis f2_boom) integrates the force error and parts by 0.1-0.3 % (cause "
@@ -55,7 +58,8 @@ DISAGREE: dict[str, tuple[str, float]] = {
     "excavator000_trench_tsblf_nominal": (RULE_TRENCH, 0.0011),
     "excavator000_trench_ssa_tsblf": (RULE_TRENCH, 0.0015),
     # The paper-condition trench (static valves, 0.1 ms), both start poses: measured once
-    # after the families of issue 20 were added.
+    # after the families of issue 20 were added; which axes part, measured again with the
+    # valve-bandwidth rule (inactive there).
     "excavator000_trench_paper_tlblf": (BLF_TRENCH, 0.0015),
     "excavator000_trench_paper_tsblf": (BLF_TRENCH, 0.65),
     "excavator000_trench_paper_pose2_tlblf": (BLF_TRENCH, 0.098),
