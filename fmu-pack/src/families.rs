@@ -57,9 +57,9 @@ mod tests {
             );
         }
         let count = |seed: &str| families.iter().filter(|f| f.seed == seed).count();
-        // 000: rig (one run), rig (draws), paper, pose 2, nominal, planners; 001: sine, its rig condition, and the
-        // one-run noise family manip001_sine_noise; 002: 2 x (paper, rig); 003: paper, rig; 004: 2
-        // trajectories x 3 temperatures x (paper, rig).
+        // 000: rig (one run), rig (draws), paper, pose 2, nominal, planners; 001: sine, its rig
+        // condition, and the one-run noise family manip001_sine_noise; 002: 2 x (paper, rig);
+        // 003: paper, rig; 004: 2 trajectories x 3 temperatures x (paper, rig).
         assert_eq!(
             ["000", "001", "002", "003", "004"].map(count),
             [6, 3, 4, 2, 12]

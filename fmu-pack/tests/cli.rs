@@ -149,3 +149,31 @@ fn one_scenario_file_is_checked_and_written() {
     assert_eq!(out.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `run --step` needs a positive step (exit 2, one line); `--jacobi` and `--step` run.
+#[test]
+fn run_takes_a_coupling_and_a_step() {
+    for bad in [
+        &["run", "servo_sine_pid", "--step"][..],
+        &["run", "servo_sine_pid", "--step", "0"],
+        &["run", "servo_sine_pid", "--step", "x"],
+    ] {
+        let out = run(bad);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+        assert!(String::from_utf8_lossy(&out.stderr).contains("--step needs a step"));
+    }
+    let out = run(&[
+        "run",
+        "servo_sine_pid",
+        "--jacobi",
+        "--step",
+        "0.0010000001",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("\"steps\":2000"), "{text}");
+}
