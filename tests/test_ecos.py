@@ -1,7 +1,8 @@
 """A third SSP master: ecos (pip ``ecospy``), running the shipped ``.ssp`` files unmodified,
 against libcosim. Both are fixed-step Jacobi masters with the same sample instants, so their
-metrics must agree within ``AGREEMENT``; the harness's own master (Gauss-Seidel) is compared
-with libcosim in test_closed_loop.py.
+metrics must agree within ``AGREEMENT``; so must the in-process Rust master in its Jacobi
+coupling (``fmu-pack run --jacobi``). The harness's own master (Gauss-Seidel) is compared with
+libcosim in test_closed_loop.py.
 
 Every scenario in dist/ runs in both. Measured relative differences of max|e|, mean|e| and RMSE
 (ecos against libcosim): 1e-14 to 1e-9 for most, 5e-8 and 4e-7 for seed 003, 3e-4 for the
@@ -16,7 +17,10 @@ tested below).
 
 from __future__ import annotations
 
+import json
+import subprocess
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -25,7 +29,8 @@ from excavator_fmu import cosim, ecos, metrics
 from excavator_fmu.result import SimResult
 from excavator_fmu.scenario import Scenario, load_scenario
 from excavator_fmu.ssp import extracted_ssp
-from tests.conftest import dist_dir
+from tests.conformance.test_third_master import fmu_pack_binary
+from tests.conftest import REPO, dist_dir, in_ci
 
 pytestmark = pytest.mark.fmu
 
@@ -67,6 +72,22 @@ DISAGREE: dict[str, tuple[str, float]] = {
 }
 FACTOR = 3.0
 
+# The in-process Rust master in Jacobi coupling (``fmu-pack run --jacobi``: t = start + k h, the
+# scenario's jacobi_parameters), a third Jacobi master, against libcosim on every scenario,
+# within AGREEMENT; the same loops part as between ecos and libcosim. Measured worst relative
+# difference, as above.
+IN_PROCESS_DISAGREE: dict[str, tuple[str, float]] = {
+    "excavator000_trench_tsblf_nominal": (RULE_TRENCH, 0.0013),
+    "excavator000_trench_ssa_tsblf": (RULE_TRENCH, 0.0013),
+    "excavator000_trench_paper_tlblf": (BLF_TRENCH, 0.0065),
+    "excavator000_trench_paper_tsblf": (BLF_TRENCH, 0.48),
+    "excavator000_trench_paper_pose2_tlblf": (BLF_TRENCH, 0.067),
+    "excavator000_trench_paper_pose2_tsblf": (BLF_TRENCH, 0.071),
+}
+# libcosim's metrics per scenario, kept by _runs for the in-process comparison (one libcosim
+# run per scenario for both tests).
+_LIBCOSIM: dict[str, dict[str, dict[str, float]]] = {}
+
 
 def _scenario_ids() -> list[str | None]:
     """Every scenario in dist/."""
@@ -78,7 +99,17 @@ def _scenario_ids() -> list[str | None]:
 def _runs(dist: Path, scenario_id: str) -> tuple[Scenario, SimResult, SimResult]:
     sc = load_scenario(dist / f"{scenario_id}.json")
     with extracted_ssp(sc.ssp) as system:
-        return sc, cosim.run(sc, system), ecos.run(sc, system)
+        a, b = cosim.run(sc, system), ecos.run(sc, system)
+    _LIBCOSIM[scenario_id] = metrics.compute_metrics(a, sc)
+    return sc, a, b
+
+
+def _libcosim_metrics(dist: Path, scenario_id: str) -> dict[str, dict[str, float]]:
+    if scenario_id not in _LIBCOSIM:
+        sc = load_scenario(dist / f"{scenario_id}.json")
+        with extracted_ssp(sc.ssp) as system:
+            _LIBCOSIM[scenario_id] = metrics.compute_metrics(cosim.run(sc, system), sc)
+    return _LIBCOSIM[scenario_id]
 
 
 def _differences(sc: Scenario, a: SimResult, b: SimResult,
@@ -115,6 +146,35 @@ def test_ecos_agrees_with_libcosim(dist: Path, scenario_id: str | None) -> None:
         return
     reason, recorded = DISAGREE[scenario_id]
     worst = max(d for _, _, d in _differences(sc, a, b).values())
+    assert worst > AGREEMENT, f"{scenario_id} agrees now ({worst:.3g}): remove it ({reason})"
+    assert recorded / FACTOR <= worst <= recorded * FACTOR, \
+        f"{scenario_id} parts by {worst:.3g}, recorded {recorded:g} ({reason})"
+
+
+@pytest.mark.parametrize("scenario_id", _scenario_ids())
+def test_the_in_process_jacobi_master_agrees_with_libcosim(dist: Path,
+                                                           scenario_id: str | None) -> None:
+    """``fmu-pack run --jacobi`` (the models in-process, no FMU, libcosim's coupling) against
+    libcosim's run of the shipped SSP: within AGREEMENT, except IN_PROCESS_DISAGREE, which must
+    still part by about its figure."""
+    assert scenario_id is not None
+    binary = fmu_pack_binary()
+    if not binary.is_file():
+        if in_ci():
+            pytest.fail(f"{binary} is missing: scripts/build-fmus builds it")
+        pytest.skip(f"{binary} is missing: run scripts/build-fmus")
+    ma = _libcosim_metrics(dist, scenario_id)
+    proc = subprocess.run([str(binary), "run", scenario_id, "--jacobi"], cwd=REPO,
+                          capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    mb: dict[str, Any] = json.loads(proc.stdout)[scenario_id]["metrics"]
+    diffs = {f"{ax}.{k}": abs(float(mb[ax][k]) - ma[ax][k]) / abs(ma[ax][k])
+             for ax in ma for k in COMPARED}
+    worst = max(diffs.values())
+    if scenario_id not in IN_PROCESS_DISAGREE:
+        assert worst <= AGREEMENT, {k: d for k, d in diffs.items() if not d <= AGREEMENT}
+        return
+    reason, recorded = IN_PROCESS_DISAGREE[scenario_id]
     assert worst > AGREEMENT, f"{scenario_id} agrees now ({worst:.3g}): remove it ({reason})"
     assert recorded / FACTOR <= worst <= recorded * FACTOR, \
         f"{scenario_id} parts by {worst:.3g}, recorded {recorded:g} ({reason})"
