@@ -128,6 +128,14 @@ def _disagreements(sc: Scenario, a: SimResult, b: SimResult,
             if not d <= AGREEMENT]
 
 
+def _parts_as_recorded(scenario_id: str, worst: float, record: tuple[str, float]) -> None:
+    """A recorded disagreement still parts, by its figure within FACTOR."""
+    reason, recorded = record
+    assert worst > AGREEMENT, f"{scenario_id} agrees now ({worst:.3g}): remove it ({reason})"
+    assert recorded / FACTOR <= worst <= recorded * FACTOR, \
+        f"{scenario_id} parts by {worst:.3g}, recorded {recorded:g} ({reason})"
+
+
 def test_ecos_loads():
     ecos.load()
     assert ecos.version() == "0.7.2"
@@ -144,11 +152,8 @@ def test_ecos_agrees_with_libcosim(dist: Path, scenario_id: str | None) -> None:
     if scenario_id not in DISAGREE:
         assert _disagreements(sc, a, b) == []
         return
-    reason, recorded = DISAGREE[scenario_id]
-    worst = max(d for _, _, d in _differences(sc, a, b).values())
-    assert worst > AGREEMENT, f"{scenario_id} agrees now ({worst:.3g}): remove it ({reason})"
-    assert recorded / FACTOR <= worst <= recorded * FACTOR, \
-        f"{scenario_id} parts by {worst:.3g}, recorded {recorded:g} ({reason})"
+    _parts_as_recorded(scenario_id, max(d for _, _, d in _differences(sc, a, b).values()),
+                       DISAGREE[scenario_id])
 
 
 @pytest.mark.parametrize("scenario_id", _scenario_ids())
@@ -174,10 +179,7 @@ def test_the_in_process_jacobi_master_agrees_with_libcosim(dist: Path,
     if scenario_id not in IN_PROCESS_DISAGREE:
         assert worst <= AGREEMENT, {k: d for k, d in diffs.items() if not d <= AGREEMENT}
         return
-    reason, recorded = IN_PROCESS_DISAGREE[scenario_id]
-    assert worst > AGREEMENT, f"{scenario_id} agrees now ({worst:.3g}): remove it ({reason})"
-    assert recorded / FACTOR <= worst <= recorded * FACTOR, \
-        f"{scenario_id} parts by {worst:.3g}, recorded {recorded:g} ({reason})"
+    _parts_as_recorded(scenario_id, worst, IN_PROCESS_DISAGREE[scenario_id])
 
 
 def test_ecos_without_the_parameter_set_disagrees(dist: Path) -> None:
