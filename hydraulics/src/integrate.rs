@@ -1,4 +1,7 @@
-//! Fixed-step classical Runge-Kutta (RK4) over a state array `[f64; N]`.
+//! Fixed-step classical Runge-Kutta (RK4) over a state array `[f64; N]`: the plants' fixed
+//! mode (`adaptive = false`, their default). The error-controlled mode is in
+//! [`crate::adaptive`]; what follows is why the fixed one was written first and still is the
+//! default.
 //!
 //! # Why a hand-written fixed-step integrator and not an ODE crate
 //!
@@ -22,6 +25,8 @@
 //!   into equal sub-steps no longer than that, whatever step the master uses.
 //! - **Inputs are held over the communication step** (FMI co-simulation semantics), so the
 //!   right-hand side is smooth within a step and a fourth-order method keeps its order.
+
+use crate::adaptive::{advance, StepMemory, Substeps};
 
 /// Most sub-steps one communication step may take: 10^6, which bounds the work of one
 /// `fmi2DoStep` to about a second (4 right-hand sides per sub-step). A master asking for a
@@ -96,7 +101,8 @@ where
 /// Integrates `dx/dt = f(t, x)` from `t` to `t + h` in equal RK4 sub-steps of at most
 /// `max_substep`. Sub-step start times are `t + i·dt` (computed, not accumulated), so the
 /// result does not depend on how earlier steps were cut. A result that is not finite is an
-/// error (the caller keeps its state and discards the step).
+/// error (the caller keeps its state and discards the step). It is
+/// [`crate::adaptive::advance`] in fixed mode without a projection.
 pub fn integrate<const N: usize, F>(
     f: &F,
     t: f64,
@@ -107,20 +113,17 @@ pub fn integrate<const N: usize, F>(
 where
     F: Fn(f64, &[f64; N]) -> [f64; N],
 {
-    let s = SubSteps::new(h, max_substep)?;
-    let mut state = *x;
-    for i in 0..s.count {
-        state = rk4_step(f, t + i as f64 * s.dt, &state, s.dt);
-    }
-    if state.iter().all(|v| v.is_finite()) {
-        Ok(state)
-    } else {
-        Err(format!(
-            "the state became non-finite in the step from t = {t} s over {h} s ({} sub-steps \
-             of {:e} s); retry with a smaller step or max_substep",
-            s.count, s.dt
-        ))
-    }
+    let how = Substeps::Fixed { max_substep };
+    advance(
+        f,
+        &|_: &mut [f64; N]| {},
+        t,
+        x,
+        h,
+        &how,
+        StepMemory::default(),
+    )
+    .map(|r| r.0)
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@
 //! panics. A plant keeps its own state array and passes it in, so the plant struct stays the
 //! whole state of the FMU (see `fmu_core::Model`).
 
+pub mod adaptive;
 pub mod arm;
 pub mod boom003;
 pub mod cylinder;
@@ -23,6 +24,7 @@ pub mod orifice;
 pub mod signal;
 pub mod valve;
 
+pub use adaptive::{advance, StepMemory, Substeps, Work};
 pub use integrate::{integrate, rk4_step, SubSteps, MAX_SUBSTEPS};
 pub use orifice::{orifice_flow, orifice_line_flow, reg_sqrt};
 pub use signal::{dead_zone, lag_rate, lag_step, saturate, sign, uniform_noise};
