@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 004 differential cylinder with servo valve and line losses" guid="{42941f51-974a-3263-a240-7de73134054d}" description="Differential cylinder (25/18 x 200 mm) on a 4-way servo valve with line losses in series with each edge, seed 004 eqs. (1)-(5), Table 1; end stops; oil temperature input acting on bulk modulus, valve gain and friction" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 004 differential cylinder with servo valve and line losses" guid="{60b9219c-ae1a-81ba-ca3f-2149fec7cadb}" description="Differential cylinder (25/18 x 200 mm) on a 4-way servo valve with line losses in series with each edge, seed 004 eqs. (1)-(5), Table 1; end stops; oil temperature input acting on bulk modulus, valve gain and friction" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cyl004" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -243,40 +243,46 @@
     <ScalarVariable name="p2_start" valueReference="50" description="Initial pressure of chamber 2 (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000.0" max="100000000.0" start="1047180.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substep" valueReference="51" description="Largest internal RK4 sub-step (s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_substep" valueReference="51" description="Largest internal RK4 sub-step of the fixed mode (s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-8" max="0.001" start="2e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="u_dz" valueReference="52" description="Valve dead zone: half-width in command volts, no flow for |x_v| below it (V)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="adaptive" valueReference="52" description="Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel_tol" valueReference="53" description="Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-12" max="0.01" start="1e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_dz" valueReference="54" description="Valve dead zone: half-width in command volts, no flow for |x_v| below it (V)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0.0" max="2.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kv_pos" valueReference="53" description="Secant gain of the opening for extending commands, at the dead zone&apos;s end (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kv_pos" valueReference="55" description="Secant gain of the opening for extending commands, at the dead zone&apos;s end (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.2" max="5.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kv_neg" valueReference="54" description="Secant gain of the opening for retracting commands, at the dead zone&apos;s end (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kv_neg" valueReference="56" description="Secant gain of the opening for retracting commands, at the dead zone&apos;s end (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.2" max="5.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kv_rise_pos" valueReference="55" description="Rise of the extending secant gain per volt beyond the dead zone, up to u_rise (1/V)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kv_rise_pos" valueReference="57" description="Rise of the extending secant gain per volt beyond the dead zone, up to u_rise (1/V)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/V" min="0.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kv_rise_neg" valueReference="56" description="Rise of the retracting secant gain per volt beyond the dead zone, up to u_rise (1/V)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kv_rise_neg" valueReference="58" description="Rise of the retracting secant gain per volt beyond the dead zone, up to u_rise (1/V)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/V" min="0.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="u_rise" valueReference="57" description="Command beyond the dead zone up to which the secant gain rises (V)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_rise" valueReference="59" description="Command beyond the dead zone up to which the secant gain rises (V)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0.1" max="10.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_leak" valueReference="58" description="Internal valve leakage conductance per port and land (m3/(s.Pa)); 0 = none." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_leak" valueReference="60" description="Internal valve leakage conductance per port and land (m3/(s.Pa)); 0 = none." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa)" min="0.0" max="1e-10" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_coulomb" valueReference="59" description="Coulomb seal friction F_C (N); 0 = none (the paper&apos;s F_A = B y&apos; only)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f_coulomb" valueReference="61" description="Coulomb seal friction F_C (N); 0 = none (the paper&apos;s F_A = B y&apos; only)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_breakaway" valueReference="60" description="Breakaway-to-Coulomb friction ratio of the Stribeck curve (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_breakaway" valueReference="62" description="Breakaway-to-Coulomb friction ratio of the Stribeck curve (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1.0" max="5.0" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="v_stribeck" valueReference="61" description="Stribeck velocity v_s of the breakaway peak (m/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_stribeck" valueReference="63" description="Stribeck velocity v_s of the breakaway peak (m/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="v_friction_reg" valueReference="62" description="Velocity of the friction&apos;s tanh regularisation at zero speed (m/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_friction_reg" valueReference="64" description="Velocity of the friction&apos;s tanh regularisation at zero speed (m/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -292,14 +298,14 @@
       <Unknown index="11" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="5" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="6" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="7" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="8" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="9" dependencies="1 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="10" dependencies="1 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="11" dependencies="2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="4" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
+      <Unknown index="5" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
+      <Unknown index="6" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
+      <Unknown index="7" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
+      <Unknown index="8" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
+      <Unknown index="9" dependencies="1 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
+      <Unknown index="10" dependencies="1 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
+      <Unknown index="11" dependencies="2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

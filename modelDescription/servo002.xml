@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 002 hydraulic servo (valve-controlled 1-DOF mass)" guid="{07b4c634-50c1-4f7d-72a2-8418e1bf2bb4}" description="1-DOF valve-controlled hydraulic servo of seed 002, eqs. (1)-(6): mass, symmetric cylinder with leakage, four-way servo valve" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 002 hydraulic servo (valve-controlled 1-DOF mass)" guid="{7f21940a-758f-1a38-7487-c418c27baf68}" description="1-DOF valve-controlled hydraulic servo of seed 002, eqs. (1)-(6): mass, symmetric cylinder with leakage, four-way servo valve" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="servo002" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -53,6 +53,10 @@
     <Unit name="s">
       <BaseUnit s="1"/>
       <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -143,8 +147,14 @@
     <ScalarVariable name="p_load_start" valueReference="25" description="Initial load pressure (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substep" valueReference="26" description="Largest internal RK4 sub-step (s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_substep" valueReference="26" description="Largest internal RK4 sub-step of the fixed mode (s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-8" max="0.001" start="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="adaptive" valueReference="27" description="Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel_tol" valueReference="28" description="Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-12" max="0.01" start="1e-7"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -156,11 +166,11 @@
       <Unknown index="7" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="3" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="4" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="5" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="6" dependencies="1 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-      <Unknown index="7" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="3" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="4" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="5" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="6" dependencies="1 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="7" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

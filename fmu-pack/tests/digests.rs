@@ -12,7 +12,10 @@
 //! The seed-001 digests were re-recorded when manip001 gained its rig parameters (seal
 //! friction, spool lag; issue 19): the digest over the variables it had before was first
 //! checked to be the one recorded at bd3bcc0, so with those effects off the loops are
-//! unchanged bit for bit; the new digests only add the new parameters' values.
+//! unchanged bit for bit; the new digests only add the new parameters' values. They were
+//! re-recorded once more when the plants gained their numerics parameters `adaptive` and
+//! `rel_tol` (issue 25): the digest without `rel_tol` was first checked to be the one recorded
+//! before, so the fixed-mode loops are unchanged bit for bit.
 //!
 //! The digest is FNV-1a over the values' bits (it guards against accidents, not adversaries).
 
@@ -183,18 +186,18 @@ fn digest(id: &str, setup: Setup) -> u64 {
 }
 
 const RECORDED: &[(&str, u64)] = &[
-    ("boom003_sine_arc as declared", 0x8540426dc12ca462),
-    ("boom003_sine_arc_nodbi as declared", 0x53d6c0ba8e42b30f),
-    ("boom003_sine_pid as declared", 0x359321ccc053eb56),
-    ("manip001_sine_pi as declared", 0xaefdaf78ebf001f4),
-    ("manip001_sine_ppc as declared", 0xc83ac256b1a2950a),
-    ("manip001_sine_ac as declared", 0xd113b96fee9c2d76),
-    ("boom003_sine_arc perturbed", 0x3679a48932e7d879),
-    ("boom003_sine_arc_nodbi perturbed", 0xb1c937b7169e08ab),
-    ("boom003_sine_pid perturbed", 0x49eb321ce6091822),
-    ("manip001_sine_pi perturbed", 0x83d32d5f6eeee3c3),
-    ("manip001_sine_ppc perturbed", 0xa9d1ea490130dbff),
-    ("manip001_sine_ac perturbed", 0x5803817762b4df4e),
+    ("boom003_sine_arc as declared", 0x42acfb63377f463e),
+    ("boom003_sine_arc_nodbi as declared", 0xfeb1d29f71ec80ab),
+    ("boom003_sine_pid as declared", 0x8da3ccca189ae0d2),
+    ("manip001_sine_pi as declared", 0xd37414380339f940),
+    ("manip001_sine_ppc as declared", 0x8af143a056510e7e),
+    ("manip001_sine_ac as declared", 0x0e396b9b45e7e29a),
+    ("boom003_sine_arc perturbed", 0x707e8ae58b0ae6dd),
+    ("boom003_sine_arc_nodbi perturbed", 0x514cea2b0a73c5a7),
+    ("boom003_sine_pid perturbed", 0x217d310d86fc23ae),
+    ("manip001_sine_pi perturbed", 0x20d0cda68a0d8137),
+    ("manip001_sine_ppc perturbed", 0x22ec910b3bc25ffb),
+    ("manip001_sine_ac perturbed", 0x069ee27476dc9b72),
 ];
 
 #[test]

@@ -47,7 +47,7 @@ use hydraulics::boom003::{self as nominal, Boom, Nominal};
 use hydraulics::cylinder::EndStops;
 use hydraulics::ludv::Ludv;
 use hydraulics::valve::limit_rate;
-use hydraulics::{integrate, lag_rate, saturate};
+use hydraulics::{advance, lag_rate, saturate, StepMemory};
 use serde::{Deserialize, Serialize};
 
 #[cfg(test)]
@@ -223,8 +223,12 @@ variables! {
         p2_start = Var::real(1e6).parameter().unit(&units::PA).range(0.0, 1e8),
         // The stiffest mode of the defaults is the orifices' laminar slope on the dead volume,
         // beta/V0 * 2 k/sqrt(dp_reg) = 6.3e3 1/s: 1e-4 s keeps |lambda dt| <= 0.63.
-        /// Largest internal RK4 sub-step (s).
+        /// Largest internal RK4 sub-step of the fixed mode (s).
         max_substep = Var::real(1e-4).parameter().unit(&units::S).range(1e-7, 1e-2),
+        /// Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps.
+        adaptive = Var::boolean(false).parameter(),
+        /// Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|).
+        rel_tol = Var::real(crate::substeps::REL_TOL).parameter().unit(&units::ONE).range(1e-12, 1e-2),
     }
 }
 
@@ -392,6 +396,8 @@ impl Plant {
 pub struct Boom003 {
     /// `[θ2 (rad), θ̇2 (rad/s), P1 (Pa), P2 (Pa), x_v (1)]`.
     x: [f64; 5],
+    /// The adaptive sub-step proposed for the next communication step.
+    memory: StepMemory,
 }
 
 impl Boom003 {
@@ -441,7 +447,7 @@ impl Model for Boom003 {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 1,
+        state_version: 2,
         documentation: "The boom of a Sunward SWE85 excavator with the stick and bucket held at \
             fixed joint angles and a payload m_L at the bucket tip. Boom: (D_c + m_L l_e^2) \
             theta'' + G_c + m_L g l_g = dy/dtheta (P1 A1 - P2 A2) - T (4), with D_c and G_c \
@@ -460,11 +466,16 @@ impl Model for Boom003 {
             C_ic 1e-12 m3/(s.Pa), beta 0.7 GPa). P1 starts at the holding pressure for \
             p2_start. Integrated with fixed-step RK4 in sub-steps of at most max_substep. One step takes at most \
             10^6 sub-steps (at most 100 s with the default max_substep); a longer step is \
-            discarded with a message naming the largest step accepted.",
+            discarded with a message naming the largest step accepted. With adaptive = true \
+            the sub-steps are Bogacki-Shampine 3(2) under error control at rel_tol instead \
+            (their step-size memory is part of the FMU state).",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
-        Ok(Boom003 { x: [0.0; 5] })
+        Ok(Boom003 {
+            x: [0.0; 5],
+            memory: StepMemory::default(),
+        })
     }
 
     fn initialize(&mut self, values: &mut Values<V>, _ctx: &mut Ctx<'_>) -> Result<(), String> {
@@ -480,6 +491,7 @@ impl Model for Boom003 {
             ));
         }
         self.x = [theta, 0.0, p1, p2, command(values)];
+        self.memory = StepMemory::default();
         self.write_outputs(values, &p)
     }
 
@@ -500,16 +512,23 @@ impl Model for Boom003 {
         let rate = p
             .stiffest_rate(x0[0])
             .map_err(|e| StepError::Discard(format!("boom003: {e}")))?;
-        let dt = values.real(V::max_substep).min(1.0 / rate);
         // The derivative fails only off the linkage's reach; such a stage is reported as NaN
         // and the step discarded below.
         let rhs = |_t: f64, x: &[f64; 5]| p.derivatives(x, u).unwrap_or([f64::NAN; 5]);
-        let mut x1 = integrate(&rhs, t, &x0, h, dt)
-            .map_err(|e| StepError::Discard(format!("boom003: {e}")))?;
+        let how = crate::substeps::Numerics::new(
+            values.boolean(V::adaptive),
+            values.real(V::rel_tol),
+            values.real(V::max_substep),
+        )
+        .rule(rate, [1.0, 1.0, p.p_port_relief, p.p_port_relief, 1.0]);
+        let (mut x1, memory, _) =
+            advance(&rhs, &|_: &mut [f64; 5]| {}, t, &x0, h, &how, self.memory)
+                .map_err(|e| StepError::Discard(format!("boom003: {e}")))?;
         // RK4 may step a refilling chamber a little below tank; the check valve holds it.
         x1[2] = x1[2].max(p.valve.p_tank);
         x1[3] = x1[3].max(p.valve.p_tank);
         self.x = x1;
+        self.memory = memory;
         self.write_outputs(values, &p)
             .map_err(|e| StepError::Discard(format!("boom003: {e}")))
     }

@@ -116,7 +116,7 @@ use fmu_core::{
 };
 use hydraulics::friction::Stribeck;
 use hydraulics::oil::{self, ZERO_CELSIUS};
-use hydraulics::{dead_zone, integrate, orifice_line_flow, saturate};
+use hydraulics::{advance, dead_zone, orifice_line_flow, saturate, StepMemory};
 use serde::{Deserialize, Serialize};
 
 /// Rated valve command (V): the 4WRPEH 6 takes ±10 V, and K_v is defined over that range.
@@ -340,8 +340,12 @@ variables! {
         // estimate at the current oil temperature (`Plant::stiffest_rate`), so that a larger
         // max_substep or stiffer parameters never leave RK4's stability region; for the
         // defaults 1/λ_max = 29 µs and this cap rules.
-        /// Largest internal RK4 sub-step (s).
+        /// Largest internal RK4 sub-step of the fixed mode (s).
         max_substep = Var::real(2e-5).parameter().unit(&units::S).range(1e-8, 1e-3),
+        /// Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps.
+        adaptive = Var::boolean(false).parameter(),
+        /// Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|).
+        rel_tol = Var::real(crate::substeps::REL_TOL).parameter().unit(&units::ONE).range(1e-12, 1e-2),
 
         // ----- parameters: the rig's unmodelled effects (Sec. 3.2 a-c, Sec. 2/7 friction) ----
         // All off by default (the paper's model, eqs. (1)-(5)); docs/conditions.md and the
@@ -673,12 +677,6 @@ impl Plant<'_> {
             .sum()
     }
 
-    /// The RK4 sub-step: `max_substep`, but never more than `1/λ_max`, which keeps every mode
-    /// at `|λ dt| <= 1`, well inside RK4's stability region.
-    fn substep(&self, max_substep: f64) -> f64 {
-        max_substep.min(1.0 / self.stiffest_rate())
-    }
-
     fn derivatives(&self, x: &[f64; 6], u: f64, f_d: f64) -> [f64; 6] {
         let (p, h) = (self.p, &self.hot);
         let [y, y_dot, p1, p2, x_v, x_v_dot] = *x;
@@ -716,6 +714,8 @@ pub struct Cyl004 {
     x: [f64; 6],
     /// Whether the piston was on an end stop after the last step (for the contact events).
     at_stop: bool,
+    /// The adaptive sub-step proposed for the next communication step.
+    memory: StepMemory,
 }
 
 fn command(values: &Values<V>) -> f64 {
@@ -765,7 +765,7 @@ impl Model for Cyl004 {
             step_size: 5e-4,
             tolerance: 1e-6,
         },
-        state_version: 1,
+        state_version: 2,
         documentation: "Piston and load: M y'' + B y' = p1 A1 - p2 A2 - F_D (1), (4), y from \
             mid-stroke, end stops at +/-y_stop as a stiff spring-damper that only pushes. \
             Chambers: p1' = beta/(V10 + A1 y) (Q1 - A1 y') (2), p2' = -beta/(V20 - A2 y) (Q2 - \
@@ -787,13 +787,16 @@ impl Model for Cyl004 {
             b_eff, k_v1_eff, nu_oil. Integrated with fixed-step RK4 in sub-steps of at most \
             max_substep, inputs held over each communication step. One step takes at most \
             10^6 sub-steps (at most 20 s with the default max_substep); a longer step is \
-            discarded with a message naming the largest step accepted.",
+            discarded with a message naming the largest step accepted. With adaptive = true \
+            the sub-steps are Bogacki-Shampine 3(2) under error control at rel_tol instead \
+            (their step-size memory is part of the FMU state).",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
         Ok(Cyl004 {
             x: [0.0; 6],
             at_stop: false,
+            memory: StepMemory::default(),
         })
     }
 
@@ -822,6 +825,7 @@ impl Model for Cyl004 {
             command(values),
             0.0,
         ];
+        self.memory = StepMemory::default();
         self.at_stop = p.stops().on(self.x[0]);
         self.write_outputs(values, &p);
         Ok(())
@@ -848,9 +852,20 @@ impl Model for Cyl004 {
             x0[5] = 0.0;
         }
         let rhs = |_t: f64, x: &[f64; 6]| plant.derivatives(x, u, f_d);
-        let x1 = integrate(&rhs, t, &x0, h, plant.substep(values.real(V::max_substep)))
+        // Scales: the stroke, 0.1 m/s, the supply pressure, the rated command and its rate at
+        // the valve's bandwidth.
+        let spool_rate = U_RATED * 2.0 * core::f64::consts::PI * p.f_valve.max(1.0);
+        let scale = [p.y_stop, 0.1, p.p_s, p.p_s, U_RATED, spool_rate];
+        let how = crate::substeps::Numerics::new(
+            values.boolean(V::adaptive),
+            values.real(V::rel_tol),
+            values.real(V::max_substep),
+        )
+        .rule(plant.stiffest_rate(), scale);
+        let (x1, memory, _) = advance(&rhs, &|_: &mut [f64; 6]| {}, t, &x0, h, &how, self.memory)
             .map_err(|e| StepError::Discard(format!("cyl004: {e}")))?;
         self.x = x1;
+        self.memory = memory;
         self.at_stop = p
             .stops()
             .report(ctx, "cyl004", "piston", self.at_stop, x1[0], t + h);
@@ -1177,9 +1192,15 @@ mod tests {
         };
         let rate = plant.stiffest_rate();
         assert!(1.0 / rate > 2.5e-5 && 1.0 / rate < 3.5e-5, "{}", 1.0 / rate);
-        assert_eq!(plant.substep(2e-5), 2e-5);
+        assert_eq!(
+            crate::substeps::Numerics::fixed(2e-5).rule(rate, [1.0; 6]),
+            hydraulics::Substeps::Fixed { max_substep: 2e-5 }
+        );
         // max_substep = 1 ms: the guard takes over and the run stays bounded.
-        let mut r = Run::new(|v| v.set_real(V::max_substep, 1e-3));
+        let mut r = Run::new(|v| {
+            v.set_boolean(V::adaptive, false);
+            v.set_real(V::max_substep, 1e-3);
+        });
         r.values.set_real(V::u, 10.0);
         for _ in 0..1000 {
             r.step(1e-3);

@@ -82,13 +82,14 @@
 //! names the largest step accepted at that state; the instance keeps its state at `t`, so the
 //! master can retry with shorter steps.
 
+use crate::substeps::Numerics;
 use fmu_core::units::{self, DisplayUnit, Unit};
 use fmu_core::{variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var};
 use hydraulics::arm::{Arm, Link, Vec2};
 use hydraulics::cylinder::{Cylinder, EndStops};
 use hydraulics::hinge::{Anchor, Direct, FourBar, Mount};
 use hydraulics::valve::{self, MeteringValve};
-use hydraulics::{lag_rate, rk4_step, saturate, SubSteps};
+use hydraulics::{lag_rate, saturate, StepMemory, Work};
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
@@ -296,7 +297,7 @@ variables! {
         s1_bucket = Var::REAL.local().unit(&units::ONE),
         /// Bucket rod-side valve opening after the valve lag (1).
         s2_bucket = Var::REAL.local().unit(&units::ONE),
-        /// RK4 sub-steps taken in the last communication step (4 right-hand sides each).
+        /// Sub-steps taken in the last communication step.
         n_substeps = Var::INTEGER.local(),
 
         // ----- parameters: links (Table 1) ---------------------------------------------------
@@ -592,8 +593,12 @@ variables! {
         // 60 us (1.6e4-1.7e4 1/s, 90 % of it the orifice's laminar slope), so that one is what
         // rules: 16-18 sub-steps, 64-72 right-hand sides per 1 ms step. RK4 is stable to
         // |lambda dt| = 2.78, the estimate keeps every mode at or below 1.
-        /// Largest internal RK4 sub-step (s).
+        /// Largest internal RK4 sub-step of the fixed mode (s).
         max_substep = Var::real(1e-4).parameter().unit(&units::S).range(1e-8, 1e-2),
+        /// Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps.
+        adaptive = Var::boolean(false).parameter(),
+        /// Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|).
+        rel_tol = Var::real(crate::substeps::REL_TOL).parameter().unit(&units::ONE).range(1e-12, 1e-2),
     }
 }
 
@@ -1012,38 +1017,35 @@ impl Params {
         }
     }
 
-    /// Integrates `[t, t + h]` with the commands `u` held: equal RK4 sub-steps no longer than
-    /// `max_substep` nor `1/λ_max`. Returns the new state and the number of sub-steps. It is
-    /// `hydraulics::integrate`'s loop (same `SubSteps`, same `rk4_step`, so the reasoning of
-    /// integrate.rs holds) plus the pressure clamps after every sub-step.
+    /// The magnitude of each state in its unit, for the adaptive error norm: 1 rad, 1 rad/s,
+    /// the supply pressure, the full valve opening, and 1 kJ of pump work.
+    fn scales(&self) -> [f64; NX] {
+        let mut scale = [1.0; NX];
+        scale[IP1..IP2 + 3].fill(self.p_supply);
+        scale[IE] = 1e3;
+        scale
+    }
+
+    /// Integrates `[t, t + h]` with the commands `u` held, by `numerics`
+    /// ([`crate::substeps`]), with the pressure clamps after every sub-step. The fixed
+    /// sub-step is no longer than `max_substep` nor `1/λ_max`. Returns the new state, the
+    /// step-size memory for the next call and the work done.
     pub fn advance(
         &self,
         x0: &[f64; NX],
         u: &[f64; 6],
         t: f64,
         h: f64,
-        max_substep: f64,
-    ) -> Result<([f64; NX], u64), String> {
+        numerics: &Numerics,
+        memory: StepMemory,
+    ) -> Result<([f64; NX], StepMemory, Work), String> {
         let rate = self.stiffest_rate(x0)?;
-        let sub = SubSteps::new(h, max_substep.min(1.0 / rate))?;
+        let how = numerics.rule(rate, self.scales());
         let rhs = |tt: f64, x: &[f64; NX]| match self.eval(tt, x, u) {
             Ok(e) => e.dx,
             Err(_) => [f64::NAN; NX],
         };
-        let mut x = *x0;
-        for i in 0..sub.count {
-            x = rk4_step(&rhs, t + i as f64 * sub.dt, &x, sub.dt);
-            self.clamp_pressures(&mut x);
-        }
-        if x.iter().all(|v| v.is_finite()) {
-            Ok((x, sub.count))
-        } else {
-            Err(format!(
-                "the state became non-finite in the step from t = {t} s over {h} s ({} \
-                 sub-steps of {:e} s)",
-                sub.count, sub.dt
-            ))
-        }
+        hydraulics::advance(&rhs, &|x| self.clamp_pressures(x), t, x0, h, &how, memory)
     }
 
     /// The cylinder pressures that hold the arm at rest at `q` at time `t0`: `J_haᵀ F =
@@ -1097,6 +1099,16 @@ pub struct Excavator000 {
     at_stop: [bool; 3],
     /// Whether each chamber (`2i`: cap, `2i + 1`: rod) was at a pressure limit.
     at_limit: [bool; 6],
+    /// The adaptive sub-step proposed for the next communication step.
+    memory: StepMemory,
+}
+
+fn numerics(values: &Values<V>) -> Numerics {
+    Numerics::new(
+        values.boolean(V::adaptive),
+        values.real(V::rel_tol),
+        values.real(V::max_substep),
+    )
 }
 
 fn commands(values: &Values<V>) -> [f64; 6] {
@@ -1259,7 +1271,7 @@ impl Model for Excavator000 {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 1,
+        state_version: 2,
         documentation: "Boom, stick and bucket as a planar 3-link arm, (1+delta)(M q'' + C q' + \
             B q' + G) = J_ha^T F + d1 (1), with M, C (Christoffel symbols) and G by the Lagrange \
             method from Table 1 (lengths 4.24/3.09/1.34 m, masses 762/1621/344 kg, inertias \
@@ -1282,7 +1294,9 @@ impl Model for Excavator000 {
             max_substep), inputs held over each communication step; pressures are clamped to \
             their limits after every sub-step. One step takes at most \
             10^6 sub-steps (at most 100 s with the default max_substep); a longer step is \
-            discarded with a message naming the largest step accepted.",
+            discarded with a message naming the largest step accepted. With adaptive = true \
+            the sub-steps are Bogacki-Shampine 3(2) under error control at rel_tol instead \
+            (their step-size memory is part of the FMU state).",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
@@ -1290,6 +1304,7 @@ impl Model for Excavator000 {
             x: [0.0; NX],
             at_stop: [false; 3],
             at_limit: [false; 6],
+            memory: StepMemory::default(),
         })
     }
 
@@ -1341,6 +1356,7 @@ impl Model for Excavator000 {
             ));
         }
         self.x = x;
+        self.memory = StepMemory::default();
         let e = p.eval(ctx.start_time, &self.x, &u)?;
         (self.at_stop, self.at_limit) = self.contacts(&p, &e);
         self.write_outputs(values, &p, &e, 0);
@@ -1361,8 +1377,8 @@ impl Model for Excavator000 {
             // Static valves: the openings are where the commands put them.
             x0[IS..IS + 6].copy_from_slice(&u);
         }
-        let (x1, substeps) = p
-            .advance(&x0, &u, t, h, values.real(V::max_substep))
+        let (x1, memory, work) = p
+            .advance(&x0, &u, t, h, &numerics(values), self.memory)
             .map_err(|e| {
                 // Say why, if the model cannot be evaluated where the step started.
                 let cause = p.eval(t, &x0, &u).err().unwrap_or_default();
@@ -1373,6 +1389,7 @@ impl Model for Excavator000 {
             .map_err(|e| StepError::Discard(format!("excavator000: {e}")))?;
         // Nothing was committed before this point: a discarded step leaves the state at t.
         self.x = x1;
+        self.memory = memory;
         let (stop, limit) = self.contacts(&p, &e);
         for i in 0..3 {
             if stop[i] != self.at_stop[i] {
@@ -1400,7 +1417,7 @@ impl Model for Excavator000 {
         }
         self.at_stop = stop;
         self.at_limit = limit;
-        self.write_outputs(values, &p, &e, substeps);
+        self.write_outputs(values, &p, &e, work.accepted);
         Ok(())
     }
 
@@ -1973,7 +1990,17 @@ mod tests {
         let u = [0.0; 6];
         let mut worst: f64 = 0.0;
         for k in 0..100 {
-            x = p.advance(&x, &u, k as f64 * 1e-2, 1e-2, 1e-4).unwrap().0;
+            x = p
+                .advance(
+                    &x,
+                    &u,
+                    k as f64 * 1e-2,
+                    1e-2,
+                    &Numerics::fixed(1e-4),
+                    StepMemory::default(),
+                )
+                .unwrap()
+                .0;
             worst = worst.max((energy(&x) - e0).abs());
         }
         let scale = (762.0 + 1621.0 + 344.0) * 9.81;
@@ -1989,7 +2016,7 @@ mod tests {
     /// 10 ms: the boom dropped fast with its cap side open to tank and then stopped dead drives
     /// the cap side to the relief pressure, the rod side below the supply to the vapour floor;
     /// cylinders pushed into their stops. The commands change on a 10 ms grid, so all three
-    /// step sizes see the same inputs and must agree.
+    /// step sizes see the same inputs and must agree, with fixed and with adaptive sub-steps.
     #[test]
     fn pressures_stay_within_limits_for_steps_from_0_1_to_10_ms() {
         let plan = |t: f64| -> [f64; 6] {
@@ -2004,9 +2031,15 @@ mod tests {
             }
         };
         let mut finals = Vec::new();
-        for &h in &[1e-4, 1e-3, 1e-2] {
+        for (adaptive, h) in [false, true]
+            .into_iter()
+            .flat_map(|a| [(a, 1e-4), (a, 1e-3), (a, 1e-2)])
+        {
             // The bucket starts 0.07 m from its extended stop.
-            let mut r = Run::new(|v| v.set_real(V::q_start_bucket, -85.0 * DEG));
+            let mut r = Run::new(|v| {
+                v.set_real(V::q_start_bucket, -85.0 * DEG);
+                v.set_boolean(V::adaptive, adaptive);
+            });
             let p = Params::read(&r.values);
             let n = (0.8_f64 / h).round() as usize;
             for k in 0..n {
@@ -2040,10 +2073,15 @@ mod tests {
             );
             finals.push(r.model.x);
         }
-        let dq = max_diff(&finals[0][..6], &finals[2][..6]);
-        let dp = max_diff(&finals[0][IP1..IE], &finals[2][IP1..IE]);
-        println!("0.1 ms vs 10 ms: {dq:e} in q, q_dot; {dp:e} in P");
-        assert!(dq < 1e-4 && dp < 1e4, "{dq} {dp}");
+        // Against the fixed sub-steps at 0.1 ms: the fixed ones at 10 ms, and the adaptive ones
+        // (error control at the default tolerance through the stops and the limits) at every
+        // step size.
+        for (k, run) in finals.iter().enumerate().skip(2) {
+            let dq = max_diff(&finals[0][..6], &run[..6]);
+            let dp = max_diff(&finals[0][IP1..IE], &run[IP1..IE]);
+            println!("run {k} against the fixed 0.1 ms one: {dq:e} in q, q_dot; {dp:e} in P");
+            assert!(dq < 1e-4 && dp < 1e4, "run {k}: {dq} {dp}");
+        }
     }
 
     /// With commands sampled and held at each communication point (a multi-sine on every
@@ -2269,5 +2307,65 @@ mod tests {
             .unwrap_err();
         assert!(matches!(e, StepError::Discard(_)));
         assert_eq!(r.model, before);
+    }
+}
+#[cfg(test)]
+mod adaptive_substeps {
+    use super::*;
+    use fmu_core::testing::Run;
+
+    /// 3 s of valve commands swinging at 2 rad/s through the valve lag, at 1 ms: the
+    /// adaptive sub-steps at the default tolerance follow the fixed ones within 1e-6 rad on
+    /// every joint with at most a fifth of the sub-steps (about one per communication step
+    /// against 16-18); restoring a copy taken halfway, step-size memory included, continues
+    /// bit for bit.
+    #[test]
+    fn adaptive_sub_steps_follow_the_fixed_ones_with_fewer_steps_and_restore_exactly() {
+        let drive = |r: &mut Run<Excavator000>, from: usize, to: usize| {
+            let mut n = 0i64;
+            let mut q = Vec::new();
+            for k in from..to {
+                let a = 0.3 * (2.0 * k as f64 * 1e-3).sin();
+                for (i, v) in U_IN.iter().enumerate() {
+                    r.values.set_real(*v, if i % 2 == 0 { a } else { -a });
+                }
+                r.step(1e-3);
+                n += i64::from(r.values.integer(V::n_substeps));
+                q.push([V::q_boom, V::q_stick, V::q_bucket].map(|v| r.values.real(v)));
+            }
+            (n, q)
+        };
+        let new = |adaptive: bool| {
+            Run::<Excavator000>::new(|v| {
+                v.set_boolean(V::adaptive, adaptive);
+                v.set_real(V::tau_valve, 0.02);
+            })
+        };
+        let (n_fixed, q_fixed) = drive(&mut new(false), 0, 3000);
+        let mut r = new(true);
+        let (n1, mut q) = drive(&mut r, 0, 1500);
+        assert!(r.model.memory.next > 0.0, "{:?}", r.model.memory);
+        let (model, values, t) = (r.model.clone(), r.values.clone(), r.t);
+        let (n2, rest) = drive(&mut r, 1500, 3000);
+        q.extend(rest.iter().copied());
+        let worst = q
+            .iter()
+            .zip(&q_fixed)
+            .flat_map(|(a, b)| (0..3).map(move |i| (a[i] - b[i]).abs()))
+            .fold(0.0, f64::max);
+        println!(
+            "sub-steps {} against {n_fixed}, worst |dq| {worst:e} rad",
+            n1 + n2
+        );
+        assert!(worst < 1e-6, "{worst}");
+        assert!(5 * (n1 + n2) <= n_fixed, "{} against {n_fixed}", n1 + n2);
+        // A serialised copy continues exactly: the memory is part of the state.
+        let bytes = serde_json::to_vec(&model).unwrap();
+        let mut copy = Run::<Excavator000>::new(|_| {});
+        copy.model = serde_json::from_slice(&bytes).unwrap();
+        (copy.values, copy.t) = (values, t);
+        let (n3, replay) = drive(&mut copy, 1500, 3000);
+        assert_eq!(n3, n2);
+        assert_eq!(replay, rest);
     }
 }

@@ -8,4 +8,5 @@ pub mod excavator000;
 pub mod manip001;
 pub mod servo002;
 pub mod stops;
+pub mod substeps;
 pub mod units;

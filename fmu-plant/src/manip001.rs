@@ -82,7 +82,7 @@ use hydraulics::manipulator::{self as nominal, Nominal};
 pub use hydraulics::manipulator::{Kinematics, Manipulator};
 use hydraulics::signal::saturate;
 use hydraulics::valve::{clamp, limit_rate};
-use hydraulics::{integrate, uniform_noise};
+use hydraulics::{advance, uniform_noise, StepMemory};
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
@@ -302,8 +302,12 @@ variables! {
         p_low_start = Var::real(1e6).parameter().unit(&units::PA).range(0.0, 1e8),
         // Stiffest mode of the defaults: the orifice's laminar slope on the dead volume,
         // beta/V_dead k_v u_max/sqrt(dp_reg) 2 = 7.0e3 1/s: 1e-4 s keeps |lambda dt| < 0.7.
-        /// Largest internal RK4 sub-step (s).
+        /// Largest internal RK4 sub-step of the fixed mode (s).
         max_substep = Var::real(1e-4).parameter().unit(&units::S).range(1e-7, 1e-2),
+        /// Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps.
+        adaptive = Var::boolean(false).parameter(),
+        /// Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|).
+        rel_tol = Var::real(crate::substeps::REL_TOL).parameter().unit(&units::ONE).range(1e-12, 1e-2),
     }
 }
 
@@ -501,6 +505,8 @@ pub struct Manip001 {
     /// `[q1, q2 (rad), q̇1, q̇2 (rad/s), P11, P12, P21, P22 (Pa), x_v1, x_v2 (V)]`; the spools
     /// are the commands when the valve is static (`tau_valve` = 0).
     x: [f64; 10],
+    /// The adaptive sub-step proposed for the next communication step.
+    memory: StepMemory,
 }
 
 impl Manip001 {
@@ -574,7 +580,7 @@ impl Model for Manip001 {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 2,
+        state_version: 3,
         documentation: "M(q) q'' + C q' + B q' + G = J_ha (A1 P1 - A2 P2) + tau_d (1)-(3), with \
             M, C, G of the three-link planar arm (Table 1: L 1.806/1.151/0.535 m, m 86.6/64/43 \
             kg, I 28/10.2/1.95 kg.m2) and the bucket locked at q_bucket; the payload (20 kg) a \
@@ -593,11 +599,16 @@ impl Model for Manip001 {
             Starts at rest at q1_start, q2_start with holding pressures. RK4 in sub-steps of at \
             most max_substep. One step takes at most \
             10^6 sub-steps (at most 100 s with the default max_substep); a longer step is \
-            discarded with a message naming the largest step accepted.",
+            discarded with a message naming the largest step accepted. With adaptive = true \
+            the sub-steps are Bogacki-Shampine 3(2) under error control at rel_tol instead \
+            (their step-size memory is part of the FMU state).",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
-        Ok(Manip001 { x: [0.0; 10] })
+        Ok(Manip001 {
+            x: [0.0; 10],
+            memory: StepMemory::default(),
+        })
     }
 
     fn initialize(&mut self, values: &mut Values<V>, ctx: &mut Ctx<'_>) -> Result<(), String> {
@@ -626,6 +637,7 @@ impl Model for Manip001 {
             spool(V::u1),
             spool(V::u2),
         ];
+        self.memory = StepMemory::default();
         self.write_outputs(values, &p, ctx.start_time)
     }
 
@@ -643,15 +655,31 @@ impl Model for Manip001 {
         let rate = p
             .stiffest_rate([self.x[0], self.x[1]])
             .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
-        let dt = values.real(V::max_substep).min(1.0 / rate);
         // A stage off the linkage's reach is reported as NaN and the step discarded below.
         let rhs = |s: f64, x: &[f64; 10]| {
             let d = p.disturbance(s);
             p.derivatives(x, u, [d[0] + ext[0], d[1] + ext[1]])
                 .unwrap_or([f64::NAN; 10])
         };
-        let mut x1 = integrate(&rhs, t, &self.x, h, dt)
-            .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
+        let scale = [
+            1.0, 1.0, 1.0, 1.0, p.p_relief, p.p_relief, p.p_relief, p.p_relief, U_MAX, U_MAX,
+        ];
+        let how = crate::substeps::Numerics::new(
+            values.boolean(V::adaptive),
+            values.real(V::rel_tol),
+            values.real(V::max_substep),
+        )
+        .rule(rate, scale);
+        let (mut x1, memory, _) = advance(
+            &rhs,
+            &|_: &mut [f64; 10]| {},
+            t,
+            &self.x,
+            h,
+            &how,
+            self.memory,
+        )
+        .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
         // RK4 may step a limited pressure a little past its limit; the limit holds it.
         for xi in x1.iter_mut().skip(4).take(4) {
             *xi = clamp(*xi, p.man.p_tank, p.p_relief);
@@ -662,6 +690,7 @@ impl Model for Manip001 {
             x1[9] = saturate(u[1], -U_MAX, U_MAX);
         }
         self.x = x1;
+        self.memory = memory;
         self.write_outputs(values, &p, t + h)
             .map_err(|e| StepError::Discard(format!("manip001: {e}")))
     }

@@ -38,7 +38,7 @@
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
-use hydraulics::{dead_zone, integrate, orifice_flow, saturate, sign};
+use hydraulics::{advance, dead_zone, orifice_flow, saturate, sign, StepMemory};
 use serde::{Deserialize, Serialize};
 
 /// Rated valve command (V). The input `u` is declared on ±10 V, and `k_valve` is defined as the
@@ -177,8 +177,12 @@ variables! {
         // estimate (`Params::stiffest_rate`), so that a larger max_substep or stiffer parameters
         // never leave RK4's stability region; for the defaults 1/λ_max = 15 µs and this cap
         // rules.
-        /// Largest internal RK4 sub-step (s).
+        /// Largest internal RK4 sub-step of the fixed mode (s).
         max_substep = Var::real(1e-5).parameter().unit(&units::S).range(1e-8, 1e-3),
+        /// Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps.
+        adaptive = Var::boolean(false).parameter(),
+        /// Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|).
+        rel_tol = Var::real(crate::substeps::REL_TOL).parameter().unit(&units::ONE).range(1e-12, 1e-2),
     }
 }
 
@@ -281,13 +285,6 @@ impl Params {
         pressure + friction + spring + hydraulic + valve
     }
 
-    /// The RK4 sub-step: `max_substep`, but never more than `1/λ_max`, which keeps every mode
-    /// at `|λ dt| <= 1`, well inside RK4's stability region (2.78 on the real axis, 2.83 on
-    /// the imaginary one).
-    fn substep(&self, max_substep: f64) -> f64 {
-        max_substep.min(1.0 / self.stiffest_rate())
-    }
-
     /// The state derivative of eq. (6), extended by the valve lag.
     fn derivatives(&self, x: &[f64; 4], u: f64, f_ext: f64) -> [f64; 4] {
         let [y, y_dot, p_l, u_v] = *x;
@@ -313,6 +310,8 @@ pub struct Servo002 {
     x: [f64; 4],
     /// Whether the load was on an end stop after the last step (for the contact events).
     at_stop: bool,
+    /// The adaptive sub-step proposed for the next communication step.
+    memory: StepMemory,
 }
 
 impl Servo002 {
@@ -350,7 +349,7 @@ impl Model for Servo002 {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 1,
+        state_version: 2,
         documentation: "A mass m on a symmetric cylinder of area A driven by a four-way servo \
             valve. Load: m y'' = A P_L - B y' - K y + f (1). Pressure: (V_t/4 beta_e) P_L' = \
             -A y' - C_t P_L + Q_L (2). Valve: Q_L = k u sqrt(P_s - sign(u) P_L) (5), with the \
@@ -364,13 +363,16 @@ impl Model for Servo002 {
             fixed-step RK4 in sub-steps of at most max_substep, inputs held over each \
             communication step. One step takes at most \
             10^6 sub-steps (at most 10 s with the default max_substep); a longer step is \
-            discarded with a message naming the largest step accepted.",
+            discarded with a message naming the largest step accepted. With adaptive = true \
+            the sub-steps are Bogacki-Shampine 3(2) under error control at rel_tol instead \
+            (their step-size memory is part of the FMU state).",
     };
 
     fn instantiate(_values: &Values<V>, _ctx: &mut Ctx<'_>) -> Result<Self, String> {
         Ok(Servo002 {
             x: [0.0; 4],
             at_stop: false,
+            memory: StepMemory::default(),
         })
     }
 
@@ -393,6 +395,7 @@ impl Model for Servo002 {
             values.real(V::p_load_start),
             command(values),
         ];
+        self.memory = StepMemory::default();
         self.at_stop = p.stops().on(self.x[0]);
         self.write_outputs(values, &p);
         Ok(())
@@ -414,10 +417,17 @@ impl Model for Servo002 {
             x0[3] = u;
         }
         let rhs = |_t: f64, x: &[f64; 4]| p.derivatives(x, u, f_ext);
-        let x1 = integrate(&rhs, t, &x0, h, p.substep(values.real(V::max_substep)))
+        let how = crate::substeps::Numerics::new(
+            values.boolean(V::adaptive),
+            values.real(V::rel_tol),
+            values.real(V::max_substep),
+        )
+        .rule(p.stiffest_rate(), [0.01, 0.1, p.p_s, U_RATED]);
+        let (x1, memory, _) = advance(&rhs, &|_: &mut [f64; 4]| {}, t, &x0, h, &how, self.memory)
             // On an error nothing is committed: the instance keeps its state at t.
             .map_err(|e| StepError::Discard(format!("servo002: {e}")))?;
         self.x = x1;
+        self.memory = memory;
         self.at_stop = p
             .stops()
             .report(ctx, "servo002", "load", self.at_stop, x1[0], t + h);
@@ -648,9 +658,15 @@ mod tests {
         let p = Params::read(&Values::<V>::start());
         let rate = p.stiffest_rate();
         assert!((6e4..7e4).contains(&rate), "{rate}");
-        assert_eq!(p.substep(1e-5), 1e-5);
+        assert_eq!(
+            crate::substeps::Numerics::fixed(1e-5).rule(rate, [1.0; 4]),
+            hydraulics::Substeps::Fixed { max_substep: 1e-5 }
+        );
         // max_substep = 1 ms alone would be RK4-unstable (λ dt = 67 for the pressure bleed).
-        let mut r = Run::new(|v| v.set_real(V::max_substep, 1e-3));
+        let mut r = Run::new(|v| {
+            v.set_boolean(V::adaptive, false);
+            v.set_real(V::max_substep, 1e-3);
+        });
         for k in 0..500 {
             r.values
                 .set_real(V::u, if (k / 100) % 2 == 0 { 10.0 } else { -10.0 });
