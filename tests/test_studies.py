@@ -138,3 +138,32 @@ def test_study_runs_on_a_scheduler_address(servo: list) -> None:
     assert seen == [1]
     assert comparable(rows) == comparable(montecarlo.run_serial(tasks))
     assert [r["instance_run"] for r in rows] == [1, 2]  # one worker: the second run reset
+
+
+@pytest.mark.fmu
+def test_bench_writes_every_masters_column(tmp_path: Path) -> None:
+    """``excavator-fmu bench`` on one scenario, every master side by side (times are read, never
+    asserted): the table has the scenario's row with a number in each master's column."""
+    import json
+    import shutil
+    import subprocess
+
+    from excavator_fmu.studies import bench
+    from tests.conftest import REPO, dist_dir
+    from tests.conformance.test_third_master import fmu_pack_binary
+
+    cargo = shutil.which("cargo")
+    if cargo is None or not fmu_pack_binary().exists():
+        pytest.skip("cargo or the packager's fmu-pack is missing")
+    built = subprocess.run([cargo, "build", "--quiet", "-p", "fmi-host", "--bin", "fmi-master"],
+                           check=False, cwd=REPO, capture_output=True, text=True, timeout=1200)
+    assert built.returncode == 0, built.stderr[-2000:]
+    rc = bench.main(["servo_sine_pid", "--dist", str(dist_dir()), "--results", str(tmp_path),
+                     "--master-bin", str(fmu_pack_binary().parents[2] / "debug" / "fmi-master"),
+                     "--pack-bin", str(fmu_pack_binary()), "--no-dask"])
+    assert rc == 0
+    row = json.loads((tmp_path / "bench.json").read_text())["scenarios"][0]
+    assert row["scenario"] == "servo_sine_pid"
+    for key in ("rust_rtf", "fmpy_rtf", "fixed_rtf", "adaptive_rtf"):
+        assert row[key] > 0, key
+    assert "| `servo_sine_pid` |" in (tmp_path / "bench.md").read_text()

@@ -1,15 +1,22 @@
 """Benchmarks: the closed-loop real-time factor (simulated seconds per wall second) of each
-scenario in the native Rust master (``tests/fmi-host``'s ``fmi-master``, on the ``fmi`` crate)
-and in the fmpy harness master, measured side by side in one run; and the Dask speed-up of a
-robustness study from one to two LocalCluster workers.
+scenario, measured side by side in one run, in
+
+- the native Rust master (``tests/fmi-host``'s ``fmi-master``, on the ``fmi`` crate);
+- the fmpy harness master;
+- libcosim (when the ``[libcosim]`` extra is installed);
+- the in-process master (``fmu-pack run``, the models called without FMUs), with the plants'
+  fixed sub-steps and with their adaptive ones (``plant.adaptive=true``, docs/numerics.md);
+
+and the Dask speed-up of a robustness study from one to two LocalCluster workers.
 
     excavator-fmu bench [scenario ids ...] [--dist dist] [--results results]
-        [--master-bin target/release/fmi-master] [--draws 16] [--no-dask]
+        [--master-bin target/release/fmi-master] [--pack-bin target/release/fmu-pack]
+        [--draws 16] [--no-dask]
 
-Both masters' times are wall times of the whole run: unpacking and loading the FMUs,
-instantiation, initialisation and every macro step (the Rust master as one process per
-scenario). The Dask times are those of the tasks on a cluster already started, each worker's
-first task loading its FMUs. Nothing here asserts a time: the numbers are for reading.
+Every time is the wall time of the whole run: unpacking and loading the FMUs, instantiation,
+initialisation and every macro step (the Rust masters as one process per scenario). The Dask
+times are those of the tasks on a cluster already started, each worker's first task loading its
+FMUs. Nothing here asserts a time: the numbers are for reading.
 Writes ``<results>/bench.md`` and ``bench.json``.
 """
 
@@ -34,6 +41,25 @@ from .robustness import resolve, study_plan
 def time_rust(bin_path: Path, sc: Scenario) -> float:
     t0 = time.perf_counter()
     subprocess.run([str(bin_path), str(sc.path)], check=True, capture_output=True, timeout=900)
+    return time.perf_counter() - t0
+
+
+def time_pack(bin_path: Path, sc: Scenario, adaptive: bool) -> float:
+    t0 = time.perf_counter()
+    subprocess.run([str(bin_path), "run", sc.id, "--set",
+                    f"plant.adaptive={'true' if adaptive else 'false'}"],
+                   check=True, capture_output=True, timeout=900)
+    return time.perf_counter() - t0
+
+
+def time_libcosim(sc: Scenario) -> float | None:
+    """None when libcosim is not installed."""
+    try:
+        from .. import cosim
+    except ImportError:
+        return None
+    t0 = time.perf_counter()
+    cosim.run_ssp_file(sc)
     return time.perf_counter() - t0
 
 
@@ -66,13 +92,21 @@ def dask_speedup(names: list[str], dist: Path, draws: int) -> dict[str, Any]:
 def markdown(rows: list[dict[str, Any]], dask: dict[str, Any] | None) -> str:
     lines = ["# Benchmarks", "",
              "Closed-loop real-time factor (simulated s per wall s; whole run including FMU "
-             "loading), Rust `fmi-master` and the fmpy harness master side by side, one run.",
-             "", "| scenario | simulated s | steps | Rust master RTF | fmpy harness RTF | "
-             "Rust / fmpy |", "|---|---|---|---|---|---|"]
+             "loading), side by side in one run: the Rust `fmi-master`, the fmpy harness "
+             "master, libcosim, and the in-process master (`fmu-pack run`) with the plants' "
+             "fixed and adaptive sub-steps.",
+             "", "| scenario | simulated s | steps | Rust master | fmpy harness | libcosim | "
+             "in-process, fixed | in-process, adaptive | adaptive / fixed |",
+             "|---|---|---|---|---|---|---|---|---|"]
+
+    def rtf(x: float | None) -> str:
+        return "-" if x is None else f"{x:.1f}"
+
     for r in rows:
         lines.append(f"| `{r['scenario']}` | {r['sim_s']:g} | {r['steps']} | "
-                     f"{r['rust_rtf']:.1f} | {r['fmpy_rtf']:.1f} | "
-                     f"{r['rust_rtf'] / r['fmpy_rtf']:.1f} |")
+                     f"{rtf(r['rust_rtf'])} | {rtf(r['fmpy_rtf'])} | {rtf(r['libcosim_rtf'])} | "
+                     f"{rtf(r['fixed_rtf'])} | {rtf(r['adaptive_rtf'])} | "
+                     f"{r['adaptive_rtf'] / r['fixed_rtf']:.2f} |")
     if dask:
         lines += ["", f"Dask: study {' '.join(dask['study'])}, {dask['runs']} runs: serial "
                   f"{dask['serial_s']:.1f} s, LocalCluster 1 worker {dask['workers_1_s']:.1f} s, "
@@ -89,6 +123,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--dist", type=Path, default=Path("dist"))
     ap.add_argument("--results", type=Path, default=Path("results"))
     ap.add_argument("--master-bin", type=Path, default=Path("target/release/fmi-master"))
+    ap.add_argument("--pack-bin", type=Path, default=Path("target/release/fmu-pack"))
     ap.add_argument("--draws", type=int, default=16)
     ap.add_argument("--dask-study", nargs="+", default=["servo_sine"])
     ap.add_argument("--no-dask", action="store_true")
@@ -99,10 +134,17 @@ def main(argv: list[str] | None = None) -> int:
     for p in paths:
         sc = load_scenario(p)
         rust, fmpy_s = time_rust(args.master_bin, sc), time_fmpy(sc)
+        lc = time_libcosim(sc)
+        fixed = time_pack(args.pack_bin, sc, adaptive=False)
+        adaptive = time_pack(args.pack_bin, sc, adaptive=True)
         sim = sc.stop_time - sc.start_time
         rows.append({"scenario": sc.id, "sim_s": sim, "steps": sc.n_steps, "rust_s": rust,
-                     "fmpy_s": fmpy_s, "rust_rtf": sim / rust, "fmpy_rtf": sim / fmpy_s})
-        print(f"{sc.id}: Rust {sim / rust:.1f}x, fmpy {sim / fmpy_s:.1f}x real time",
+                     "fmpy_s": fmpy_s, "libcosim_s": lc, "fixed_s": fixed,
+                     "adaptive_s": adaptive, "rust_rtf": sim / rust, "fmpy_rtf": sim / fmpy_s,
+                     "libcosim_rtf": None if lc is None else sim / lc,
+                     "fixed_rtf": sim / fixed, "adaptive_rtf": sim / adaptive})
+        print(f"{sc.id}: Rust {sim / rust:.1f}x, fmpy {sim / fmpy_s:.1f}x, in-process "
+              f"{sim / fixed:.1f}x fixed, {sim / adaptive:.1f}x adaptive real time",
               flush=True)
     dask = None if args.no_dask else dask_speedup(args.dask_study, args.dist, args.draws)
     md = markdown(rows, dask)

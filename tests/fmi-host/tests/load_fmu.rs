@@ -207,6 +207,13 @@ fn model_description_through_the_fmi_crate() {
             (ScalarVariableElement::Real(r), fmu_core::Kind::Real, None) => {
                 assert_eq!(r.start, None, "{at}: a calculated variable has no start");
             }
+            (
+                ScalarVariableElement::Boolean(b),
+                fmu_core::Kind::Boolean,
+                Some(Start::Boolean(x)),
+            ) => {
+                assert_eq!(b.start, Some(x), "{at}: start");
+            }
             (elem, kind, start) => {
                 panic!("{at}: element {elem:?}, declared {kind:?} with start {start:?}")
             }
