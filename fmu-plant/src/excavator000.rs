@@ -607,7 +607,8 @@ variables! {
 pub const MAX_STIFFEST_RATE: f64 = 1e8;
 
 const Q_START: [V; 3] = [V::q_start_boom, V::q_start_stick, V::q_start_bucket];
-const U_IN: [V; 6] = [
+/// The six valve commands, cap and rod side per joint (boom, stick, bucket).
+pub const U_IN: [V; 6] = [
     V::u1_boom,
     V::u2_boom,
     V::u1_stick,

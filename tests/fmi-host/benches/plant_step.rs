@@ -76,17 +76,7 @@ fn excavator(adaptive: bool) -> Driven<excavator000::Excavator000> {
         },
         |v, t| {
             let a = 0.3 * (2.0 * t).sin();
-            for (i, u) in [
-                V::u1_boom,
-                V::u2_boom,
-                V::u1_stick,
-                V::u2_stick,
-                V::u1_bucket,
-                V::u2_bucket,
-            ]
-            .into_iter()
-            .enumerate()
-            {
+            for (i, u) in excavator000::U_IN.into_iter().enumerate() {
                 v.set_real(u, if i % 2 == 0 { a } else { -a });
             }
         },
