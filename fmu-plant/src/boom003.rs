@@ -40,6 +40,7 @@
 //! names the largest step accepted at that state; the instance keeps its state at `t`, so the
 //! master can retry with shorter steps.
 
+use crate::substeps::Numerics;
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
@@ -509,21 +510,14 @@ impl Model for Boom003 {
         if p.tau_pilot <= 0.0 {
             x0[4] = u;
         }
-        let rate = p
-            .stiffest_rate(x0[0])
-            .map_err(|e| StepError::Discard(format!("boom003: {e}")))?;
         // The derivative fails only off the linkage's reach; such a stage is reported as NaN
         // and the step discarded below.
         let rhs = |_t: f64, x: &[f64; 5]| p.derivatives(x, u).unwrap_or([f64::NAN; 5]);
-        let how = crate::substeps::Numerics::new(
-            values.boolean(V::adaptive),
-            values.real(V::rel_tol),
-            values.real(V::max_substep),
-        )
-        .rule(rate, [1.0, 1.0, p.p_port_relief, p.p_port_relief, 1.0]);
-        let (mut x1, memory, _) =
-            advance(&rhs, &|_: &mut [f64; 5]| {}, t, &x0, h, &how, self.memory)
-                .map_err(|e| StepError::Discard(format!("boom003: {e}")))?;
+        let scale = [1.0, 1.0, p.p_port_relief, p.p_port_relief, 1.0];
+        let (mut x1, memory, _) = Numerics::read(values, V::adaptive, V::rel_tol, V::max_substep)
+            .rule(self.memory, || p.stiffest_rate(x0[0]), scale)
+            .and_then(|how| advance(&rhs, &|_: &mut [f64; 5]| {}, t, &x0, h, &how, self.memory))
+            .map_err(|e| StepError::Discard(format!("boom003: {e}")))?;
         // RK4 may step a refilling chamber a little below tank; the check valve holds it.
         x1[2] = x1[2].max(p.valve.p_tank);
         x1[3] = x1[3].max(p.valve.p_tank);

@@ -110,6 +110,7 @@
 //! names the largest step accepted at that state; the instance keeps its state at `t`, so the
 //! master can retry with shorter steps.
 
+use crate::substeps::Numerics;
 use crate::units::{M2_PER_S, PA_S_PER_M3, PER_K, PER_V};
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
@@ -856,13 +857,9 @@ impl Model for Cyl004 {
         // the valve's bandwidth.
         let spool_rate = U_RATED * 2.0 * core::f64::consts::PI * p.f_valve.max(1.0);
         let scale = [p.y_stop, 0.1, p.p_s, p.p_s, U_RATED, spool_rate];
-        let how = crate::substeps::Numerics::new(
-            values.boolean(V::adaptive),
-            values.real(V::rel_tol),
-            values.real(V::max_substep),
-        )
-        .rule(plant.stiffest_rate(), scale);
-        let (x1, memory, _) = advance(&rhs, &|_: &mut [f64; 6]| {}, t, &x0, h, &how, self.memory)
+        let (x1, memory, _) = Numerics::read(values, V::adaptive, V::rel_tol, V::max_substep)
+            .rule(self.memory, || Ok(plant.stiffest_rate()), scale)
+            .and_then(|how| advance(&rhs, &|_: &mut [f64; 6]| {}, t, &x0, h, &how, self.memory))
             .map_err(|e| StepError::Discard(format!("cyl004: {e}")))?;
         self.x = x1;
         self.memory = memory;
@@ -1193,8 +1190,8 @@ mod tests {
         let rate = plant.stiffest_rate();
         assert!(1.0 / rate > 2.5e-5 && 1.0 / rate < 3.5e-5, "{}", 1.0 / rate);
         assert_eq!(
-            crate::substeps::Numerics::fixed(2e-5).rule(rate, [1.0; 6]),
-            hydraulics::Substeps::Fixed { max_substep: 2e-5 }
+            Numerics::fixed(2e-5).rule(StepMemory::default(), || Ok(rate), [1.0; 6]),
+            Ok(hydraulics::Substeps::Fixed { max_substep: 2e-5 })
         );
         // max_substep = 1 ms: the guard takes over and the run stays bounded.
         let mut r = Run::new(|v| {

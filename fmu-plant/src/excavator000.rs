@@ -1040,8 +1040,7 @@ impl Params {
         numerics: &Numerics,
         memory: StepMemory,
     ) -> Result<([f64; NX], StepMemory, Work), String> {
-        let rate = self.stiffest_rate(x0)?;
-        let how = numerics.rule(rate, self.scales());
+        let how = numerics.rule(memory, || self.stiffest_rate(x0), self.scales())?;
         let rhs = |tt: f64, x: &[f64; NX]| match self.eval(tt, x, u) {
             Ok(e) => e.dx,
             Err(_) => [f64::NAN; NX],
@@ -1102,14 +1101,6 @@ pub struct Excavator000 {
     at_limit: [bool; 6],
     /// The adaptive sub-step proposed for the next communication step.
     memory: StepMemory,
-}
-
-fn numerics(values: &Values<V>) -> Numerics {
-    Numerics::new(
-        values.boolean(V::adaptive),
-        values.real(V::rel_tol),
-        values.real(V::max_substep),
-    )
 }
 
 fn commands(values: &Values<V>) -> [f64; 6] {
@@ -1378,8 +1369,9 @@ impl Model for Excavator000 {
             // Static valves: the openings are where the commands put them.
             x0[IS..IS + 6].copy_from_slice(&u);
         }
+        let numerics = Numerics::read(values, V::adaptive, V::rel_tol, V::max_substep);
         let (x1, memory, work) = p
-            .advance(&x0, &u, t, h, &numerics(values), self.memory)
+            .advance(&x0, &u, t, h, &numerics, self.memory)
             .map_err(|e| {
                 // Say why, if the model cannot be evaluated where the step started.
                 let cause = p.eval(t, &x0, &u).err().unwrap_or_default();

@@ -73,6 +73,7 @@
 //! names the largest step accepted at that state; the instance keeps its state at `t`, so the
 //! master can retry with shorter steps.
 
+use crate::substeps::Numerics;
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
@@ -652,9 +653,6 @@ impl Model for Manip001 {
         let p = Plant::read(values);
         let u = [values.real(V::u1), values.real(V::u2)];
         let ext = [values.real(V::tau_d1), values.real(V::tau_d2)];
-        let rate = p
-            .stiffest_rate([self.x[0], self.x[1]])
-            .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
         // A stage off the linkage's reach is reported as NaN and the step discarded below.
         let rhs = |s: f64, x: &[f64; 10]| {
             let d = p.disturbance(s);
@@ -664,22 +662,11 @@ impl Model for Manip001 {
         let scale = [
             1.0, 1.0, 1.0, 1.0, p.p_relief, p.p_relief, p.p_relief, p.p_relief, U_MAX, U_MAX,
         ];
-        let how = crate::substeps::Numerics::new(
-            values.boolean(V::adaptive),
-            values.real(V::rel_tol),
-            values.real(V::max_substep),
-        )
-        .rule(rate, scale);
-        let (mut x1, memory, _) = advance(
-            &rhs,
-            &|_: &mut [f64; 10]| {},
-            t,
-            &self.x,
-            h,
-            &how,
-            self.memory,
-        )
-        .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
+        let x0 = self.x;
+        let (mut x1, memory, _) = Numerics::read(values, V::adaptive, V::rel_tol, V::max_substep)
+            .rule(self.memory, || p.stiffest_rate([x0[0], x0[1]]), scale)
+            .and_then(|how| advance(&rhs, &|_: &mut [f64; 10]| {}, t, &x0, h, &how, self.memory))
+            .map_err(|e| StepError::Discard(format!("manip001: {e}")))?;
         // RK4 may step a limited pressure a little past its limit; the limit holds it.
         for xi in x1.iter_mut().skip(4).take(4) {
             *xi = clamp(*xi, p.man.p_tank, p.p_relief);

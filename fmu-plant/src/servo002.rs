@@ -35,6 +35,7 @@
 //! names the largest step accepted at that state; the instance keeps its state at `t`, so the
 //! master can retry with shorter steps.
 
+use crate::substeps::Numerics;
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
@@ -417,13 +418,10 @@ impl Model for Servo002 {
             x0[3] = u;
         }
         let rhs = |_t: f64, x: &[f64; 4]| p.derivatives(x, u, f_ext);
-        let how = crate::substeps::Numerics::new(
-            values.boolean(V::adaptive),
-            values.real(V::rel_tol),
-            values.real(V::max_substep),
-        )
-        .rule(p.stiffest_rate(), [0.01, 0.1, p.p_s, U_RATED]);
-        let (x1, memory, _) = advance(&rhs, &|_: &mut [f64; 4]| {}, t, &x0, h, &how, self.memory)
+        let scale = [0.01, 0.1, p.p_s, U_RATED];
+        let (x1, memory, _) = Numerics::read(values, V::adaptive, V::rel_tol, V::max_substep)
+            .rule(self.memory, || Ok(p.stiffest_rate()), scale)
+            .and_then(|how| advance(&rhs, &|_: &mut [f64; 4]| {}, t, &x0, h, &how, self.memory))
             // On an error nothing is committed: the instance keeps its state at t.
             .map_err(|e| StepError::Discard(format!("servo002: {e}")))?;
         self.x = x1;
@@ -659,8 +657,8 @@ mod tests {
         let rate = p.stiffest_rate();
         assert!((6e4..7e4).contains(&rate), "{rate}");
         assert_eq!(
-            crate::substeps::Numerics::fixed(1e-5).rule(rate, [1.0; 4]),
-            hydraulics::Substeps::Fixed { max_substep: 1e-5 }
+            Numerics::fixed(1e-5).rule(StepMemory::default(), || Ok(rate), [1.0; 4]),
+            Ok(hydraulics::Substeps::Fixed { max_substep: 1e-5 })
         );
         // max_substep = 1 ms alone would be RK4-unstable (λ dt = 67 for the pressure bleed).
         let mut r = Run::new(|v| {

@@ -15,7 +15,8 @@
 //! fixed one does. Every committed result is a fixed-mode result; the measurements are in
 //! docs/numerics.md.
 
-use hydraulics::Substeps;
+use fmu_core::{Values, VariableSet};
+use hydraulics::{StepMemory, Substeps};
 
 /// The default relative tolerance of the adaptive sub-steps. Chosen by accuracy, before any
 /// ranking was looked at: at 1e-6 the seed-002 AC and BLBAC leave the rule of
@@ -34,12 +35,17 @@ pub struct Numerics {
 }
 
 impl Numerics {
-    /// The three parameters `adaptive`, `rel_tol` and `max_substep` (s).
-    pub fn new(adaptive: bool, rel_tol: f64, max_substep: f64) -> Numerics {
+    /// The plant's three parameters `adaptive`, `rel_tol` and `max_substep` (s).
+    pub fn read<V: VariableSet>(
+        values: &Values<V>,
+        adaptive: V,
+        rel_tol: V,
+        max_substep: V,
+    ) -> Numerics {
         Numerics {
-            adaptive,
-            rel_tol,
-            max_substep,
+            adaptive: values.boolean(adaptive),
+            rel_tol: values.real(rel_tol),
+            max_substep: values.real(max_substep),
         }
     }
 
@@ -52,18 +58,35 @@ impl Numerics {
         }
     }
 
-    /// The sub-step rule of one call, from the plant's estimate of its stiffest mode
-    /// `stiff_rate` (1/s) and its states' scales (each in its state's unit).
-    pub fn rule<const N: usize>(&self, stiff_rate: f64, scale: [f64; N]) -> Substeps<N> {
-        let fixed = self.max_substep.min(1.0 / stiff_rate);
-        if self.adaptive {
+    /// The sub-step rule of one call, from the plant's estimate of its stiffest mode (1/s) and
+    /// its states' scales (each in its state's unit). The estimate is evaluated only where it
+    /// is used: always in fixed mode, and in adaptive mode only for the first trial sub-step,
+    /// when `memory` holds no proposal yet.
+    ///
+    /// # Errors
+    /// The estimate's error (a state the plant cannot evaluate).
+    pub fn rule<const N: usize>(
+        &self,
+        memory: StepMemory,
+        stiff_rate: impl FnOnce() -> Result<f64, String>,
+        scale: [f64; N],
+    ) -> Result<Substeps<N>, String> {
+        let fixed = || stiff_rate().map(|rate| self.max_substep.min(1.0 / rate));
+        Ok(if !self.adaptive {
+            Substeps::Fixed {
+                max_substep: fixed()?,
+            }
+        } else {
+            let first = if memory.next > 0.0 {
+                memory.next
+            } else {
+                fixed()?
+            };
             Substeps::Adaptive {
                 rel: self.rel_tol,
                 scale,
-                first: fixed,
+                first,
             }
-        } else {
-            Substeps::Fixed { max_substep: fixed }
-        }
+        })
     }
 }
