@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 two-joint hydraulic manipulator" guid="{17da35fd-6c53-5bad-d045-08e9dd946842}" description="Boom and arm of the excavator-derived manipulator of seed 001, eqs. (1)-(6) with Table 1: Lagrange mechanics with the bucket locked and a payload at the teeth, two differential cylinders on proportional valves (eq. (5)), irregular disturbance torques, seeded sensor noise" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 two-joint hydraulic manipulator" guid="{2b39fb63-7269-ecd2-f97b-58bcb4fb05d8}" description="Boom and arm of the excavator-derived manipulator of seed 001, eqs. (1)-(6) with Table 1: Lagrange mechanics with the bucket locked and a payload at the teeth, two differential cylinders on proportional valves (eq. (5)), irregular disturbance torques, seeded sensor noise" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="manip001" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -281,55 +281,58 @@
     <ScalarVariable name="dist_seed" valueReference="66" description="Seed of the irregular disturbance&apos;s frequencies and phases." causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_on" valueReference="67" description="Sensor noise on (position and pressure sensors)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dist_ramp" valueReference="67" description="Time constant (s) of the disturbance&apos;s build-up 1 - exp(-t / dist_ramp) from t = 0 (the payload taken up); 0 = none, the sines at full size from the start." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_on" valueReference="68" description="Sensor noise on (position and pressure sensors)." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_seed" valueReference="68" description="Seed of the sensor noise." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_seed" valueReference="69" description="Seed of the sensor noise." causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_x" valueReference="69" description="Half-width of the uniform displacement-sensor noise (m). Sec. 5: about 0.5 mm." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_x" valueReference="70" description="Half-width of the uniform displacement-sensor noise (m). Sec. 5: about 0.5 mm." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.1" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_p" valueReference="70" description="Half-width of the uniform pressure-sensor noise (Pa). Sec. 5: about 0.07 MPa." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_p" valueReference="71" description="Half-width of the uniform pressure-sensor noise (Pa). Sec. 5: about 0.07 MPa." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="10000000.0" start="70000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_period" valueReference="71" description="Sample period of the sensors (s): one noise draw per period, held. Sec. 5: 10 ms." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_period" valueReference="72" description="Sample period of the sensors (s): one noise draw per period, held. Sec. 5: 10 ms." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="10.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="f_coulomb1" valueReference="72" description="Coulomb seal friction F_C of the boom cylinder (N); 0 = none." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f_coulomb1" valueReference="73" description="Coulomb seal friction F_C of the boom cylinder (N); 0 = none." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_coulomb2" valueReference="73" description="Coulomb seal friction F_C of the arm cylinder (N); 0 = none." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f_coulomb2" valueReference="74" description="Coulomb seal friction F_C of the arm cylinder (N); 0 = none." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_breakaway" valueReference="74" description="Breakaway-to-Coulomb ratio of both cylinders&apos; Stribeck friction (1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_breakaway" valueReference="75" description="Breakaway-to-Coulomb ratio of both cylinders&apos; Stribeck friction (1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1.0" max="5.0" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="v_stribeck" valueReference="75" description="Stribeck velocity v_s of the breakaway peak (m/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_stribeck" valueReference="76" description="Stribeck velocity v_s of the breakaway peak (m/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="v_friction_reg" valueReference="76" description="Velocity of the friction&apos;s tanh regularisation at zero speed (m/s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_friction_reg" valueReference="77" description="Velocity of the friction&apos;s tanh regularisation at zero speed (m/s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_valve" valueReference="77" description="Time constant of both valves&apos; spools (s): x_v&apos; = (u - x_v) / tau; 0 = static (eq. (5))." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_valve" valueReference="78" description="Time constant of both valves&apos; spools (s): x_v&apos; = (u - x_v) / tau; 0 = static (eq. (5))." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="q1_start" valueReference="78" description="Initial boom angle (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q1_start" valueReference="79" description="Initial boom angle (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-1.6" max="1.6" start="0.6090151891909014"/>
     </ScalarVariable>
-    <ScalarVariable name="q2_start" valueReference="79" description="Initial arm angle (rad)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q2_start" valueReference="80" description="Initial arm angle (rad)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-3.2" max="3.2" start="-1.427557155083722"/>
     </ScalarVariable>
-    <ScalarVariable name="p_low_start" valueReference="80" description="Initial pressure of the unloaded chamber of each cylinder (Pa)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_low_start" valueReference="81" description="Initial pressure of the unloaded chamber of each cylinder (Pa)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="100000000.0" start="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substep" valueReference="81" description="Largest internal RK4 sub-step of the fixed mode (s)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_substep" valueReference="82" description="Largest internal RK4 sub-step of the fixed mode (s)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="adaptive" valueReference="82" description="Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="adaptive" valueReference="83" description="Error-controlled sub-steps (Bogacki-Shampine 3(2)); false: fixed RK4 sub-steps." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="rel_tol" valueReference="83" description="Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rel_tol" valueReference="84" description="Relative tolerance of the adaptive sub-steps, each state against rel_tol (scale + |x|)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-12" max="0.01" start="1e-7"/>
     </ScalarVariable>
   </ModelVariables>
@@ -357,26 +360,26 @@
       <Unknown index="24" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="6" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="7" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="8" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="9" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="10" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="11" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="12" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="13" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="14" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="15" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="16" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="17" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="18" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="19" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="20" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="21" dependencies="3 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="22" dependencies="4 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="23" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="24" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="5" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="6" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="7" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="8" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="9" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="10" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="11" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="12" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="13" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="14" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="15" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="16" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="17" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="18" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="19" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="20" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="21" dependencies="3 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="22" dependencies="4 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="23" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="24" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" guid="{b35a2ddf-8d5d-811c-dcbb-de1c9ac99d6c}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" guid="{b3bc9b96-8d91-83bf-c0e9-1127c6684406}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="manip001_ac" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -305,31 +305,34 @@
     <ScalarVariable name="adapt_online" valueReference="81" description="Online adaptation of the actor and critic, eqs. (42)-(49); false = frozen offline weights." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="h_c" valueReference="82" description="Critic learning step h_c (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="10.0" start="0.01"/>
+    <ScalarVariable name="h_c" valueReference="82" description="Critic learning step h_c of the online adaptation (Sec. 5 prints 0.01 for its own, unprinted scaling; see the module documentation)." causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="10.0" start="1e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="h_a" valueReference="83" description="Actor learning step h_a (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="10.0" start="0.01"/>
+    <ScalarVariable name="h_a" valueReference="83" description="Actor learning step h_a of the online adaptation (Sec. 5 prints 0.01)." causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="10.0" start="1e-7"/>
     </ScalarVariable>
     <ScalarVariable name="lambda" valueReference="84" description="Discount factor lambda, 0 &lt; lambda &lt; 1 (Sec. 5: 0.9)." causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="0.999" start="0.9"/>
     </ScalarVariable>
     <ScalarVariable name="m_z1" valueReference="85" description="Stage-cost weight of z1^2 (z1 in deg), eq. (31)." causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="1000000000.0" start="1.0"/>
+      <Real min="0.0" max="1000000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="m_z2" valueReference="86" description="Stage-cost weight of z2^2 (z2 in deg/s)." causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="1000000000.0" start="0.001"/>
+      <Real min="0.0" max="1000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="m_z3" valueReference="87" description="Stage-cost weight of z3^2 (z3 in kN)." causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="1000000000.0" start="0.001"/>
+      <Real min="0.0" max="1000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="p_u" valueReference="88" description="Stage-cost weight P of u^2 (u in V)." causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="1000000000.0" start="1e-5"/>
+      <Real min="0.0" max="1000000000.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="fd_ramp" valueReference="89" description="Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="e_ref" valueReference="89" description="Scale (deg) of the angle error e1 in x_a: the feature is e1 / e_ref." causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-6" max="1000.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fd_ramp" valueReference="90" description="Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none." causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fd_max" valueReference="90" description="Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor&apos;s output o." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fd_max" valueReference="91" description="Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor&apos;s output o." causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="1e-6" max="10.0" start="0.02"/>
     </ScalarVariable>
   </ModelVariables>
@@ -357,26 +360,26 @@
       <Unknown index="80" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15" dependencies="1 2 4 5 7 8 9 10 11 12 39 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="16" dependencies="1 2 4 5 7 8 9 10 13 14 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="17" dependencies="1 7 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="18" dependencies="4 8 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="23" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="24" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="25" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="26" dependencies="1 2 7 9 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="27" dependencies="4 5 8 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="28" dependencies="1 2 4 5 7 8 9 10 11 12 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="29" dependencies="1 2 4 5 7 8 9 10 13 14 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="30" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="31" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="32" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="33" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="38" dependencies="1 4 7 8 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="77" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="78" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="79" dependencies="1 2 4 5 7 8 9 10 11 12 13 14 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="80" dependencies="1 2 4 5 7 8 9 10 11 12 13 14 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="15" dependencies="1 2 4 5 7 8 9 10 11 12 39 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="16" dependencies="1 2 4 5 7 8 9 10 13 14 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="17" dependencies="1 7 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="18" dependencies="4 8 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="23" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="24" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="25" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="26" dependencies="1 2 7 9 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="27" dependencies="4 5 8 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="28" dependencies="1 2 4 5 7 8 9 10 11 12 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="29" dependencies="1 2 4 5 7 8 9 10 13 14 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="30" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="31" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="32" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="33" dependencies="1 2 4 5 7 8 9 10 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="38" dependencies="1 4 7 8 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="77" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="78" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="79" dependencies="1 2 4 5 7 8 9 10 11 12 13 14 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="80" dependencies="1 2 4 5 7 8 9 10 11 12 13 14 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 81 82 83 84 85 86 87 88 89 90 91 92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,40 +11,44 @@
 //! (46) F_D(k) = w_a2 · σ(w_a1 x_a(k)),  (47) E_a = Q̂²/2,       (48)-(49) Δw_a = −h_a ∂E_a/∂w_a
 //! ```
 //!
-//! **Reading of Sec. 3.4 and Sec. 5** (each an assumption; none of it is printed):
+//! **Reading of Sec. 3.4 and Sec. 5** (each an assumption; none of it is printed). Why each
+//! choice was made, with the measurements: `docs/controllers.md`, "Seed 001 C3".
 //!
 //! - *Networks.* "2 × 64 fully connected layers with tanh" is read as two hidden layers of 64
-//!   tanh units and a linear output, for the critic (12 inputs, 1 output Q̂) and the actor
+//!   tanh units and a linear output, for the critic (14 inputs, 1 output Q̂) and the actor
 //!   (10 inputs, 2 outputs F_D: one per joint). Eqs. (41)-(49) write one hidden layer; their
 //!   gradients are those of backpropagation through both layers here.
 //! - *Where F_D goes and its unit.* Eq. (30) adds F_D outside g1⁻¹, so it is a valve command in
 //!   V, added to C2's command before the ±10 V saturation. It is kept inside ±`fd_max`
-//!   by `fd_max · tanh(o / fd_max)` of the actor's linear output `o`. Default 0.02 V: with the
-//!   rig's sensor noise (scenario `manip001_rig_ac`) 0.05 V drives the loop off its bounds at
-//!   the start, frozen or online, and 0.03 V holds. With the per-sample updates at h_c = h_a =
-//!   0.01 the critic's ∂Q̂/∂u and the actor also chase each other once F_D can move the valve
-//!   much: measured with `scripts/train-001` (30 iterations of 31.4 s, the stage cost below),
-//!   0.05 V holds every iteration (mean |e| 0.056 / 0.110 deg throughout), 0.2 V loses the
-//!   trajectory in iteration 2 (mean |e| 8 / 22 deg, F_D at ±fd_max).
+//!   by `fd_max · tanh(o / fd_max)` of the actor's linear output `o` (0.02 V; with the rig's
+//!   sensor noise 0.05 V drove the loop off its bounds at the start) and faded in over
+//!   `fd_ramp`.
 //! - *Stage cost (31).* Z = [z1, z2, z3] per joint in the barriers' units (deg, deg/s, kN),
-//!   M = diag(`m_z1`, `m_z2`, `m_z3`) = diag(1, 0.001, 0.001) per joint (the paper's M is
-//!   3 × 3), P = `p_u` = 1e-5 per joint on u in V; δ sums both joints. This keeps δ at
-//!   1e-3..1e-1 (z3 starts near 1.8 kN); with diag(100, 1, 1) and P = 1e-4, δ starts at 3.5,
-//!   the critic's targets grow faster than it learns, and the loop diverges within 0.3 s.
+//!   M = diag(`m_z1`, `m_z2`, `m_z3`) = diag(100, 0.1, 0.1) per joint (the paper's M is
+//!   3 × 3), P = `p_u` = 1e-3 per joint on u in V; δ sums both joints. That is z1 counted in
+//!   units of 0.1 deg, the order of C2's error, so that δ is O(1) and the critic's targets
+//!   δ/(1 − λ) about 10.
 //! - *Inputs, scaled to O(1):* x_a = per joint [q (rad), 10 q̇ (rad/s), x3 / 10 kN
-//!   (A1 P1 − A2 P2), e1 (deg), q_d (rad)], boom then arm, with q and e1 from C2's angle
-//!   observer (the angles C2 itself uses; the raw ones carry the sensor noise); x_c = [x_a,
-//!   u / 10 V].
+//!   (A1 P1 − A2 P2), e1 / `e_ref` (e1 in deg, e_ref = 0.1 deg), q_d (rad)], boom then arm,
+//!   with q and e1 from C2's angle observer (the angles C2 itself uses; the raw ones carry the
+//!   sensor noise). x_c = [x_a, u] with u per joint as its two parts, C2's (u − F_D) / 10 V
+//!   and F_D / fd_max: as u / 10 alone the compensator's share is 1/500 of the input's range
+//!   and the critic does not resolve its effect.
 //! - *Critic update (42)-(45).* Temporal difference at the next sample with the new sample's
-//!   Q̂ as the target (semi-gradient): Δw_c = h_c e_c ∂Q̂(k)/∂w_c, h_c = 0.01, λ = 0.9.
-//! - *Actor update (47)-(49).* Δw_a = −h_a Q̂ (∂Q̂/∂u)(∂F_D/∂w_a) (∂u/∂F_D = 1 unsaturated,
-//!   0 where the valve saturates), h_a = 0.01.
+//!   Q̂ as the target (semi-gradient): Δw_c = h_c e_c ∂Q̂(k)/∂w_c, λ = 0.9.
+//! - *Actor update (47)-(49).* Δw_a = −h_a Q̂ (∂Q̂/∂F_D)(∂F_D/∂w_a), C2's part of u held
+//!   (none where the valve saturates).
+//! - *Learning steps.* Sec. 5's h_c = h_a = 0.01 belong to its own, unprinted scaling of the
+//!   networks' inputs and of δ. Here they are 1e-7 each: of the decades 1e-3 .. 1e-9, the
+//!   largest at which the online laws kept C2 inside its angle barrier on both validation
+//!   episodes of the training loop (at 1e-6 one left it after 13.5 s, at 1e-3 .. 1e-5 both
+//!   or one within 5-13 s), measured on the training loop, before any test scenario ran.
 //! - *Offline weights.* Read at initialisation from `weights_file` in the FMU's resources
-//!   (format `manip001_ac/1`, written by `scripts/train-001`, the JAX trainer of
-//!   `tests/training/train_001.py`, which runs these same laws by automatic differentiation
-//!   and is tested against this module's backpropagation); every shape and value is
-//!   checked. With `adapt_online` (default) both networks keep learning by (42)-(49); off,
-//!   F_D uses the offline weights unchanged (the ablation). The weights are FMU state.
+//!   (format `manip001_ac/2`, written by `scripts/train-001`: policy iteration, eqs. (36)-(40),
+//!   in JAX, `tests/training/train_001.py`, whose per-sample laws are tested against this
+//!   module's backpropagation); every shape and value is checked. With `adapt_online`
+//!   (default) both networks keep learning by (42)-(49); off, F_D uses the offline weights
+//!   unchanged (the ablation). The weights are FMU state.
 
 use crate::manip001::{manip001_inputs, report_joint_saturation};
 use crate::manip001_ppc::{self, compensation, ppc_variables, Manip001Ppc, Params};
@@ -53,15 +57,15 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The format tag a weights file must carry.
-pub const FORMAT: &str = "manip001_ac/1";
+pub const FORMAT: &str = "manip001_ac/2";
 /// The shipped offline weights (resources/manip001_ac/).
 pub const WEIGHTS: &str = "weights.json";
 /// Hidden units per layer (Sec. 3.4: 2 × 64).
 pub const HIDDEN: usize = 64;
 /// Actor inputs x_a: five per joint.
 pub const ACTOR_IN: usize = 10;
-/// Critic inputs x_c = [x_a, u].
-pub const CRITIC_IN: usize = 12;
+/// Critic inputs x_c = [x_a, u]: x_a, then u per joint as its two parts, C2's and F_D.
+pub const CRITIC_IN: usize = 14;
 const S1: f64 = 180.0 / core::f64::consts::PI;
 
 ppc_variables! {
@@ -82,21 +86,24 @@ ppc_variables! {
         weights_file = ::fmu_core::Var::string(WEIGHTS).parameter(),
         /// Online adaptation of the actor and critic, eqs. (42)-(49); false = frozen offline weights.
         adapt_online = ::fmu_core::Var::boolean(true).parameter(),
-        /// Critic learning step h_c (Sec. 5: 0.01).
-        h_c = ::fmu_core::Var::real(0.01).tunable().range(0.0, 10.0),
-        /// Actor learning step h_a (Sec. 5: 0.01).
-        h_a = ::fmu_core::Var::real(0.01).tunable().range(0.0, 10.0),
+        /// Critic learning step h_c of the online adaptation (Sec. 5 prints 0.01 for its own,
+        /// unprinted scaling; see the module documentation).
+        h_c = ::fmu_core::Var::real(1e-7).tunable().range(0.0, 10.0),
+        /// Actor learning step h_a of the online adaptation (Sec. 5 prints 0.01).
+        h_a = ::fmu_core::Var::real(1e-7).tunable().range(0.0, 10.0),
         /// Discount factor lambda, 0 < lambda < 1 (Sec. 5: 0.9).
         lambda = ::fmu_core::Var::real(0.9).tunable().range(0.0, 0.999),
         // Not printed (M is "3 x 3 semipositive definite"): see the module documentation.
         /// Stage-cost weight of z1^2 (z1 in deg), eq. (31).
-        m_z1 = ::fmu_core::Var::real(1.0).tunable().range(0.0, 1e9),
+        m_z1 = ::fmu_core::Var::real(100.0).tunable().range(0.0, 1e9),
         /// Stage-cost weight of z2^2 (z2 in deg/s).
-        m_z2 = ::fmu_core::Var::real(0.001).tunable().range(0.0, 1e9),
+        m_z2 = ::fmu_core::Var::real(0.1).tunable().range(0.0, 1e9),
         /// Stage-cost weight of z3^2 (z3 in kN).
-        m_z3 = ::fmu_core::Var::real(0.001).tunable().range(0.0, 1e9),
+        m_z3 = ::fmu_core::Var::real(0.1).tunable().range(0.0, 1e9),
         /// Stage-cost weight P of u^2 (u in V).
-        p_u = ::fmu_core::Var::real(1e-5).tunable().range(0.0, 1e9),
+        p_u = ::fmu_core::Var::real(1e-3).tunable().range(0.0, 1e9),
+        /// Scale (deg) of the angle error e1 in x_a: the feature is e1 / e_ref.
+        e_ref = ::fmu_core::Var::real(0.1).parameter().range(1e-6, 1e3),
         // Not printed: see the module documentation and the sample.
         /// Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none.
         fd_ramp = ::fmu_core::Var::real(2.0).parameter().unit(&::fmu_core::units::S).range(0.0, 100.0),
@@ -276,6 +283,7 @@ struct AcParams {
     p_u: f64,
     fd_max: f64,
     fd_ramp: f64,
+    e_ref: f64,
 }
 
 impl AcParams {
@@ -289,6 +297,7 @@ impl AcParams {
             p_u: v.real(V::p_u),
             fd_max: v.real(V::fd_max),
             fd_ramp: v.real(V::fd_ramp),
+            e_ref: v.real(V::e_ref),
         }
     }
 }
@@ -368,7 +377,7 @@ impl Manip001Ac {
                 qi,
                 10.0 * inp.qd[i],
                 x3 / 1e4,
-                (qi - inp.r[i][0]) * S1,
+                (qi - inp.r[i][0]) * S1 / a.e_ref,
                 inp.r[i][0],
             ]);
         }
@@ -393,12 +402,16 @@ impl Manip001Ac {
         let d = self.core.diag;
         let mut delta = 0.0;
         for i in 0..2 {
-            let z = [xa[5 * i + 3], d[3 + i] * S1, d[5 + i] / 1e3];
+            let z = [xa[5 * i + 3] * a.e_ref, d[3 + i] * S1, d[5 + i] / 1e3];
             delta += a.m[0] * z[0] * z[0] + a.m[1] * z[1] * z[1] + a.m[2] * z[2] * z[2];
             delta += a.p_u * u[i] * u[i];
         }
+        // u per joint as C2's part (u − F_D, V / 10) and F_D (V / fd_max): the compensator's
+        // share is 1/500 of the valve's range, too small an input beside u / 10 for the
+        // critic to resolve its effect.
         let mut xc = xa.clone();
-        xc.extend([u[0] / 10.0, u[1] / 10.0]);
+        xc.extend([(u[0] - fd[0]) / 10.0, (u[1] - fd[1]) / 10.0]);
+        xc.extend([fd[0] / a.fd_max, fd[1] / a.fd_max]);
         let acts_c = self.critic.forward(&xc);
         let q = acts_c[acts_c.len() - 1][0];
         if a.adapt {
@@ -413,15 +426,15 @@ impl Manip001Ac {
                 // ∂E_c/∂Q̂(k−1) = −e_c.
                 self.critic.backward(&acts_p, &[-e_c], a.h_c);
             }
-            // Eqs. (47)-(49): E_a = Q̂²/2; ∂E_a/∂F_D = Q̂ ∂Q̂/∂u ∂u/∂F_D, through the critic at
-            // the sample (its weights before this sample's update: acts_c).
+            // Eqs. (47)-(49): E_a = Q̂²/2; ∂E_a/∂F_D = Q̂ ∂Q̂/∂F_D (C2's part held), through
+            // the critic at the sample (its weights before this sample's update: acts_c); none
+            // where the valve saturates (F_D does not reach it).
             let g_in = critic_k.backward(&acts_c, &[q], 0.0);
             let mut g_o = [0.0; 2];
             for i in 0..2 {
-                // x_c holds u/10; u = C2's command + F_D below saturation.
                 let du_dfd = if u_unsat[i].abs() < 10.0 { 1.0 } else { 0.0 };
                 let dfd_do = ramp * (1.0 - (o[i] / a.fd_max).tanh().powi(2));
-                g_o[i] = g_in[ACTOR_IN + i] / 10.0 * du_dfd * dfd_do;
+                g_o[i] = g_in[ACTOR_IN + 2 + i] / a.fd_max * du_dfd * dfd_do;
             }
             self.actor.backward(&acts_a, &g_o, a.h_a);
         }
@@ -461,14 +474,14 @@ impl Model for Manip001Ac {
         state_version: 2,
         documentation: "u = C2's command (27) + F_D (30), |F_D| < fd_max = 0.02 V. Stage cost \
             delta = sum over joints of Z^T M Z + P u^2, Z = [z1 deg, z2 deg/s, z3 kN], M = \
-            diag(1, 0.001, 0.001), P = 1e-5 (31). Critic Q(x_c), x_c = [x_a, u/10], actor F_D(x_a), \
-            x_a = [q, 10 q', x3/10 kN, e1 deg, q_d] per joint (q, e1 through C2's angle \
-            observer); both 2 x 64 tanh hidden layers, \
-            linear output (41), (46). Online (adapt_online): e_c = delta(k-1) + lambda Q(k) - \
-            Q(k-1), critic descends e_c^2/2 with h_c = 0.01 (42)-(45), actor descends Q^2/2 \
-            through the critic's du gradient with h_a = 0.01 (47)-(49), lambda = 0.9. Offline \
-            weights: weights_file (format manip001_ac/1) in the resources, written by \
-            scripts/train-001. C2's parameters and outputs as in manip001_ppc. Weights are \
+            diag(100, 0.1, 0.1), P = 1e-3 (31). Critic Q(x_c), x_c = [x_a, (u - F_D)/10, \
+            F_D/fd_max], actor F_D(x_a), x_a = [q, 10 q', x3/10 kN, e1/e_ref, q_d] per joint \
+            (q, e1 through C2's angle observer, e_ref = 0.1 deg); both 2 x 64 tanh hidden \
+            layers, linear output (41), (46). Online (adapt_online): e_c = delta(k-1) + lambda \
+            Q(k) - Q(k-1), critic descends e_c^2/2 with h_c (42)-(45), actor descends Q^2/2 \
+            through the critic's F_D gradient with h_a (47)-(49), h_c = h_a = 1e-7, lambda = \
+            0.9. Offline weights: weights_file (format manip001_ac/2) in the resources, written \
+            by scripts/train-001 (policy iteration). C2's parameters and outputs as in manip001_ppc. Weights are \
             part of the FMU state.",
     };
 

@@ -58,11 +58,12 @@ mod tests {
         }
         let count = |seed: &str| families.iter().filter(|f| f.seed == seed).count();
         // 000: rig (one run), rig (draws), paper, pose 2, nominal, planners; 001: sine, its rig
-        // condition, and the one-run noise family manip001_sine_noise; 002: 2 x (paper, rig);
+        // condition, the one-run noise family manip001_sine_noise, and the disturbed loop
+        // manip001_dist with its draws; 002: 2 x (paper, rig);
         // 003: paper, rig; 004: 2 trajectories x 3 temperatures x (paper, rig).
         assert_eq!(
             ["000", "001", "002", "003", "004"].map(count),
-            [6, 3, 4, 2, 12]
+            [6, 5, 4, 2, 12]
         );
     }
 
@@ -152,8 +153,9 @@ mod tests {
             }
         }
         // 002: 2 x 2 (paper and rig each); 004: 6 x 3 (paper and rig each); 001: 3 families
-        // (paper, rig, noise) x 2 joints x 2 metrics x 3.
-        assert_eq!(checked, 8 + 2 * 18 + 36);
+        // (paper, rig, noise) x 2 joints x 2 metrics x 3, and the disturbed loop's 2 families x
+        // 2 joints x 2 metrics (C3 / C2).
+        assert_eq!(checked, 8 + 2 * 18 + 36 + 8);
     }
 
     /// The table rows are the papers' tables: seed 001's Table 2 (boom, deg), seed 003's peak
@@ -163,9 +165,16 @@ mod tests {
     fn paper_rows_are_the_tables() {
         let families = all();
         let deg = std::f64::consts::PI / 180.0;
-        for id in ["manip001_sine", "manip001_sine_rig", "manip001_sine_noise"] {
+        for (id, rows) in [
+            ("manip001_sine", &[0, 1, 2, 2][..]),
+            ("manip001_sine_rig", &[0, 1, 2, 2]),
+            ("manip001_sine_noise", &[0, 1, 2, 2]),
+            ("manip001_dist", &[1, 2, 2]),
+            ("manip001_dist_rig", &[1, 2, 2]),
+        ] {
             let f = find(&families, id);
-            for (row, r) in [0, 1, 2, 2].into_iter().zip(&f.paper) {
+            assert_eq!(f.paper.len(), rows.len(), "{id}");
+            for (&row, r) in rows.iter().zip(&f.paper) {
                 let want: Vec<f64> = seed001::TABLE2[row][0].iter().map(|x| x * deg).collect();
                 let got: Vec<f64> = r.values.iter().map(|(_, x)| *x).collect();
                 assert_eq!(got, want, "{id} {}", r.scenario);
@@ -245,6 +254,7 @@ mod tests {
             ("cyl004_sine_30c", "cyl004_sine_30c_rig"),
             ("cyl004_sine_40c", "cyl004_sine_40c_rig"),
             ("manip001_sine", "manip001_sine_rig"),
+            ("manip001_dist", "manip001_dist_rig"),
         ] {
             let (p, r) = (find(&families, paper), find(&families, rig));
             assert_eq!(p.condition, Condition::Paper);

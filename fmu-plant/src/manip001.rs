@@ -42,8 +42,8 @@
 //!
 //! **Disturbance and sensors (Sec. 5).** `tau_d1`, `tau_d2` are external torque inputs; an
 //! internal irregular disturbance (a sum of four sines of seeded frequencies 0.1–1.5 rad/s and
-//! phases, peak `dist_amp*`, off by default) stands for the paper's Fig. 6, which the text
-//! copy lacks. Sensor noise (off by default, `noise_on`): uniform ±`noise_x` (0.5 mm) on each
+//! phases, peak `dist_amp*`, off by default, optionally built up from zero over `dist_ramp`)
+//! stands for the paper's Fig. 6, which the text copy lacks. Sensor noise (off by default, `noise_on`): uniform ±`noise_x` (0.5 mm) on each
 //! cylinder displacement sensor and ±`noise_p` (0.07 MPa) on each pressure sensor, from a
 //! counter-based generator keyed by (`noise_seed`, sensor sample, channel), so a restored FMU
 //! state gives the same noise. The sensors sample every `noise_period` (10 ms, Sec. 5's
@@ -263,6 +263,9 @@ variables! {
         dist_amp2 = Var::real(0.0).parameter().unit(&units::N_M).range(0.0, 1e6),
         /// Seed of the irregular disturbance's frequencies and phases.
         dist_seed = Var::integer(1).parameter().range(0.0, 2147483647.0),
+        /// Time constant (s) of the disturbance's build-up 1 - exp(-t / dist_ramp) from t = 0
+        /// (the payload taken up); 0 = none, the sines at full size from the start.
+        dist_ramp = Var::real(0.0).parameter().unit(&units::S).range(0.0, 1e3),
         /// Sensor noise on (position and pressure sensors).
         noise_on = Var::boolean(false).parameter(),
         /// Seed of the sensor noise.
@@ -323,6 +326,8 @@ struct Plant {
     p_relief: f64,
     dist_amp: [f64; 2],
     dist_seed: u64,
+    /// The disturbance's build-up time constant (s); 0: none.
+    dist_ramp: f64,
     /// Each cylinder's seal friction (off when F_C = 0).
     friction: [Stribeck; 2],
     /// The spools' time constant (s); 0: the valve is static, x_v = u.
@@ -377,6 +382,7 @@ impl Plant {
             p_relief: v.real(V::p_relief),
             dist_amp: [v.real(V::dist_amp1), v.real(V::dist_amp2)],
             dist_seed: v.integer(V::dist_seed) as u64,
+            dist_ramp: v.real(V::dist_ramp),
             friction: [V::f_coulomb1, V::f_coulomb2].map(|f| Stribeck {
                 f_coulomb: v.real(f),
                 k_breakaway: v.real(V::k_breakaway),
@@ -389,8 +395,15 @@ impl Plant {
 
     /// The internal irregular disturbance (N m) at `t`: `amp Σ a_k sin(ω_k t + φ_k) / Σ a_k`,
     /// four sines with weights in [0.5, 1], frequencies in [0.1, 1.5] rad/s and phases drawn
-    /// from the seed (Fig. 6 is missing from the text; its magnitude is the scenario's choice).
+    /// from the seed (Fig. 6 is missing from the text; its magnitude is the scenario's choice),
+    /// built up by `1 − e^(−t/dist_ramp)` from t = 0 when `dist_ramp` > 0: a seed whose sines
+    /// start near their peak would otherwise put a torque step on the arm at t = 0.
     fn disturbance(&self, t: f64) -> [f64; 2] {
+        let build_up = if self.dist_ramp > 0.0 {
+            -(-t.max(0.0) / self.dist_ramp).exp_m1()
+        } else {
+            1.0
+        };
         let mut d = [0.0; 2];
         for (i, di) in d.iter_mut().enumerate() {
             if self.dist_amp[i] == 0.0 {
@@ -405,7 +418,7 @@ impl Plant {
                 sum += a * (w * t + phi).sin();
                 norm += a;
             }
-            *di = self.dist_amp[i] * sum / norm;
+            *di = build_up * self.dist_amp[i] * sum / norm;
         }
         d
     }
@@ -950,6 +963,16 @@ mod tests {
         assert!((r.get(V::tau_dist1) - d[0]).abs() < 1e-9);
         assert_eq!(r.get(V::tau_dist2), 50.0);
         assert!(r.get(V::q1_true) != 34.894 * DEG);
+        // The build-up: zero at t = 0, 1 - 1/e of the sines at t = dist_ramp, the sines later.
+        let ramped = Plant {
+            dist_ramp: 2.0,
+            ..p
+        };
+        assert_eq!(ramped.disturbance(0.0), [0.0, 0.0]);
+        let (a, b) = (ramped.disturbance(2.0), p.disturbance(2.0));
+        assert!((a[0] - (1.0 - (-1.0f64).exp()) * b[0]).abs() < 1e-12 * b[0].abs().max(1.0));
+        let (a, b) = (ramped.disturbance(60.0), p.disturbance(60.0));
+        assert!((a[1] - b[1]).abs() < 1e-10 * b[1].abs().max(1.0));
     }
 
     /// Communication steps of 1 and 10 ms, full commands into the end stops and back: finite,
