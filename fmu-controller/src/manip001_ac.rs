@@ -648,7 +648,7 @@ mod tests {
     fn weights_file_is_checked() {
         let w = load_weights(WEIGHTS, Some(&resources())).unwrap();
         assert_eq!(w.actor.shape(), [10, 64, 64, 2]);
-        assert_eq!(w.critic.shape(), [12, 64, 64, 1]);
+        assert_eq!(w.critic.shape(), [14, 64, 64, 1]);
         let e = load_weights("none.json", Some(&resources())).unwrap_err();
         assert!(e.contains("cannot read weights_file 'none.json'"), "{e}");
         assert!(load_weights(WEIGHTS, None)

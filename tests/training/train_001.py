@@ -388,12 +388,13 @@ class Loop:
     def episode(self, length: float, seed: int, comp: Compensator | None = None,
                 c3_weights: Path | None = None, actor: Params | None = None,
                 explore: Exploration | None = None, stop_at_violation: bool = False,
-                c3_params: dict[str, float] | None = None) -> Episode:
+                c3_params: dict[str, float] | None = None, noise: bool = NOISE) -> Episode:
         """``length`` s of the excitation with the disturbance and the sensor noise of ``seed``:
         C2 with ``comp`` (the JAX per-sample laws, learning) or with ``actor`` (fixed, plus
         ``explore``), or C3 with online adaptation from ``c3_weights`` (the FMU's own laws).
         With ``stop_at_violation`` the episode ends at C2's first angle-barrier violation;
-        ``c3_params`` are C3's parameters to set (its learning steps, for example)."""
+        ``c3_params`` are C3's parameters to set (its learning steps, for example); ``noise``
+        switches the Sec. 5 sensor noise on."""
         from excavator_fmu.fmu import Instance
 
         t0 = time.monotonic()
@@ -416,7 +417,7 @@ class Loop:
             for name, value in (("q1_start", r0[0][0]), ("q2_start", r0[1][0]),
                                 ("dist_amp1", DIST_AMP[0]), ("dist_amp2", DIST_AMP[1]),
                                 ("dist_ramp", DIST_RAMP), ("dist_seed", seed % 2_147_483_647),
-                                ("noise_on", NOISE), ("noise_seed", seed % 2_147_483_647)):
+                                ("noise_on", noise), ("noise_seed", seed % 2_147_483_647)):
                 plant.set(name, value)
             plant.enter_init()
             plant.exit_init()
@@ -522,8 +523,8 @@ class Samples:
 class Fit:
     """One iteration's figures."""
 
-    critic_loss: tuple[float, float] = (0.0, 0.0)  # first and last minibatch of the last sweep
-    actor_loss: tuple[float, float] = (0.0, 0.0)
+    critic_loss: tuple[float, float] = (0.0, 0.0)  # E_c over the samples before, after the fit
+    actor_loss: tuple[float, float] = (0.0, 0.0)  # the actor's objective before, after
     samples: int = 0
     violated_at: float | None = None  # s, the training episode's end at a violation
     validation: tuple[float, float] = (0.0, 0.0)  # mean |e| (deg) boom, arm
@@ -558,7 +559,9 @@ def adam(params: Any, loss: Callable[..., Any], batches: Callable[[int], tuple[A
 
 def evaluate_policy(law: Law, critic: Params, actor: Params, s: Samples, rng: np.random.Generator,
                     schedule: Schedule) -> tuple[Params, tuple[float, float]]:
-    """Eqs. (40), (42)-(45) on the samples: the critic fitted to delta + lambda Q(k + 1)."""
+    """Eqs. (40), (42)-(45) on the samples: the critic fitted to delta + lambda Q(k + 1).
+    Returns it and E_c (43) over all the samples before the fit (the first sweep's targets)
+    and after it (the last sweep's)."""
     jax = jax_module()
     jnp = jax.numpy
     next_fd = jax.jit(jax.vmap(lambda xa, r: actor_output(law, actor, xa, r)))(s.xa1, s.ramp1)
@@ -568,25 +571,27 @@ def evaluate_policy(law: Law, critic: Params, actor: Params, s: Samples, rng: np
     def e_c(c: Params, x: Any, y: Any) -> Any:
         return 0.5 * jnp.mean((jax.vmap(lambda xi: mlp(c, xi)[0])(x) - y) ** 2)
 
-    first = last = 0.0
-    for _ in range(schedule.sweeps):
+    before = after = 0.0
+    for sweep in range(schedule.sweeps):
         y = s.delta + law.lam * np.asarray(q_of(critic, xc1))
+        if sweep == 0:
+            before = float(e_c(critic, s.xc, y))
         idx = [rng.integers(0, len(s), schedule.batch) for _ in range(schedule.critic_steps)]
-        critic, losses = adam(critic, e_c,
-                              lambda i, idx=idx, y=y: (s.xc[idx[i - 1]], y[idx[i - 1]]),
-                              schedule.critic_steps, LR_CRITIC)
-        first, last = losses[0], losses[-1]
-    return critic, (first, last)
+        critic, _ = adam(critic, e_c, lambda i, idx=idx, y=y: (s.xc[idx[i - 1]], y[idx[i - 1]]),
+                         schedule.critic_steps, LR_CRITIC)
+        after = float(e_c(critic, s.xc, y))
+    return critic, (before, after)
 
 
 def improve_policy(law: Law, critic: Params, actor: Params, s: Samples, rng: np.random.Generator,
                    schedule: Schedule) -> tuple[Params, tuple[float, float]]:
     """Eqs. (47)-(49) on the samples: the actor descends Q^2 / 2 through the critic (C2's part
-    of u held), within the trust region BETA * |F_D - F_D,old|^2 / fd_max^2."""
+    of u held), within the trust region BETA * |F_D - F_D,old|^2 / fd_max^2. Returns it and that
+    objective over all the samples before and after the fit."""
     jax = jax_module()
     jnp = jax.numpy
-    old = jax.jit(jax.vmap(lambda xa, r: actor_output(law, actor, xa, r)))(s.xa, s.ramp)
-    old = np.asarray(old)
+    old = np.asarray(jax.jit(jax.vmap(lambda xa, r: actor_output(law, actor, xa, r)))(
+        s.xa, s.ramp))
 
     def e_a(a: Params, xa: Any, u_c2: Any, ramp: Any, fd_old: Any) -> Any:
         def one(x: Any, uc: Any, r: Any, f0: Any) -> Any:
@@ -596,12 +601,12 @@ def improve_policy(law: Law, critic: Params, actor: Params, s: Samples, rng: np.
 
         return jnp.mean(jax.vmap(one)(xa, u_c2, ramp, fd_old))
 
+    before = float(e_a(actor, s.xa, s.u_c2, s.ramp, old))
     idx = [rng.integers(0, len(s), schedule.batch) for _ in range(schedule.actor_steps)]
-    actor, losses = adam(actor, e_a, lambda i: (s.xa[idx[i - 1]], s.u_c2[idx[i - 1]],
-                                                s.ramp[idx[i - 1]], old[idx[i - 1]]),
-                         schedule.actor_steps, LR_ACTOR)
-    return actor, (losses[0], losses[-1])
-
+    actor, _ = adam(actor, e_a, lambda i: (s.xa[idx[i - 1]], s.u_c2[idx[i - 1]],
+                                           s.ramp[idx[i - 1]], old[idx[i - 1]]),
+                    schedule.actor_steps, LR_ACTOR)
+    return actor, (before, float(e_a(actor, s.xa, s.u_c2, s.ramp, old)))
 
 def weights_doc(actor: Params, critic: Params, comment: str,
                 training: dict[str, Any] | None = None) -> dict[str, Any]:
