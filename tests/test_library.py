@@ -1,7 +1,9 @@
 """The shared libraries inside the FMUs, and how an FMU finds its resources.
 
 - Each ``binaries/linux64/<id>.so`` exports exactly the 34 functions of the FMI 2.0 common and
-  co-simulation API and no other symbol, so two FMUs loaded into one process cannot collide.
+  co-simulation API and the 75 functions of ``fmi3Functions.h``, and no other symbol, so two
+  FMUs loaded into one process cannot collide. The FMI 3.0 FMU ``dist/fmi3/<id>.fmu`` holds
+  the same library under ``binaries/x86_64-linux/`` and its committed FMI 3.0 description.
 - The registry's library targets (``<crate>/fmus/<id>.rs``, generated from
   ``fmu-pack/src/registry.rs``), the built FMUs and the committed ``modelDescription/`` name the
   same models, and each FMU carries its committed description.
@@ -40,6 +42,30 @@ fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2Ge
 """.split())
 
 
+# The 75 functions of fmi3Functions.h (FMI 3.0: common, Model Exchange, Co-Simulation,
+# Scheduled Execution); every one is exported, the unsupported ones answer fmi3Error.
+FMI3_FUNCTIONS = frozenset("""
+fmi3ActivateModelPartition fmi3CompletedIntegratorStep fmi3DeserializeFMUState fmi3DoStep
+fmi3EnterConfigurationMode fmi3EnterContinuousTimeMode fmi3EnterEventMode
+fmi3EnterInitializationMode fmi3EnterStepMode fmi3EvaluateDiscreteStates
+fmi3ExitConfigurationMode fmi3ExitInitializationMode fmi3FreeFMUState fmi3FreeInstance
+fmi3GetAdjointDerivative fmi3GetBinary fmi3GetBoolean fmi3GetClock
+fmi3GetContinuousStateDerivatives fmi3GetContinuousStates fmi3GetDirectionalDerivative
+fmi3GetEventIndicators fmi3GetFMUState fmi3GetFloat32 fmi3GetFloat64 fmi3GetInt16 fmi3GetInt32
+fmi3GetInt64 fmi3GetInt8 fmi3GetIntervalDecimal fmi3GetIntervalFraction
+fmi3GetNominalsOfContinuousStates fmi3GetNumberOfContinuousStates
+fmi3GetNumberOfEventIndicators fmi3GetNumberOfVariableDependencies fmi3GetOutputDerivatives
+fmi3GetShiftDecimal fmi3GetShiftFraction fmi3GetString fmi3GetUInt16 fmi3GetUInt32
+fmi3GetUInt64 fmi3GetUInt8 fmi3GetVariableDependencies fmi3GetVersion
+fmi3InstantiateCoSimulation fmi3InstantiateModelExchange fmi3InstantiateScheduledExecution
+fmi3Reset fmi3SerializeFMUState fmi3SerializedFMUStateSize fmi3SetBinary fmi3SetBoolean
+fmi3SetClock fmi3SetContinuousStates fmi3SetDebugLogging fmi3SetFMUState fmi3SetFloat32
+fmi3SetFloat64 fmi3SetInt16 fmi3SetInt32 fmi3SetInt64 fmi3SetInt8 fmi3SetIntervalDecimal
+fmi3SetIntervalFraction fmi3SetShiftDecimal fmi3SetShiftFraction fmi3SetString fmi3SetTime
+fmi3SetUInt16 fmi3SetUInt32 fmi3SetUInt64 fmi3SetUInt8 fmi3Terminate fmi3UpdateDiscreteStates
+""".split())
+
+
 def exported_symbols(so: Path) -> set[str]:
     """Defined dynamic symbols of ``so`` (functions and data), as the dynamic linker sees them."""
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True,
@@ -51,14 +77,20 @@ def test_the_standard_has_34_functions() -> None:
     assert len(FMI2_FUNCTIONS) == 34
 
 
-def test_each_library_exports_exactly_the_fmi2_functions(dist_fmu: Path | None) -> None:
+def test_the_fmi3_standard_has_75_functions() -> None:
+    assert len(FMI3_FUNCTIONS) == 75
+    assert all(n.startswith("fmi3") for n in FMI3_FUNCTIONS)
+
+
+def test_each_library_exports_exactly_the_fmi_functions(dist_fmu: Path | None) -> None:
     assert dist_fmu is not None
     fmu = UnpackedFmu(dist_fmu)
     try:
         so = fmu.unzip_dir / "binaries" / "linux64" / f"{fmu.identifier}.so"
         symbols = exported_symbols(so)
-        assert symbols - FMI2_FUNCTIONS == set(), "exports beyond the FMI 2.0 API"
+        assert symbols - FMI2_FUNCTIONS - FMI3_FUNCTIONS == set(), "exports beyond FMI 2.0/3.0"
         assert FMI2_FUNCTIONS - symbols == set(), "FMI 2.0 functions missing"
+        assert FMI3_FUNCTIONS - symbols == set(), "FMI 3.0 functions missing"
     finally:
         fmu.cleanup()
 
@@ -75,6 +107,15 @@ def test_registry_libraries_and_descriptions_agree(dist: Path) -> None:
             inside = z.read("modelDescription.xml")
             assert f"binaries/linux64/{fmu.stem}.so" in z.namelist(), fmu.name
         assert inside == (REPO / "modelDescription" / f"{fmu.stem}.xml").read_bytes(), fmu.name
+    # The FMI 3.0 twins: the same library, the committed FMI 3.0 description.
+    assert {p.stem for p in (dist / "fmi3").glob("*.fmu")} == targets
+    assert {p.stem for p in (REPO / "modelDescription" / "fmi3").glob("*.xml")} == targets
+    for fmu in sorted(dist.glob("*.fmu")):
+        with zipfile.ZipFile(fmu) as z2, zipfile.ZipFile(dist / "fmi3" / fmu.name) as z3:
+            so = z2.read(f"binaries/linux64/{fmu.stem}.so")
+            assert z3.read(f"binaries/x86_64-linux/{fmu.stem}.so") == so, fmu.name
+            assert z3.read("modelDescription.xml") == (
+                REPO / "modelDescription" / "fmi3" / f"{fmu.stem}.xml").read_bytes(), fmu.name
 
 
 @pytest.fixture(scope="module")

@@ -25,6 +25,9 @@ use quick_xml::Writer;
 use std::borrow::Cow;
 use std::fmt::Write as _;
 
+/// The FMI 3.0 `modelDescription.xml` from the same declaration.
+pub mod fmi3;
+
 /// The log categories of every FMU, `(name, description)`, in the order they are declared in
 /// `<LogCategories>`. The export layer filters host-selected categories against this list.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[

@@ -233,8 +233,10 @@ macro_rules! __fmi2_export_functions {
     };
 }
 
-/// Exports a [`Model`](crate::Model) as an FMI 2.0 Co-Simulation library: writes all 34 common
-/// and co-simulation functions. Use once, in a `cdylib` crate:
+/// Exports a [`Model`](crate::Model) as an FMI 2.0 and FMI 3.0 Co-Simulation library: writes all
+/// 34 common and co-simulation functions of FMI 2.0 and every function of FMI 3.0
+/// ([`crate::ffi3`]; the names differ, so one library holds both). Use once, in a `cdylib`
+/// crate:
 ///
 /// ```ignore
 /// fmu_core::export_fmu!(fmu_plant::servo002::Servo002);
@@ -243,6 +245,7 @@ macro_rules! __fmi2_export_functions {
 macro_rules! export_fmu {
     ($model:ty) => {
         $crate::__fmi2_function_table!(__fmi2_export_functions, $model;);
+        $crate::__fmi3_function_table!(__fmi3_export_functions, $model;);
     };
 }
 

@@ -82,6 +82,7 @@ impl<M: Model> Hosted<M> {
         let sink: LogSink = Arc::new(Mutex::new(Vec::new()));
         let log = Logger {
             func: None,
+            func3: None,
             env: std::ptr::null_mut(),
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
             enabled: vec![logging_on; LOG_CATEGORIES.len()],

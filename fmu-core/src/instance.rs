@@ -19,6 +19,9 @@
 // The FMI constant names (`fmi2OK`, ...) are the standard's spelling.
 #![allow(non_upper_case_globals)]
 
+/// The FMI 3.0 Co-Simulation functions over the same instances.
+pub mod fmi3;
+
 use crate::describe::LOG_CATEGORIES;
 use crate::ffi::*;
 use crate::model::{Ctx, Model, StepError};
@@ -149,6 +152,9 @@ pub struct Core<M: Model> {
 /// The host's logger, bound to this instance's name.
 pub(crate) struct Logger {
     pub(crate) func: fmi2CallbackLogger,
+    /// The FMI 3.0 host's logger (`logMessage` of `fmi3InstantiateCoSimulation`), used instead
+    /// of `func` when set.
+    pub(crate) func3: crate::ffi3::fmi3LogMessageCallback,
     pub(crate) env: fmi2ComponentEnvironment,
     pub(crate) name: CString,
     /// Debug logging switched on by `loggingOn` / `fmi2SetDebugLogging`, per category.
@@ -170,6 +176,18 @@ impl Logger {
                     message: message.to_owned(),
                 });
             }
+            return;
+        }
+        if let Some(func3) = self.func3 {
+            // FMI 3.0: the message is a plain string, not a printf format.
+            let text = message.replace('\0', " ");
+            let (Ok(msg), Ok(cat)) = (CString::new(text), CString::new(category)) else {
+                return;
+            };
+            // SAFETY: `func3` is the host's `logMessage` from `fmi3InstantiateCoSimulation`,
+            // which the standard requires to stay valid for the instance's life; both strings
+            // are valid C strings that outlive the call.
+            unsafe { func3(self.env, status, cat.as_ptr(), msg.as_ptr()) };
             return;
         }
         let Some(func) = self.func else { return };
@@ -250,18 +268,18 @@ pub struct Instance<M: Model> {
     staged: Vec<(usize, Value)>,
 }
 
-/// FNV-1a of `identifier` followed by `/fmu-core-instance`, never zero (zero marks a freed
-/// instance). A `const fn`, so that [`tag`] is a constant of each model.
-const fn fnv1a_tag(identifier: &str) -> u64 {
-    const SUFFIX: &[u8] = b"/fmu-core-instance";
+/// FNV-1a of `identifier` followed by `suffix`, never zero (zero marks a freed instance). A
+/// `const fn`, so that [`tag`] is a constant of each model.
+const fn fnv1a_tag(identifier: &str, suffix: &str) -> u64 {
     let id = identifier.as_bytes();
+    let suffix = suffix.as_bytes();
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut i = 0;
-    while i < id.len() + SUFFIX.len() {
+    while i < id.len() + suffix.len() {
         let b = if i < id.len() {
             id[i]
         } else {
-            SUFFIX[i - id.len()]
+            suffix[i - id.len()]
         };
         h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
         i += 1;
@@ -272,7 +290,32 @@ const fn fnv1a_tag(identifier: &str) -> u64 {
 /// A per-model tag at the start of every instance: FNV-1a of the model identifier, evaluated
 /// at compile time (every FMI call compares it, so it must not be hashed per call).
 fn tag<M: Model>() -> u64 {
-    const { fnv1a_tag(M::INFO.identifier) }
+    const { fnv1a_tag(M::INFO.identifier, "/fmu-core-instance") }
+}
+
+/// The tag of an instance made by `fmi3InstantiateCoSimulation`: another constant, so that the
+/// FMI 2.0 functions refuse an FMI 3.0 instance and the FMI 3.0 functions an FMI 2.0 one (the
+/// two APIs have different state machines and loggers, and a host must not mix them).
+fn tag3<M: Model>() -> u64 {
+    const { fnv1a_tag(M::INFO.identifier, "/fmu-core-instance-fmi3") }
+}
+
+/// Which of the two APIs an instance was made by (and is driven through).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Api {
+    /// `fmi2Instantiate` and the `fmi2*` functions.
+    Fmi2,
+    /// `fmi3InstantiateCoSimulation` and the `fmi3*` functions.
+    Fmi3,
+}
+
+impl Api {
+    fn tag<M: Model>(self) -> u64 {
+        match self {
+            Api::Fmi2 => tag::<M>(),
+            Api::Fmi3 => tag3::<M>(),
+        }
+    }
 }
 
 /// For each variable (by value reference): true for an input that some output is direct
@@ -358,6 +401,21 @@ unsafe fn with_instance<M: Model>(
     allowed: Allowed,
     body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, String>,
 ) -> fmi2Status {
+    // SAFETY: forwarded conditions.
+    unsafe { with_api::<M>(Api::Fmi2, c, func, allowed, body) }
+}
+
+/// [`with_instance`] for an instance of the given API (its tag).
+///
+/// # Safety
+/// As for [`with_instance`].
+unsafe fn with_api<M: Model>(
+    api: Api,
+    c: fmi2Component,
+    func: &str,
+    allowed: Allowed,
+    body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, String>,
+) -> fmi2Status {
     if c.is_null() {
         return fmi2Error;
     }
@@ -367,7 +425,8 @@ unsafe fn with_instance<M: Model>(
     // FMU's in the same process). `Instance` is
     // `#[repr(C)]` with `tag: u64` first, so for every N the read is an aligned read of the
     // initialised `u64` at offset 0; a component of another model N != M has another tag.
-    if unsafe { (*p).tag } != tag::<M>() {
+    // An instance of the other API has another tag, and is refused here too.
+    if unsafe { (*p).tag } != api.tag::<M>() {
         return fmi2Error;
     }
     // SAFETY: as above; the host calls an instance from one thread at a time (standard, 2.1.5).
@@ -645,6 +704,187 @@ impl<M: Model> Instance<M> {
         Ok(fmi2OK)
     }
 
+    /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging` after the state check.
+    ///
+    /// # Safety
+    /// `categories` must hold `n` C strings when `n > 0`.
+    unsafe fn set_logging(
+        &mut self,
+        on: bool,
+        categories: *const fmi2String,
+        n: usize,
+    ) -> Result<fmi2Status, String> {
+        // SAFETY: guaranteed by the caller.
+        let names = unsafe { c_slice(categories, n, "categories")? };
+        let mut picked = Vec::with_capacity(n);
+        for &p in names {
+            // SAFETY: each category is a C string (guaranteed by the caller).
+            let name = unsafe { c_str(p) }.ok_or("a category name is NULL")?;
+            let name = name.to_str().map_err(|_| "a category name is not UTF-8")?;
+            let i = LOG_CATEGORIES
+                .iter()
+                .position(|(k, _)| *k == name)
+                .ok_or_else(|| {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(k, _)| *k).collect();
+                    format!(
+                        "unknown log category '{name}'; the categories are {}",
+                        known.join(", ")
+                    )
+                })?;
+            picked.push(i);
+        }
+        if picked.is_empty() {
+            self.log.enabled.iter_mut().for_each(|e| *e = on);
+        } else {
+            for i in picked {
+                self.log.enabled[i] = on;
+            }
+        }
+        Ok(fmi2OK)
+    }
+
+    /// The checks and effect of `fmi2SetupExperiment` (and of the experiment arguments of
+    /// `fmi3EnterInitializationMode`).
+    fn setup(
+        &mut self,
+        tolerance_defined: bool,
+        tolerance: f64,
+        start_time: f64,
+        stop_time_defined: bool,
+        stop_time: f64,
+    ) -> Result<fmi2Status, String> {
+        if !start_time.is_finite() {
+            return Err(format!("start time {start_time} is not finite"));
+        }
+        if tolerance_defined && !(tolerance.is_finite() && tolerance > 0.0) {
+            return Err(format!("tolerance {tolerance} must be positive and finite"));
+        }
+        let stop = if stop_time_defined {
+            if !(stop_time.is_finite() && stop_time >= start_time) {
+                return Err(format!("stop time {stop_time} must be finite and not before the start time {start_time}"));
+            }
+            Some(stop_time)
+        } else {
+            None
+        };
+        self.core.start_time = start_time;
+        self.core.time = start_time;
+        self.core.stop_time = stop;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2SetReal` / `fmi3SetFloat64` after the state check: see [`set_real`].
+    fn set_reals(
+        &mut self,
+        func: &str,
+        vrs: &[fmi2ValueReference],
+        vals: &[f64],
+    ) -> Result<fmi2Status, String> {
+        // Empty unless an input is clamped: no allocation on the usual path.
+        let mut clamped = Vec::new();
+        let status = self.set(vrs, vals, Kind::Real, |d: &Var, x: f64| {
+            let accepted = d.accept_real(x)?;
+            if let Accepted::Clamped { warning, .. } = &accepted {
+                clamped.push((d.name, warning.clone()));
+            }
+            Ok(Value::Real(accepted.value()))
+        })?;
+        self.refresh_feedthrough(vrs)?;
+        for (name, warning) in &clamped {
+            if self.range_warned.insert(name) {
+                self.log.status(fmi2Warning, &format!("{func}: {warning}"));
+            }
+        }
+        Ok(if clamped.is_empty() {
+            status
+        } else {
+            fmi2Warning
+        })
+    }
+
+    /// `fmi2GetString` / `fmi3GetString` after the state check: the strings stay valid until
+    /// the next such call on this instance.
+    fn get_strings(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        out: &mut [fmi2String],
+    ) -> Result<fmi2Status, String> {
+        let mut texts = vec![CString::default(); vrs.len()];
+        self.get(vrs, &mut texts, Kind::String, |v| match v {
+            Value::String(s) => CString::new(s.as_str()).unwrap_or_default(),
+            _ => CString::default(),
+        })?;
+        self.strings = texts;
+        for (slot, s) in out.iter_mut().zip(&self.strings) {
+            *slot = s.as_ptr();
+        }
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2DoStep` / `fmi3DoStep` after the state check: the step from `t` by `h`, or why not.
+    /// On `fmi2Discard` the time stays at `t` and the machine is in [`MachineState::StepFailed`].
+    fn step(&mut self, func: &str, t: f64, h: f64) -> Result<fmi2Status, String> {
+        if !t.is_finite() || !h.is_finite() {
+            return Err(format!(
+                "communication point {t} and step {h} must be finite"
+            ));
+        }
+        if h <= 0.0 {
+            return Err(format!("the communication step size {h} must be positive"));
+        }
+        let expected = self.core.time;
+        if (t - expected).abs() > TIME_TOLERANCE * expected.abs().max(1.0) {
+            return Err(format!(
+                "the communication point {t} is not the expected {expected} (the end of the last step)"
+            ));
+        }
+        if let Some(stop) = self.core.stop_time {
+            if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return Err(format!(
+                    "a step from {t} by {h} passes the stop time {stop}"
+                ));
+            }
+        }
+        let mut events = Vec::new();
+        let (resources, start, core) = self.ctx_parts();
+        let mut ctx = Ctx::new(resources, start, &mut events);
+        let result = core.model.step(&mut core.values, t, h, &mut ctx);
+        self.flush(events);
+        match result {
+            Ok(()) => {
+                if let Some(name) = self.first_non_finite() {
+                    self.core.machine = S::Error;
+                    return Err(format!(
+                        "the model computed a non-finite value for '{name}' in the step from {t}; the instance is in the error state (restore a saved FMU state or reset)"
+                    ));
+                }
+                self.core.time = t + h;
+                self.core.last_step_discarded = false;
+                Ok(fmi2OK)
+            }
+            Err(StepError::Discard(msg)) => {
+                self.core.machine = S::StepFailed;
+                self.core.last_step_discarded = true;
+                self.log.status(
+                    fmi2Discard,
+                    &format!("{func}: step from {t} by {h} discarded: {msg}"),
+                );
+                Ok(fmi2Discard)
+            }
+            Err(StepError::Error(msg)) => {
+                self.core.machine = S::Error;
+                Err(format!("step from {t} by {h} failed: {msg}"))
+            }
+        }
+    }
+
+    /// Into initialisation mode, at the start time.
+    fn enter_init(&mut self) {
+        self.core.machine = S::InitializationMode;
+        self.core.time = self.core.start_time;
+        self.core.dirty = true;
+    }
+
     fn encode(&self, s: fmi2FMUstate) -> Result<Vec<u8>, String> {
         let p = self.own_snapshot(s)?;
         // SAFETY: `p` is a live snapshot of this instance.
@@ -680,32 +920,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     // SAFETY: forwarded conditions.
     unsafe {
         with_instance::<M>(c, "fmi2SetDebugLogging", ALLOW_DEBUG_LOGGING, |inst| {
-            let on = logging_on != fmi2False;
-            let names = c_slice(categories, n, "categories")?;
-            let mut picked = Vec::with_capacity(n);
-            for &p in names {
-                let name = c_str(p).ok_or("a category name is NULL")?;
-                let name = name.to_str().map_err(|_| "a category name is not UTF-8")?;
-                let i = LOG_CATEGORIES
-                    .iter()
-                    .position(|(k, _)| *k == name)
-                    .ok_or_else(|| {
-                        let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(k, _)| *k).collect();
-                        format!(
-                            "unknown log category '{name}'; the categories are {}",
-                            known.join(", ")
-                        )
-                    })?;
-                picked.push(i);
-            }
-            if picked.is_empty() {
-                inst.log.enabled.iter_mut().for_each(|e| *e = on);
-            } else {
-                for i in picked {
-                    inst.log.enabled[i] = on;
-                }
-            }
-            Ok(fmi2OK)
+            inst.set_logging(logging_on != fmi2False, categories, n)
         })
     }
 }
@@ -737,6 +952,7 @@ pub unsafe fn instantiate<M: Model>(
             .unwrap_or_default();
         let log = Logger {
             func: callbacks.logger,
+            func3: None,
             env: callbacks.componentEnvironment,
             name: CString::new(name_text.clone()).unwrap_or_default(),
             enabled: vec![logging_on != fmi2False; LOG_CATEGORIES.len()],
@@ -765,8 +981,26 @@ pub(crate) fn new_instance<M: Model>(
     guid: Option<&str>,
     resources: Option<Result<PathBuf, String>>,
 ) -> Option<Box<Instance<M>>> {
+    new_instance_api(Api::Fmi2, log, name_text, fmu_type, guid, resources)
+}
+
+/// [`new_instance`] for either API: the FMI 3.0 one names `fmi3InstantiateCoSimulation` and
+/// the instantiation token in its messages (the same hash as the FMI 2.0 GUID) and tags the
+/// instance as an FMI 3.0 one.
+pub(crate) fn new_instance_api<M: Model>(
+    api: Api,
+    log: Logger,
+    name_text: &str,
+    fmu_type: fmi2Type,
+    guid: Option<&str>,
+    resources: Option<Result<PathBuf, String>>,
+) -> Option<Box<Instance<M>>> {
+    let (func, token) = match api {
+        Api::Fmi2 => ("fmi2Instantiate", "GUID"),
+        Api::Fmi3 => ("fmi3InstantiateCoSimulation", "instantiation token"),
+    };
     let fail = |msg: String| {
-        log.status(fmi2Error, &format!("fmi2Instantiate: {msg}"));
+        log.status(fmi2Error, &format!("{func}: {msg}"));
         None
     };
     if name_text.is_empty() {
@@ -780,9 +1014,11 @@ pub(crate) fn new_instance<M: Model>(
     }
     let expected = model_guid::<M>();
     match guid {
-        None => return fail("the GUID is NULL".into()),
+        None => return fail(format!("the {token} is NULL")),
         Some(g) if g != expected => {
-            return fail(format!("GUID {g} does not match this model's {expected}"))
+            return fail(format!(
+                "{token} {g} does not match this model's {expected}"
+            ))
         }
         Some(_) => {}
     }
@@ -792,7 +1028,7 @@ pub(crate) fn new_instance<M: Model>(
         Some(Err(e)) => {
             log.status(
                 fmi2Warning,
-                &format!("fmi2Instantiate: {e}; continuing without resources"),
+                &format!("{func}: {e}; continuing without resources"),
             );
             None
         }
@@ -809,7 +1045,7 @@ pub(crate) fn new_instance<M: Model>(
         Err(payload) => return fail(format!("internal error (panic: {})", panic_text(&*payload))),
     };
     let inst = Instance {
-        tag: tag::<M>(),
+        tag: api.tag::<M>(),
         log,
         resources,
         guid: expected,
@@ -830,13 +1066,23 @@ pub(crate) fn new_instance<M: Model>(
 /// # Safety
 /// `c` must be NULL or a live component of this library; it is invalid afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    // SAFETY: forwarded conditions.
+    unsafe { free_api::<M>(Api::Fmi2, c) }
+}
+
+/// [`free_instance`] for an instance of the given API (its tag): an instance of the other API
+/// is left alone.
+///
+/// # Safety
+/// As for [`free_instance`].
+unsafe fn free_api<M: Model>(api: Api, c: fmi2Component) {
     if c.is_null() {
         return;
     }
     let p = c.cast::<Instance<M>>();
     // SAFETY: as in `with_instance`: `c` is a live `Instance<N>` of some model N, whose
     // `#[repr(C)]` layout puts the initialised `tag: u64` at offset 0 (NULL is handled above).
-    if unsafe { (*p).tag } != tag::<M>() {
+    if unsafe { (*p).tag } != api.tag::<M>() {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
@@ -866,24 +1112,13 @@ pub unsafe fn setup_experiment<M: Model>(
     // SAFETY: forwarded conditions.
     unsafe {
         with_instance::<M>(c, "fmi2SetupExperiment", ALLOW_SETUP, |inst| {
-            if !start_time.is_finite() {
-                return Err(format!("start time {start_time} is not finite"));
-            }
-            if tolerance_defined != fmi2False && !(tolerance.is_finite() && tolerance > 0.0) {
-                return Err(format!("tolerance {tolerance} must be positive and finite"));
-            }
-            let stop = if stop_time_defined != fmi2False {
-                if !(stop_time.is_finite() && stop_time >= start_time) {
-                    return Err(format!("stop time {stop_time} must be finite and not before the start time {start_time}"));
-                }
-                Some(stop_time)
-            } else {
-                None
-            };
-            inst.core.start_time = start_time;
-            inst.core.time = start_time;
-            inst.core.stop_time = stop;
-            Ok(fmi2OK)
+            inst.setup(
+                tolerance_defined != fmi2False,
+                tolerance,
+                start_time,
+                stop_time_defined != fmi2False,
+                stop_time,
+            )
         })
     }
 }
@@ -894,9 +1129,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
     // SAFETY: forwarded conditions.
     unsafe {
         with_instance::<M>(c, "fmi2EnterInitializationMode", ALLOW_ENTER_INIT, |inst| {
-            inst.core.machine = S::InitializationMode;
-            inst.core.time = inst.core.start_time;
-            inst.core.dirty = true;
+            inst.enter_init();
             Ok(fmi2OK)
         })
     }
@@ -909,8 +1142,21 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 /// See [`with_instance`].
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded conditions.
+    unsafe { exit_initialization_mode_api::<M>(Api::Fmi2, "fmi2ExitInitializationMode", c) }
+}
+
+/// [`exit_initialization_mode`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`exit_initialization_mode`].
+pub(crate) unsafe fn exit_initialization_mode_api<M: Model>(
+    api: Api,
+    func: &str,
+    c: fmi2Component,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2ExitInitializationMode", ALLOW_EXIT_INIT, |inst| {
+        with_api::<M>(api, c, func, ALLOW_EXIT_INIT, |inst| {
             inst.initialize_model()?;
             inst.core.machine = S::StepComplete;
             Ok(fmi2OK)
@@ -922,8 +1168,17 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
 /// See [`with_instance`].
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded conditions.
+    unsafe { terminate_api::<M>(Api::Fmi2, "fmi2Terminate", c) }
+}
+
+/// [`terminate`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`terminate`].
+pub(crate) unsafe fn terminate_api<M: Model>(api: Api, func: &str, c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2Terminate", ALLOW_TERMINATE, |inst| {
+        with_api::<M>(api, c, func, ALLOW_TERMINATE, |inst| {
             inst.core.machine = S::Terminated;
             Ok(fmi2OK)
         })
@@ -937,8 +1192,17 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
 /// See [`with_instance`].
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded conditions.
+    unsafe { reset_api::<M>(Api::Fmi2, "fmi2Reset", c) }
+}
+
+/// [`reset`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`reset`].
+pub(crate) unsafe fn reset_api<M: Model>(api: Api, func: &str, c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2Reset", ALLOW_RESET, |inst| {
+        with_api::<M>(api, c, func, ALLOW_RESET, |inst| {
             let mut events = Vec::new();
             let core = Instance::<M>::fresh_core(inst.resources.as_deref(), &mut events)?;
             inst.flush(events);
@@ -1017,16 +1281,7 @@ pub unsafe fn get_string<M: Model>(
         with_instance::<M>(c, "fmi2GetString", ALLOW_GET, |inst| {
             let vrs = c_slice(vr, nvr, "the value-reference array")?;
             let out = c_slice_mut(value, nvr, "the value array")?;
-            let mut texts = vec![CString::default(); nvr];
-            inst.get(vrs, &mut texts, Kind::String, |v| match v {
-                Value::String(s) => CString::new(s.as_str()).unwrap_or_default(),
-                _ => CString::default(),
-            })?;
-            inst.strings = texts;
-            for (slot, s) in out.iter_mut().zip(&inst.strings) {
-                *slot = s.as_ptr();
-            }
-            Ok(fmi2OK)
+            inst.get_strings(vrs, out)
         })
     }
 }
@@ -1073,27 +1328,7 @@ pub unsafe fn set_real<M: Model>(
         with_instance::<M>(c, "fmi2SetReal", ALLOW_SET, |inst| {
             let vrs = c_slice(vr, nvr, "the value-reference array")?;
             let vals = c_slice(value, nvr, "the value array")?;
-            // Empty unless an input is clamped: no allocation on the usual path.
-            let mut clamped = Vec::new();
-            let status = inst.set(vrs, vals, Kind::Real, |d: &Var, x: f64| {
-                let accepted = d.accept_real(x)?;
-                if let Accepted::Clamped { warning, .. } = &accepted {
-                    clamped.push((d.name, warning.clone()));
-                }
-                Ok(Value::Real(accepted.value()))
-            })?;
-            inst.refresh_feedthrough(vrs)?;
-            for (name, warning) in &clamped {
-                if inst.range_warned.insert(name) {
-                    inst.log
-                        .status(fmi2Warning, &format!("fmi2SetReal: {warning}"));
-                }
-            }
-            Ok(if clamped.is_empty() {
-                status
-            } else {
-                fmi2Warning
-            })
+            inst.set_reals("fmi2SetReal", vrs, vals)
         })
     }
 }
@@ -1132,8 +1367,22 @@ setter!(
 /// See [`with_instance`]; `state` must be NULL or point to an `fmi2FMUstate` variable.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded conditions.
+    unsafe { get_fmu_state_api::<M>(Api::Fmi2, "fmi2GetFMUstate", c, state) }
+}
+
+/// [`get_fmu_state`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`get_fmu_state`].
+pub(crate) unsafe fn get_fmu_state_api<M: Model>(
+    api: Api,
+    func: &str,
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2GetFMUstate", ALLOW_FMU_STATE, |inst| {
+        with_api::<M>(api, c, func, ALLOW_FMU_STATE, |inst| {
             if state.is_null() {
                 return Err("the FMUstate pointer is NULL".into());
             }
@@ -1147,8 +1396,22 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 /// See [`with_instance`].
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded conditions.
+    unsafe { set_fmu_state_api::<M>(Api::Fmi2, "fmi2SetFMUstate", c, state) }
+}
+
+/// [`set_fmu_state`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`set_fmu_state`].
+pub(crate) unsafe fn set_fmu_state_api<M: Model>(
+    api: Api,
+    func: &str,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2SetFMUstate", ALLOW_FMU_STATE, |inst| {
+        with_api::<M>(api, c, func, ALLOW_FMU_STATE, |inst| {
             let p = inst.own_snapshot(state)?;
             // SAFETY: `p` is a live snapshot of this instance.
             inst.core = (*p).clone();
@@ -1161,8 +1424,22 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// See [`with_instance`]; `state` must be NULL or point to an `fmi2FMUstate` variable.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: forwarded conditions.
+    unsafe { free_fmu_state_api::<M>(Api::Fmi2, "fmi2FreeFMUstate", c, state) }
+}
+
+/// [`free_fmu_state`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`free_fmu_state`].
+pub(crate) unsafe fn free_fmu_state_api<M: Model>(
+    api: Api,
+    func: &str,
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2FreeFMUstate", ALLOW_FMU_STATE, |inst| {
+        with_api::<M>(api, c, func, ALLOW_FMU_STATE, |inst| {
             if state.is_null() {
                 return Err("the FMUstate pointer is NULL".into());
             }
@@ -1190,7 +1467,24 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 ) -> fmi2Status {
     // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2SerializedFMUstateSize", ALLOW_FMU_STATE, |inst| {
+        serialized_fmu_state_size_api::<M>(Api::Fmi2, "fmi2SerializedFMUstateSize", c, state, size)
+    }
+}
+
+/// [`serialized_fmu_state_size`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`serialized_fmu_state_size`].
+pub(crate) unsafe fn serialized_fmu_state_size_api<M: Model>(
+    api: Api,
+    func: &str,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(api, c, func, ALLOW_FMU_STATE, |inst| {
             if size.is_null() {
                 return Err("the size pointer is NULL".into());
             }
@@ -1210,7 +1504,32 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2SerializeFMUstate", ALLOW_FMU_STATE, |inst| {
+        serialize_fmu_state_api::<M>(
+            Api::Fmi2,
+            "fmi2SerializeFMUstate",
+            c,
+            state,
+            bytes.cast::<u8>(),
+            size,
+        )
+    }
+}
+
+/// [`serialize_fmu_state`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`serialize_fmu_state`].
+pub(crate) unsafe fn serialize_fmu_state_api<M: Model>(
+    api: Api,
+    func: &str,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut u8,
+    size: usize,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(api, c, func, ALLOW_FMU_STATE, |inst| {
             let encoded = inst.encode(state)?;
             if size != encoded.len() {
                 return Err(format!(
@@ -1238,7 +1557,32 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     // SAFETY: forwarded conditions.
     unsafe {
-        with_instance::<M>(c, "fmi2DeSerializeFMUstate", ALLOW_FMU_STATE, |inst| {
+        deserialize_fmu_state_api::<M>(
+            Api::Fmi2,
+            "fmi2DeSerializeFMUstate",
+            c,
+            bytes.cast::<u8>(),
+            size,
+            state,
+        )
+    }
+}
+
+/// [`deserialize_fmu_state`] for an instance of either API, reported as `func`.
+///
+/// # Safety
+/// As for [`deserialize_fmu_state`].
+pub(crate) unsafe fn deserialize_fmu_state_api<M: Model>(
+    api: Api,
+    func: &str,
+    c: fmi2Component,
+    bytes: *const u8,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(api, c, func, ALLOW_FMU_STATE, |inst| {
             if state.is_null() {
                 return Err("the FMUstate pointer is NULL".into());
             }
@@ -1335,58 +1679,7 @@ pub unsafe fn do_step<M: Model>(
     // SAFETY: forwarded conditions.
     unsafe {
         with_instance::<M>(c, "fmi2DoStep", ALLOW_DO_STEP, |inst| {
-            if !t.is_finite() || !h.is_finite() {
-                return Err(format!(
-                    "communication point {t} and step {h} must be finite"
-                ));
-            }
-            if h <= 0.0 {
-                return Err(format!("the communication step size {h} must be positive"));
-            }
-            let expected = inst.core.time;
-            if (t - expected).abs() > TIME_TOLERANCE * expected.abs().max(1.0) {
-                return Err(format!(
-                    "the communication point {t} is not the expected {expected} (the end of the last step)"
-                ));
-            }
-            if let Some(stop) = inst.core.stop_time {
-                if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                    return Err(format!(
-                        "a step from {t} by {h} passes the stop time {stop}"
-                    ));
-                }
-            }
-            let mut events = Vec::new();
-            let (resources, start, core) = inst.ctx_parts();
-            let mut ctx = Ctx::new(resources, start, &mut events);
-            let result = core.model.step(&mut core.values, t, h, &mut ctx);
-            inst.flush(events);
-            match result {
-                Ok(()) => {
-                    if let Some(name) = inst.first_non_finite() {
-                        inst.core.machine = S::Error;
-                        return Err(format!(
-                            "the model computed a non-finite value for '{name}' in the step from {t}; the instance is in the error state (restore a saved FMU state or reset)"
-                        ));
-                    }
-                    inst.core.time = t + h;
-                    inst.core.last_step_discarded = false;
-                    Ok(fmi2OK)
-                }
-                Err(StepError::Discard(msg)) => {
-                    inst.core.machine = S::StepFailed;
-                    inst.core.last_step_discarded = true;
-                    inst.log.status(
-                        fmi2Discard,
-                        &format!("fmi2DoStep: step from {t} by {h} discarded: {msg}"),
-                    );
-                    Ok(fmi2Discard)
-                }
-                Err(StepError::Error(msg)) => {
-                    inst.core.machine = S::Error;
-                    Err(format!("step from {t} by {h} failed: {msg}"))
-                }
-            }
+            inst.step("fmi2DoStep", t, h)
         })
     }
 }

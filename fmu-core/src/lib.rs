@@ -12,6 +12,7 @@
 
 pub mod describe;
 pub mod ffi;
+pub mod ffi3;
 pub mod host;
 pub mod instance;
 pub mod model;

@@ -1,5 +1,6 @@
-//! The committed `modelDescription/<identifier>.xml` files: written from the registry, and
-//! checked against it so that a change to a declaration cannot land without its description.
+//! The committed `modelDescription/<identifier>.xml` (FMI 2.0) and
+//! `modelDescription/fmi3/<identifier>.xml` (FMI 3.0) files: written from the registry, and
+//! checked against it so that a change to a declaration cannot land without its descriptions.
 
 use crate::registry::Entry;
 use crate::{write_atomic, Context, Result};
@@ -32,6 +33,34 @@ pub fn path_for(dir: &Path, entry: &Entry) -> PathBuf {
     dir.join(format!("{}.xml", entry.identifier()))
 }
 
+/// The folder of the FMI 3.0 descriptions inside a descriptions folder.
+pub const FMI3_DIR: &str = "fmi3";
+
+/// `<dir>/fmi3/<identifier>.xml`.
+pub fn path_for3(dir: &Path, entry: &Entry) -> PathBuf {
+    dir.join(FMI3_DIR)
+        .join(format!("{}.xml", entry.identifier()))
+}
+
+/// Every file the folder must hold, with its text: the FMI 2.0 and the FMI 3.0 description of
+/// each model.
+fn expected(models: &[Entry], dir: &Path) -> Vec<(PathBuf, String)> {
+    let fmi2 = models
+        .iter()
+        .map(|m| (path_for(dir, m), m.model_description()));
+    let fmi3 = models
+        .iter()
+        .map(|m| (path_for3(dir, m), m.model_description3()));
+    fmi2.chain(fmi3).collect()
+}
+
+/// `.xml` files in `dir` and `dir/fmi3` that belong to no registered model.
+fn unregistered_both(models: &[Entry], dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut out = unregistered(models, dir)?;
+    out.extend(unregistered(models, &dir.join(FMI3_DIR))?);
+    Ok(out)
+}
+
 /// `.xml` files in `dir` that belong to no registered model.
 fn unregistered(models: &[Entry], dir: &Path) -> Result<Vec<PathBuf>> {
     if !dir.is_dir() {
@@ -52,11 +81,7 @@ fn unregistered(models: &[Entry], dir: &Path) -> Result<Vec<PathBuf>> {
 
 /// Compares the folder with the registry.
 pub fn check(models: &[Entry], dir: &Path) -> Result<Vec<Problem>> {
-    let expected: Vec<(PathBuf, String)> = models
-        .iter()
-        .map(|m| (path_for(dir, m), m.model_description()))
-        .collect();
-    compare(&expected, unregistered(models, dir)?)
+    compare(&expected(models, dir), unregistered_both(models, dir)?)
 }
 
 /// Writes every description into `dir` (only files whose text changed) and removes `.xml`
@@ -64,11 +89,7 @@ pub fn check(models: &[Entry], dir: &Path) -> Result<Vec<Problem>> {
 pub fn write(models: &[Entry], dir: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>)> {
     crate::registry::check(models)?;
     std::fs::create_dir_all(dir).at(dir)?;
-    let expected: Vec<(PathBuf, String)> = models
-        .iter()
-        .map(|m| (path_for(dir, m), m.model_description()))
-        .collect();
-    apply(&expected, unregistered(models, dir)?)
+    apply(&expected(models, dir), unregistered_both(models, dir)?)
 }
 
 /// The problems of generated files: each of `expected` (path, text) missing or different,
@@ -122,10 +143,13 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
         let models = testmodels::models();
         let missing = check(&models, &dir).unwrap();
-        assert_eq!(missing.len(), 3);
+        assert_eq!(missing.len(), 6);
         assert!(matches!(missing[0], Problem::Missing(_)));
+        assert_eq!(missing[3], Problem::Missing(dir.join("fmi3/toy_plant.xml")));
         let (written, removed) = write(&models, &dir).unwrap();
-        assert_eq!((written.len(), removed.len()), (3, 0));
+        assert_eq!((written.len(), removed.len()), (6, 0));
+        let fmi3 = std::fs::read_to_string(dir.join("fmi3/toy_plant.xml")).unwrap();
+        assert!(fmi3.contains("fmiVersion=\"3.0\""), "{fmi3}");
         assert_eq!(check(&models, &dir).unwrap(), []);
         // Unchanged files are not rewritten.
         assert_eq!(write(&models, &dir).unwrap().0.len(), 0);
@@ -147,10 +171,23 @@ mod tests {
         assert_eq!(written, [dir.join("toy_ctrl.xml")]);
         assert_eq!(removed, [dir.join("gone.xml")]);
         assert_eq!(check(&models, &dir).unwrap(), []);
+        // The FMI 3.0 files are checked the same way.
+        std::fs::write(dir.join("fmi3/toy_ctrl.xml"), "old").unwrap();
+        std::fs::write(dir.join("fmi3/gone.xml"), "old").unwrap();
+        assert_eq!(
+            check(&models, &dir).unwrap(),
+            [
+                Problem::Stale(dir.join("fmi3/toy_ctrl.xml")),
+                Problem::Unregistered(dir.join("fmi3/gone.xml"))
+            ]
+        );
+        write(&models, &dir).unwrap();
+        assert_eq!(check(&models, &dir).unwrap(), []);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
-    /// The committed `modelDescription/*.xml` must be what the declarations give: run
+    /// The committed `modelDescription/*.xml` and `modelDescription/fmi3/*.xml` must be what
+    /// the declarations give: run
     /// `cargo run -p fmu-pack -- descriptions --out modelDescription` after changing a model.
     #[test]
     fn committed_descriptions_are_current() {

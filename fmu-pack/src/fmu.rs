@@ -1,9 +1,15 @@
-//! `dist/<identifier>.fmu`: the zip an FMI 2.0 importer unpacks.
+//! `dist/<identifier>.fmu`: the zip an FMI 2.0 importer unpacks, and
+//! `dist/fmi3/<identifier>.fmu`, the FMI 3.0 one.
 //!
 //! Entries (forward slashes only): `modelDescription.xml`, `binaries/linux64/<identifier>.so`
-//! (from `<lib-dir>/lib<identifier>.so`), `resources/...` (the model's resource folder, or an
-//! empty `resources/` directory entry), `documentation/index.html`. The archive is
-//! reproducible: entries in a fixed order with a fixed timestamp.
+//! (FMI 3.0: `binaries/x86_64-linux/<identifier>.so`; from `<lib-dir>/lib<identifier>.so`),
+//! `resources/...` (the model's resource folder, or an empty `resources/` directory entry),
+//! `documentation/index.html`. The archive is reproducible: entries in a fixed order with a
+//! fixed timestamp.
+//!
+//! Both FMUs hold the same library, which exports the FMI 2.0 and the FMI 3.0 functions (their
+//! names differ). They are two archives because an FMU has exactly one `modelDescription.xml`
+//! at its root, and the two standards' descriptions differ.
 
 use crate::registry::Entry;
 use crate::{write_atomic, Context, Error, Result};
@@ -14,6 +20,10 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 
 /// The platform folder of the binary.
 pub const PLATFORM: &str = "linux64";
+/// The FMI 3.0 platform tuple folder of the binary.
+pub const PLATFORM3: &str = "x86_64-linux";
+/// The folder of the FMI 3.0 FMUs inside `dist/`.
+pub const FMI3_DIST: &str = "fmi3";
 
 /// An in-memory zip with fixed timestamps.
 pub struct ZipOut {
@@ -113,6 +123,22 @@ fn files_under(dir: &Path) -> Result<Vec<(String, PathBuf)>> {
 
 /// The `.fmu` bytes of a model.
 pub fn fmu_bytes(entry: &Entry, lib_dir: &Path, root: &Path) -> Result<Vec<u8>> {
+    archive(entry, lib_dir, root, &entry.model_description(), PLATFORM)
+}
+
+/// The FMI 3.0 `.fmu` bytes of a model: the same library and resources, the FMI 3.0
+/// description and platform folder.
+pub fn fmu3_bytes(entry: &Entry, lib_dir: &Path, root: &Path) -> Result<Vec<u8>> {
+    archive(entry, lib_dir, root, &entry.model_description3(), PLATFORM3)
+}
+
+fn archive(
+    entry: &Entry,
+    lib_dir: &Path,
+    root: &Path,
+    description: &str,
+    platform: &str,
+) -> Result<Vec<u8>> {
     entry.check()?;
     let id = entry.identifier();
     let lib = library_path(lib_dir, id);
@@ -132,12 +158,8 @@ pub fn fmu_bytes(entry: &Entry, lib_dir: &Path, root: &Path) -> Result<Vec<u8>> 
         )));
     }
     let mut zip = ZipOut::new();
-    zip.file(
-        "modelDescription.xml",
-        entry.model_description().as_bytes(),
-        false,
-    )?;
-    zip.file(&format!("binaries/{PLATFORM}/{id}.so"), &so, true)?;
+    zip.file("modelDescription.xml", description.as_bytes(), false)?;
+    zip.file(&format!("binaries/{platform}/{id}.so"), &so, true)?;
     let resources = match entry.resource_dir(root) {
         Some(dir) => files_under(&dir)?,
         None => Vec::new(),
@@ -161,6 +183,16 @@ pub fn fmu_bytes(entry: &Entry, lib_dir: &Path, root: &Path) -> Result<Vec<u8>> 
 pub fn build_fmu(entry: &Entry, lib_dir: &Path, root: &Path, dist: &Path) -> Result<PathBuf> {
     let bytes = fmu_bytes(entry, lib_dir, root)?;
     let out = dist.join(format!("{}.fmu", entry.identifier()));
+    write_atomic(&out, &bytes)?;
+    Ok(out)
+}
+
+/// Writes `dist/fmi3/<identifier>.fmu` and returns its path.
+pub fn build_fmu3(entry: &Entry, lib_dir: &Path, root: &Path, dist: &Path) -> Result<PathBuf> {
+    let bytes = fmu3_bytes(entry, lib_dir, root)?;
+    let dir = dist.join(FMI3_DIST);
+    std::fs::create_dir_all(&dir).at(&dir)?;
+    let out = dir.join(format!("{}.fmu", entry.identifier()));
     write_atomic(&out, &bytes)?;
     Ok(out)
 }
@@ -251,6 +283,32 @@ mod tests {
         // Reproducible bytes.
         let again = fmu_bytes(plant, &libs, &root).unwrap();
         assert_eq!(std::fs::read(&out).unwrap(), again);
+
+        // FMI 3.0: the same library and resources, the FMI 3.0 description and platform tuple.
+        let out3 = build_fmu3(plant, &libs, &root, &dist).unwrap();
+        assert_eq!(out3, dist.join("fmi3/toy_plant.fmu"));
+        assert_eq!(
+            entries(&out3),
+            [
+                "binaries/x86_64-linux/toy_plant.so",
+                "documentation/index.html",
+                "modelDescription.xml",
+                "resources/params.json",
+                "resources/tables/valve.csv",
+            ]
+        );
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(&out3).unwrap()).unwrap();
+        let mut md = String::new();
+        std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").unwrap(), &mut md)
+            .unwrap();
+        assert_eq!(md, plant.model_description3());
+        let mut so = Vec::new();
+        std::io::Read::read_to_end(
+            &mut zip.by_name("binaries/x86_64-linux/toy_plant.so").unwrap(),
+            &mut so,
+        )
+        .unwrap();
+        assert_eq!(so, b"\x7fELF fake");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -1,7 +1,7 @@
 //! `fmu-pack`: writes the model descriptions, the FMUs and the scenario SSPs.
 //!
 //! ```text
-//! fmu-pack descriptions --out modelDescription     write <identifier>.xml for every model
+//! fmu-pack descriptions --out modelDescription     write <identifier>.xml and fmi3/<identifier>.xml
 //! fmu-pack descriptions --check modelDescription   exit 1 listing missing/stale files
 //! fmu-pack libraries --write [--root .]            <crate>/fmus/<identifier>.rs, [[example]]s
 //! fmu-pack libraries --check [--root .]            exit 1 listing missing/stale files
@@ -31,13 +31,14 @@ usage:
   fmu-pack run [SCENARIO ...] [--set comp.var=value ...] [--jacobi] [--step H]
   fmu-pack list
 
-  descriptions --out    writes DIR/<identifier>.xml for every registered model
+  descriptions --out    writes DIR/<identifier>.xml and DIR/fmi3/<identifier>.xml (FMI 2.0, 3.0)
   descriptions --check  exits 1 listing missing, stale or unregistered files in DIR
   libraries --write     writes each model's FMU library target from the registry:
                         <crate>/fmus/<identifier>.rs and its [[example]] in <crate>/Cargo.toml
   libraries --check     exits 1 listing missing, stale or unregistered library targets
   build                 zips DIR/lib<identifier>.so with its description, resources and
-                        documentation into dist/<identifier>.fmu, then writes the scenarios
+                        documentation into dist/<identifier>.fmu and dist/fmi3/<identifier>.fmu
+                        (FMI 3.0), then writes the scenarios
   scenarios             writes dist/<scenario>.ssp and dist/<scenario>.json from the FMUs in dist
   scenario              checks one scenario file (any path; format: docs/scenarios.md) against
                         the model declarations and writes its .ssp and .json next to the FMUs
@@ -243,6 +244,10 @@ fn cmd_build(args: &[String]) -> Result<bool> {
     let mut failed = Vec::new();
     for m in &models {
         match fmu::build_fmu(m, &lib_dir, &root, &dist) {
+            Ok(path) => println!("wrote {}", path.display()),
+            Err(e) => failed.push(e.0),
+        }
+        match fmu::build_fmu3(m, &lib_dir, &root, &dist) {
             Ok(path) => println!("wrote {}", path.display()),
             Err(e) => failed.push(e.0),
         }

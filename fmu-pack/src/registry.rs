@@ -23,6 +23,7 @@ pub struct Entry {
     /// used only when it exists.
     pub resources: PathBuf,
     description: fn(Option<&Path>) -> String,
+    description3: fn(Option<&Path>) -> String,
     documentation: fn() -> String,
     host: HostFn,
     check: fn() -> std::result::Result<(), String>,
@@ -69,6 +70,7 @@ pub fn entry_with_resources<M: Model + 'static>(resources_dir: &str) -> Entry {
         decls: <M::Var as VariableSet>::DECLS,
         resources: Path::new(resources_dir).join(M::INFO.identifier),
         description: describe::model_description_with::<M>,
+        description3: describe::fmi3::model_description_with::<M>,
         documentation: describe::documentation_html::<M>,
         host: fmu_core::host::host::<M>,
         check: describe::check_declarations::<M>,
@@ -85,6 +87,11 @@ impl Entry {
     /// unknowns read.
     pub fn model_description(&self) -> String {
         (self.description)(self.resource_dir(&crate::default_root()).as_deref())
+    }
+    /// The FMI 3.0 `modelDescription.xml` text (of `dist/fmi3/<identifier>.fmu`), from the
+    /// same declaration and with the same dependencies as [`Entry::model_description`].
+    pub fn model_description3(&self) -> String {
+        (self.description3)(self.resource_dir(&crate::default_root()).as_deref())
     }
     /// The `documentation/index.html` text.
     pub fn documentation(&self) -> String {

@@ -1,8 +1,10 @@
-//! A minimal model exported with [`fmu_core::export_fmu!`] while `fmu_core::ffi` uses the
-//! `fmi-sys` typedefs of the standard's `fmi2Functions.h` (feature `abi-check`).
+//! A minimal model exported with [`fmu_core::export_fmu!`] while `fmu_core::ffi` and
+//! `fmu_core::ffi3` use the `fmi-sys` typedefs of the standard's `fmi2Functions.h` and
+//! `fmi3Functions.h` (feature `abi-check`).
 //!
-//! `export_fmu!` writes `const _: fmi2<Name>TYPE = Some(fmi2<Name>);` for each of the 34
-//! functions, so this crate compiling proves that every exported signature is the header's. The
+//! `export_fmu!` writes `const _: fmi2<Name>TYPE = Some(fmi2<Name>);` for each of the 34 FMI 2.0
+//! functions and `const _: fmi3<Name>TYPE = Some(fmi3<Name>);` for each of the 75 FMI 3.0 ones,
+//! so this crate compiling proves that every exported signature is the header's. The
 //! model itself is a gain: `y = k u`.
 
 use fmu_core::{variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var};

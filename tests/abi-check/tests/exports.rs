@@ -1,6 +1,7 @@
 //! The cdylib built from `export_fmu!` exports exactly the 34 FMI 2.0 functions of
-//! `fmu_core::ffi::exported_function_names()`, and each one resolves and can be called through
-//! the header's typedef.
+//! `fmu_core::ffi::exported_function_names()` and the 75 FMI 3.0 functions of
+//! `fmu_core::ffi3::exported_function_names()` (every typedef of `fmi3FunctionTypes.h`), and
+//! each one resolves and can be called through the header's typedef.
 //!
 //! The signatures themselves are already checked at compile time (the crate builds against the
 //! `fmi-sys` typedefs); this test checks the symbol table of the built library: nothing missing,
@@ -88,6 +89,21 @@ fn the_table_has_34_distinct_functions() {
     assert_eq!(abi_check::FMI2_EXPORTED_FUNCTIONS, 34);
 }
 
+/// `fmi3FunctionTypes.h` of FMI 3.0 declares 75 function typedefs; the table has each once
+/// (the compile-time check proves each listed one has the header's signature).
+#[test]
+fn the_fmi3_table_has_75_distinct_functions() {
+    let names = fmu_core::ffi3::exported_function_names();
+    assert_eq!(names.len(), 75);
+    assert_eq!(
+        names.iter().collect::<BTreeSet<_>>().len(),
+        75,
+        "duplicates in {names:?}"
+    );
+    assert!(names.iter().all(|n| n.starts_with("fmi3")));
+    assert_eq!(abi_check::FMI3_EXPORTED_FUNCTIONS, 75);
+}
+
 #[cfg(all(
     target_os = "linux",
     target_pointer_width = "64",
@@ -114,9 +130,28 @@ fn the_library_exports_exactly_the_table() {
         fmi.difference(&expected)
     );
     assert_eq!(fmi.len(), 34);
+    let fmi3: BTreeSet<String> = exported
+        .iter()
+        .filter(|n| n.starts_with("fmi3"))
+        .cloned()
+        .collect();
+    let expected3: BTreeSet<String> = fmu_core::ffi3::exported_function_names()
+        .into_iter()
+        .map(String::from)
+        .collect();
+    assert_eq!(
+        fmi3,
+        expected3,
+        "missing: {:?}, extra: {:?}",
+        expected3.difference(&fmi3),
+        fmi3.difference(&expected3)
+    );
     // The only other export is fmi-sys's `callback_log` (from its logger.c), the reason why
     // fmi-sys is confined to this crate and never reaches a shipped library.
-    let others: Vec<&String> = exported.iter().filter(|n| !n.starts_with("fmi2")).collect();
+    let others: Vec<&String> = exported
+        .iter()
+        .filter(|n| !n.starts_with("fmi2") && !n.starts_with("fmi3"))
+        .collect();
     assert!(
         others.iter().all(|n| *n == "callback_log"),
         "unexpected exports: {others:?}"
@@ -253,6 +288,85 @@ fn the_functions_resolve_and_answer() {
         assert!(
             seen.iter()
                 .any(|(_, m)| m.contains("fmi2DoStep") && m.contains("communication point")),
+            "{seen:?}"
+        );
+    }
+}
+
+/// The FMI 3.0 functions resolve and answer through the header's typedefs: a short run of the
+/// gain, with a non-variadic FMI 3.0 logger.
+#[test]
+fn the_fmi3_functions_resolve_and_answer() {
+    use fmu_core::ffi3::*;
+    // SAFETY: loading our own cdylib, whose initialisers are Rust's (none of our own).
+    let lib = unsafe { libloading::Library::new(library_path()) }.unwrap();
+    for name in fmu_core::ffi3::exported_function_names() {
+        // SAFETY: only the address is looked up; it is not called through this type.
+        let sym = unsafe { lib.get::<*const ()>(name.as_bytes()) };
+        assert!(sym.is_ok(), "{name} does not resolve");
+    }
+    static SEEN: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+    unsafe extern "C" fn logger(
+        _env: fmi3InstanceEnvironment,
+        _status: fmi3Status,
+        _category: fmi3String,
+        message: fmi3String,
+    ) {
+        // SAFETY: the layer passes a valid C string.
+        let text = unsafe { CStr::from_ptr(message) }
+            .to_string_lossy()
+            .into_owned();
+        SEEN.lock().unwrap().push(text);
+    }
+    // SAFETY: the symbols have the header's types (checked at compile time by the crate).
+    unsafe {
+        let version = sym::<fmi3GetVersionTYPE>(&lib, b"fmi3GetVersion");
+        assert_eq!(CStr::from_ptr(version()).to_str().unwrap(), "3.0");
+        let instantiate =
+            sym::<fmi3InstantiateCoSimulationTYPE>(&lib, b"fmi3InstantiateCoSimulation");
+        let free = sym::<fmi3FreeInstanceTYPE>(&lib, b"fmi3FreeInstance");
+        let enter = sym::<fmi3EnterInitializationModeTYPE>(&lib, b"fmi3EnterInitializationMode");
+        let exit = sym::<fmi3ExitInitializationModeTYPE>(&lib, b"fmi3ExitInitializationMode");
+        let set = sym::<fmi3SetFloat64TYPE>(&lib, b"fmi3SetFloat64");
+        let get = sym::<fmi3GetFloat64TYPE>(&lib, b"fmi3GetFloat64");
+        let do_step = sym::<fmi3DoStepTYPE>(&lib, b"fmi3DoStep");
+        let event = sym::<fmi3EnterEventModeTYPE>(&lib, b"fmi3EnterEventMode");
+        let token =
+            std::ffi::CString::new(fmu_core::describe::model_guid::<abi_check::Gain>()).unwrap();
+        let c = instantiate(
+            c"abi3".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            false,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            Some(logger),
+            None,
+        );
+        assert!(!c.is_null());
+        assert_eq!(enter(c, false, 0.0, 0.0, false, 0.0), 0);
+        assert_eq!(set(c, [0u32].as_ptr(), 1, [1.5f64].as_ptr(), 1), 0);
+        assert_eq!(exit(c), 0);
+        let (mut ev, mut term, mut early, mut last) = (true, true, true, -1.0);
+        assert_eq!(
+            do_step(c, 0.0, 0.1, true, &mut ev, &mut term, &mut early, &mut last),
+            0
+        );
+        assert_eq!((ev, term, early, last), (false, false, false, 0.1));
+        let mut y = [0.0f64; 2];
+        // y, and time (one past the last declared variable).
+        assert_eq!(get(c, [2u32, 3].as_ptr(), 2, y.as_mut_ptr(), 2), 0);
+        assert_eq!(y, [3.0, 0.1]);
+        assert_eq!(event(c), 3);
+        free(c);
+        let seen = SEEN.lock().unwrap().clone();
+        assert!(
+            seen.iter()
+                .any(|m| m.contains("fmi3EnterEventMode") && m.contains("not supported")),
             "{seen:?}"
         );
     }

@@ -1,0 +1,856 @@
+//! The FMI 3.0 Co-Simulation functions, over the same [`Instance`] as the FMI 2.0 ones.
+//!
+//! An FMI 3.0 instance is an [`Instance`] made by `fmi3InstantiateCoSimulation`, with the FMI
+//! 3.0 tag and the host's `logMessage`. Everything else is shared with FMI 2.0: the values, the
+//! model, the value checks, the FMU states and their serialised format (a state serialised
+//! through one API deserialises through the other). The FMI 3.0 states map onto
+//! [`MachineState`]:
+//!
+//! | FMI 3.0 | here |
+//! |---|---|
+//! | Instantiated | `Instantiated` |
+//! | Initialization Mode | `InitializationMode` |
+//! | Step Mode | `StepComplete`; after an `fmi3DoStep` that returned `fmi3Discard`, `StepFailed` (only get, FMU state, terminate, reset and free are allowed there, as in FMI 2.0) |
+//! | Terminated | `Terminated` |
+//! | (after `fmi3Error` from the model) | `Error` |
+//! | (after `fmi3Fatal`) | `Fatal` |
+//!
+//! Event Mode, Configuration Mode, Clock Activation Mode and Intermediate Update Mode are never
+//! entered: the capability flags say so (`hasEventMode="false"`, no structural parameters, no
+//! clocks, `providesIntermediateUpdate="false"`), and the functions of those modes log "not
+//! supported" and return `fmi3Error`.
+//!
+//! Value references are the FMI 2.0 ones (the declaration's position); FMI 3.0 requires an
+//! independent variable, `time`, which gets the next free value reference
+//! ([`time_value_reference`]) and reads as the current communication point.
+
+use super::*;
+use crate::ffi3::*;
+
+/// The value reference of the independent variable `time` of the FMI 3.0 description: one past
+/// the last declared variable, so that every declared variable keeps its FMI 2.0 number.
+pub fn time_value_reference(decls: &[Var]) -> u32 {
+    decls.len() as u32
+}
+
+fn time_vr<M: Model>() -> u32 {
+    time_value_reference(decls::<M>())
+}
+
+/// Every state but `Fatal`: where an unsupported function is answered with "not supported".
+const ALLOW_ALIVE: Allowed = states(&[
+    S::Instantiated,
+    S::InitializationMode,
+    S::StepComplete,
+    S::StepInProgress,
+    S::StepFailed,
+    S::StepCanceled,
+    S::Terminated,
+    S::Error,
+]);
+
+/// Every variable of these FMUs is a scalar: one value per value reference.
+fn check_scalar_count(n_vr: usize, n_values: usize) -> Result<(), String> {
+    if n_vr == n_values {
+        Ok(())
+    } else {
+        Err(format!(
+            "nValues is {n_values} but {n_vr} value references were given; every variable of \
+             this FMU is a scalar (one value each)"
+        ))
+    }
+}
+
+/// Why a value reference cannot be read or written as `type_name`, a type no variable of
+/// these FMUs has (Float32, the 8-, 16- and 64-bit and unsigned integers, Binary, Clock).
+fn wrong_type<M: Model>(vrs: &[fmi3ValueReference], type_name: &str) -> Result<(), String> {
+    let Some(&vr) = vrs.first() else {
+        return Ok(());
+    };
+    if vr == time_vr::<M>() {
+        return Err(format!(
+            "value reference {vr} is the independent variable 'time' (Float64), not {type_name}"
+        ));
+    }
+    match decls::<M>().get(vr as usize) {
+        None => Err(format!("unknown value reference {vr}")),
+        Some(d) => Err(format!(
+            "value reference {vr} ('{}') is a {} variable, not {type_name} (this FMU has no \
+             {type_name} variables)",
+            d.name,
+            fmi3_type_name(d.kind)
+        )),
+    }
+}
+
+/// The FMI 3.0 type element of a declared kind.
+pub fn fmi3_type_name(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Real => "Float64",
+        Kind::Integer => "Int32",
+        Kind::Boolean => "Boolean",
+        Kind::String => "String",
+    }
+}
+
+fn real_of(v: &Value) -> f64 {
+    match v {
+        Value::Real(x) => *x,
+        _ => f64::NAN,
+    }
+}
+
+fn refuse_time<M: Model>(vrs: &[fmi3ValueReference]) -> Result<(), String> {
+    let time = time_vr::<M>();
+    if vrs.contains(&time) {
+        return Err(format!(
+            "value reference {time} is the independent variable 'time'; it cannot be set"
+        ));
+    }
+    Ok(())
+}
+
+/// # Safety
+/// None beyond the standard: returns a static string.
+pub unsafe fn get_version<M: Model>() -> *const std::os::raw::c_char {
+    c"3.0".as_ptr()
+}
+
+/// # Safety
+/// See [`with_instance`]; `categories` must hold `n` C strings when `n > 0`.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi3Instance,
+    logging_on: fmi3Boolean,
+    n: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(
+            Api::Fmi3,
+            c,
+            "fmi3SetDebugLogging",
+            ALLOW_DEBUG_LOGGING,
+            |inst| inst.set_logging(logging_on, categories, n),
+        )
+    }
+}
+
+/// A logger for a function that makes no instance (to say why not).
+fn bare_logger(
+    name: &str,
+    env: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    logging_on: bool,
+) -> Logger {
+    Logger {
+        func: None,
+        func3: log_message,
+        env,
+        name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
+        enabled: vec![logging_on; LOG_CATEGORIES.len()],
+        sink: None,
+    }
+}
+
+/// `fmi3InstantiateCoSimulation`: checks as `fmi2Instantiate` does (name, instantiation token,
+/// resources), and refuses what these FMUs do not provide: `eventModeUsed` (no event mode) and
+/// required intermediate variables (no intermediate update). `earlyReturnAllowed` is accepted:
+/// these FMUs never return early. A NULL `logMessage` is allowed (nothing is logged).
+///
+/// # Safety
+/// String arguments must be NULL or NUL-terminated.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_co_simulation<M: Model>(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    event_mode_used: fmi3Boolean,
+    _early_return_allowed: fmi3Boolean,
+    _required_intermediate_variables: *const fmi3ValueReference,
+    n_required_intermediate_variables: usize,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _intermediate_update: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the standard requires NUL-terminated strings (or NULL, handled).
+        let name = unsafe { c_str(instance_name) };
+        let name_text = name
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let log = bare_logger(&name_text, instance_environment, log_message, logging_on);
+        let func = "fmi3InstantiateCoSimulation";
+        if event_mode_used {
+            log.status(
+                fmi2Error,
+                &format!(
+                    "{func}: eventModeUsed is true, but {} has no event mode (hasEventMode=\"false\")",
+                    M::INFO.identifier
+                ),
+            );
+            return ptr::null_mut();
+        }
+        if n_required_intermediate_variables > 0 {
+            log.status(
+                fmi2Error,
+                &format!(
+                    "{func}: {n_required_intermediate_variables} required intermediate variables \
+                     given, but this FMU provides no intermediate update \
+                     (providesIntermediateUpdate=\"false\")"
+                ),
+            );
+            return ptr::null_mut();
+        }
+        // SAFETY: as for the name.
+        let token = unsafe { c_str(instantiation_token) }.map(|g| g.to_string_lossy().into_owned());
+        // SAFETY: as for the name.
+        let resources = unsafe { c_str(resource_path) }.map(|loc| {
+            crate::resource::resource_path(&loc.to_string_lossy()).map_err(|e| e.to_string())
+        });
+        match new_instance_api::<M>(
+            Api::Fmi3,
+            log,
+            &name_text,
+            fmi2CoSimulation,
+            token.as_deref(),
+            resources,
+        ) {
+            Some(inst) => Box::into_raw(inst).cast(),
+            None => ptr::null_mut(),
+        }
+    }));
+    result.unwrap_or(ptr::null_mut())
+}
+
+fn refuse_instantiation<M: Model>(
+    func: &str,
+    instance_name: fmi3String,
+    env: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    what: &str,
+) -> fmi3Instance {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the standard requires a NUL-terminated string (or NULL, handled).
+        let name = unsafe { c_str(instance_name) }
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        bare_logger(&name, env, log_message, false).status(
+            fmi2Error,
+            &format!(
+                "{func}: {} is a co-simulation FMU only; {what} is not provided",
+                M::INFO.identifier
+            ),
+        );
+    }));
+    ptr::null_mut()
+}
+
+/// Not provided: logs why and returns NULL.
+///
+/// # Safety
+/// `instance_name` must be NULL or NUL-terminated; `log_message` NULL or a valid logger.
+pub unsafe fn instantiate_model_exchange<M: Model>(
+    instance_name: fmi3String,
+    _instantiation_token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    _logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    refuse_instantiation::<M>(
+        "fmi3InstantiateModelExchange",
+        instance_name,
+        instance_environment,
+        log_message,
+        "Model Exchange",
+    )
+}
+
+/// Not provided: logs why and returns NULL.
+///
+/// # Safety
+/// `instance_name` must be NULL or NUL-terminated; `log_message` NULL or a valid logger.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_scheduled_execution<M: Model>(
+    instance_name: fmi3String,
+    _instantiation_token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    _logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _clock_update: fmi3ClockUpdateCallback,
+    _lock_preemption: fmi3LockPreemptionCallback,
+    _unlock_preemption: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
+    refuse_instantiation::<M>(
+        "fmi3InstantiateScheduledExecution",
+        instance_name,
+        instance_environment,
+        log_message,
+        "Scheduled Execution",
+    )
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance of this library; it is invalid afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
+    // SAFETY: forwarded conditions.
+    unsafe { free_api::<M>(Api::Fmi3, c) }
+}
+
+/// `fmi3EnterInitializationMode`: the experiment (as `fmi2SetupExperiment` checks it), then
+/// initialisation mode.
+///
+/// # Safety
+/// See [`with_instance`].
+pub unsafe fn enter_initialization_mode<M: Model>(
+    c: fmi3Instance,
+    tolerance_defined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    start_time: fmi3Float64,
+    stop_time_defined: fmi3Boolean,
+    stop_time: fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(
+            Api::Fmi3,
+            c,
+            "fmi3EnterInitializationMode",
+            ALLOW_ENTER_INIT,
+            |inst| {
+                inst.setup(
+                    tolerance_defined,
+                    tolerance,
+                    start_time,
+                    stop_time_defined,
+                    stop_time,
+                )?;
+                inst.enter_init();
+                Ok(fmi3OK)
+            },
+        )
+    }
+}
+
+/// Into step mode directly (no event mode). A failed model initialisation returns `fmi3Error`
+/// and stays in initialisation mode.
+///
+/// # Safety
+/// See [`with_instance`].
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe { exit_initialization_mode_api::<M>(Api::Fmi3, "fmi3ExitInitializationMode", c) }
+}
+
+/// # Safety
+/// See [`with_instance`].
+pub unsafe fn terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe { terminate_api::<M>(Api::Fmi3, "fmi3Terminate", c) }
+}
+
+/// # Safety
+/// See [`with_instance`].
+pub unsafe fn reset<M: Model>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe { reset_api::<M>(Api::Fmi3, "fmi3Reset", c) }
+}
+
+/// `fmi3GetFloat64`: the declared Float64 variables, and `time` ([`time_value_reference`]).
+///
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+pub unsafe fn get_float64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3GetFloat64", ALLOW_GET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let out = c_slice_mut(values, nvr, "the value array")?;
+            let time = time_vr::<M>();
+            if !vrs.contains(&time) {
+                return inst.get(vrs, out, Kind::Real, real_of);
+            }
+            for &r in vrs.iter().filter(|&&r| r != time) {
+                Instance::<M>::check_refs(&[r], Kind::Real)?;
+            }
+            for (slot, &r) in out.iter_mut().zip(vrs) {
+                if r == time {
+                    *slot = inst.core.time;
+                } else {
+                    inst.get(&[r], std::slice::from_mut(slot), Kind::Real, real_of)?;
+                }
+            }
+            Ok(fmi3OK)
+        })
+    }
+}
+
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+pub unsafe fn get_int32<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Int32,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3GetInt32", ALLOW_GET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let out = c_slice_mut(values, nvr, "the value array")?;
+            inst.get(vrs, out, Kind::Integer, |v| match v {
+                Value::Integer(x) => *x,
+                _ => 0,
+            })
+        })
+    }
+}
+
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Boolean,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3GetBoolean", ALLOW_GET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let out = c_slice_mut(values, nvr, "the value array")?;
+            inst.get(vrs, out, Kind::Boolean, |v| {
+                matches!(v, Value::Boolean(true))
+            })
+        })
+    }
+}
+
+/// The returned strings stay valid until the next `fmi3GetString` on this instance.
+///
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+pub unsafe fn get_string<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3GetString", ALLOW_GET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let out = c_slice_mut(values, nvr, "the value array")?;
+            inst.get_strings(vrs, out)
+        })
+    }
+}
+
+/// `fmi3SetFloat64`: as `fmi2SetReal` (range clamping of inputs with a warning, rejection of
+/// NaN, rollback, feedthrough); `time` cannot be set.
+///
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+pub unsafe fn set_float64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3SetFloat64", ALLOW_SET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let vals = c_slice(values, nvr, "the value array")?;
+            refuse_time::<M>(vrs)?;
+            inst.set_reals("fmi3SetFloat64", vrs, vals)
+        })
+    }
+}
+
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+pub unsafe fn set_int32<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Int32,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3SetInt32", ALLOW_SET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let vals = c_slice(values, nvr, "the value array")?;
+            inst.set(vrs, vals, Kind::Integer, |d: &Var, x: i32| {
+                d.check_integer(x).map(|()| Value::Integer(x))
+            })
+        })
+    }
+}
+
+/// The values are read as bytes (any non-zero byte is true), so that a host's `bool` other
+/// than 0 or 1 is never read as a Rust `bool`.
+///
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Boolean,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3SetBoolean", ALLOW_SET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let vals = c_slice(values.cast::<u8>(), nvr, "the value array")?;
+            inst.set(vrs, vals, Kind::Boolean, |_: &Var, x: u8| {
+                Ok(Value::Boolean(x != 0))
+            })
+        })
+    }
+}
+
+/// # Safety
+/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements, each NULL or
+/// a NUL-terminated string.
+pub unsafe fn set_string<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    let conv = |d: &Var, p: fmi3String| {
+        // SAFETY: the standard requires each element to be a NUL-terminated string; NULL is
+        // rejected here.
+        let s =
+            unsafe { c_str(p) }.ok_or_else(|| format!("the string for '{}' is NULL", d.name))?;
+        let s = s
+            .to_str()
+            .map_err(|_| format!("the string for '{}' is not valid UTF-8", d.name))?;
+        Ok(Value::String(s.to_owned()))
+    };
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3SetString", ALLOW_SET, |inst| {
+            check_scalar_count(nvr, n_values)?;
+            let vrs = c_slice(vr, nvr, "the value-reference array")?;
+            let vals = c_slice(values, nvr, "the value array")?;
+            inst.set(vrs, vals, Kind::String, conv)
+        })
+    }
+}
+
+/// Get and set of the types no variable of these FMUs has: an empty call succeeds, any value
+/// reference is refused with its actual type.
+macro_rules! no_such_type {
+    ($fn:ident, $name:literal, $allowed:expr, $type_name:literal, ($($arg:ident : $t:ty),*)) => {
+        #[doc = concat!("`", $name, "`: no variable of these FMUs is of this type.")]
+        ///
+        /// # Safety
+        /// See [`with_instance`]; `vr` must hold `nvr` elements.
+        pub unsafe fn $fn<M: Model>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize
+            $(, $arg: $t)*
+        ) -> fmi3Status {
+            $(let _ = $arg;)*
+            // SAFETY: forwarded conditions.
+            unsafe {
+                with_api::<M>(Api::Fmi3, c, $name, $allowed, |_| {
+                    let vrs = c_slice(vr, nvr, "the value-reference array")?;
+                    wrong_type::<M>(vrs, $type_name)?;
+                    Ok(fmi3OK)
+                })
+            }
+        }
+    };
+}
+
+no_such_type!(get_float32, "fmi3GetFloat32", ALLOW_GET, "Float32", (values: *mut fmi3Float32, n_values: usize));
+no_such_type!(get_int8, "fmi3GetInt8", ALLOW_GET, "Int8", (values: *mut fmi3Int8, n_values: usize));
+no_such_type!(get_uint8, "fmi3GetUInt8", ALLOW_GET, "UInt8", (values: *mut fmi3UInt8, n_values: usize));
+no_such_type!(get_int16, "fmi3GetInt16", ALLOW_GET, "Int16", (values: *mut fmi3Int16, n_values: usize));
+no_such_type!(get_uint16, "fmi3GetUInt16", ALLOW_GET, "UInt16", (values: *mut fmi3UInt16, n_values: usize));
+no_such_type!(get_uint32, "fmi3GetUInt32", ALLOW_GET, "UInt32", (values: *mut fmi3UInt32, n_values: usize));
+no_such_type!(get_int64, "fmi3GetInt64", ALLOW_GET, "Int64", (values: *mut fmi3Int64, n_values: usize));
+no_such_type!(get_uint64, "fmi3GetUInt64", ALLOW_GET, "UInt64", (values: *mut fmi3UInt64, n_values: usize));
+no_such_type!(get_binary, "fmi3GetBinary", ALLOW_GET, "Binary", (value_sizes: *mut usize, values: *mut fmi3Binary, n_values: usize));
+no_such_type!(get_clock, "fmi3GetClock", ALLOW_GET, "Clock", (values: *mut fmi3Clock));
+no_such_type!(set_float32, "fmi3SetFloat32", ALLOW_SET, "Float32", (values: *const fmi3Float32, n_values: usize));
+no_such_type!(set_int8, "fmi3SetInt8", ALLOW_SET, "Int8", (values: *const fmi3Int8, n_values: usize));
+no_such_type!(set_uint8, "fmi3SetUInt8", ALLOW_SET, "UInt8", (values: *const fmi3UInt8, n_values: usize));
+no_such_type!(set_int16, "fmi3SetInt16", ALLOW_SET, "Int16", (values: *const fmi3Int16, n_values: usize));
+no_such_type!(set_uint16, "fmi3SetUInt16", ALLOW_SET, "UInt16", (values: *const fmi3UInt16, n_values: usize));
+no_such_type!(set_uint32, "fmi3SetUInt32", ALLOW_SET, "UInt32", (values: *const fmi3UInt32, n_values: usize));
+no_such_type!(set_int64, "fmi3SetInt64", ALLOW_SET, "Int64", (values: *const fmi3Int64, n_values: usize));
+no_such_type!(set_uint64, "fmi3SetUInt64", ALLOW_SET, "UInt64", (values: *const fmi3UInt64, n_values: usize));
+no_such_type!(set_binary, "fmi3SetBinary", ALLOW_SET, "Binary", (value_sizes: *const usize, values: *const fmi3Binary, n_values: usize));
+no_such_type!(set_clock, "fmi3SetClock", ALLOW_SET, "Clock", (values: *const fmi3Clock));
+
+/// # Safety
+/// See [`with_instance`]; `state` must be NULL or point to an `fmi3FMUState` variable.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe { get_fmu_state_api::<M>(Api::Fmi3, "fmi3GetFMUState", c, state) }
+}
+
+/// # Safety
+/// See [`with_instance`].
+pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe { set_fmu_state_api::<M>(Api::Fmi3, "fmi3SetFMUState", c, state) }
+}
+
+/// # Safety
+/// See [`with_instance`]; `state` must be NULL or point to an `fmi3FMUState` variable.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe { free_fmu_state_api::<M>(Api::Fmi3, "fmi3FreeFMUState", c, state) }
+}
+
+/// # Safety
+/// See [`with_instance`]; `size` must be NULL or writable.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi3Instance,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        serialized_fmu_state_size_api::<M>(Api::Fmi3, "fmi3SerializedFMUStateSize", c, state, size)
+    }
+}
+
+/// The same versioned bytes as `fmi2SerializeFMUstate` ([`crate::state`]).
+///
+/// # Safety
+/// See [`with_instance`]; `bytes` must hold `size` writable bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi3Instance,
+    state: fmi3FMUState,
+    bytes: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        serialize_fmu_state_api::<M>(Api::Fmi3, "fmi3SerializeFMUState", c, state, bytes, size)
+    }
+}
+
+/// # Safety
+/// See [`with_instance`]; `bytes` must hold `size` bytes; `state` NULL or writable.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi3Instance,
+    bytes: *const fmi3Byte,
+    size: usize,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        deserialize_fmu_state_api::<M>(Api::Fmi3, "fmi3DeserializeFMUState", c, bytes, size, state)
+    }
+}
+
+/// `fmi3DoStep`: the same checks and step as `fmi2DoStep`. `eventHandlingNeeded`,
+/// `terminateSimulation` and `earlyReturn` are always false (no event mode, the models never
+/// ask to stop, no early return); `lastSuccessfulTime` is the time reached: `t + h`, or `t`
+/// after `fmi3Discard` (the step is not taken) or an error. NULL output pointers are skipped.
+///
+/// # Safety
+/// See [`with_instance`]; each output pointer must be NULL or writable.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Model>(
+    c: fmi3Instance,
+    t: fmi3Float64,
+    h: fmi3Float64,
+    _no_set_prior: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: forwarded conditions.
+    unsafe {
+        with_api::<M>(Api::Fmi3, c, "fmi3DoStep", ALLOW_DO_STEP, |inst| {
+            for flag in [event_handling_needed, terminate_simulation, early_return] {
+                if !flag.is_null() {
+                    *flag = false;
+                }
+            }
+            let result = inst.step("fmi3DoStep", t, h);
+            if !last_successful_time.is_null() {
+                *last_successful_time = inst.core.time;
+            }
+            result
+        })
+    }
+}
+
+/// The functions of what these FMUs do not provide: each logs "not supported" with the
+/// capability that says so and returns `fmi3Error` (an illegal call sequence after a fatal
+/// error).
+macro_rules! unsupported {
+    ($fn:ident, $name:literal, $allowed:expr, $why:literal, ($($arg:ident : $t:ty),*)) => {
+        #[doc = concat!("`", $name, "`: not supported (", $why, ").")]
+        ///
+        /// # Safety
+        /// See [`with_instance`].
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe fn $fn<M: Model>(c: fmi3Instance $(, $arg: $t)*) -> fmi3Status {
+            $(let _ = $arg;)*
+            // SAFETY: forwarded conditions; no other argument is read.
+            unsafe {
+                with_api::<M>(Api::Fmi3, c, $name, $allowed, |_| {
+                    Err(concat!("not supported by this FMU: ", $why).into())
+                })
+            }
+        }
+    };
+}
+
+unsupported!(
+    enter_event_mode,
+    "fmi3EnterEventMode",
+    ALLOW_ALIVE,
+    "it has no event mode (hasEventMode=\"false\")",
+    ()
+);
+unsupported!(
+    enter_step_mode,
+    "fmi3EnterStepMode",
+    ALLOW_ALIVE,
+    "it has no event mode (hasEventMode=\"false\"); fmi3ExitInitializationMode enters step mode",
+    ()
+);
+unsupported!(get_number_of_variable_dependencies, "fmi3GetNumberOfVariableDependencies", ALLOW_ALIVE,
+    "providesPerElementDependencies=\"false\"; the dependencies are in the ModelStructure",
+    (value_reference: fmi3ValueReference, n_dependencies: *mut usize));
+unsupported!(get_variable_dependencies, "fmi3GetVariableDependencies", ALLOW_ALIVE,
+    "providesPerElementDependencies=\"false\"; the dependencies are in the ModelStructure",
+    (dependent: fmi3ValueReference, element_indices_of_dependent: *mut usize,
+     independents: *mut fmi3ValueReference, element_indices_of_independents: *mut usize,
+     dependency_kinds: *mut fmi3DependencyKind, n_dependencies: usize));
+unsupported!(get_directional_derivative, "fmi3GetDirectionalDerivative", ALLOW_DIRECTIONAL,
+    "providesDirectionalDerivatives=\"false\"",
+    (unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference,
+     n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sensitivity: *mut fmi3Float64,
+     n_sensitivity: usize));
+unsupported!(get_adjoint_derivative, "fmi3GetAdjointDerivative", ALLOW_DIRECTIONAL,
+    "providesAdjointDerivatives=\"false\"",
+    (unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference,
+     n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sensitivity: *mut fmi3Float64,
+     n_sensitivity: usize));
+unsupported!(
+    enter_configuration_mode,
+    "fmi3EnterConfigurationMode",
+    ALLOW_ALIVE,
+    "it has no structural parameters",
+    ()
+);
+unsupported!(
+    exit_configuration_mode,
+    "fmi3ExitConfigurationMode",
+    ALLOW_ALIVE,
+    "it has no structural parameters",
+    ()
+);
+unsupported!(get_interval_decimal, "fmi3GetIntervalDecimal", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, intervals: *mut fmi3Float64,
+     qualifiers: *mut fmi3IntervalQualifier));
+unsupported!(get_interval_fraction, "fmi3GetIntervalFraction", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64,
+     resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier));
+unsupported!(get_shift_decimal, "fmi3GetShiftDecimal", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, shifts: *mut fmi3Float64));
+unsupported!(get_shift_fraction, "fmi3GetShiftFraction", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64,
+     resolutions: *mut fmi3UInt64));
+unsupported!(set_interval_decimal, "fmi3SetIntervalDecimal", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, intervals: *const fmi3Float64));
+unsupported!(set_interval_fraction, "fmi3SetIntervalFraction", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64,
+     resolutions: *const fmi3UInt64));
+unsupported!(set_shift_decimal, "fmi3SetShiftDecimal", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, shifts: *const fmi3Float64));
+unsupported!(set_shift_fraction, "fmi3SetShiftFraction", ALLOW_ALIVE, "it has no clocks",
+    (vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64,
+     resolutions: *const fmi3UInt64));
+unsupported!(
+    evaluate_discrete_states,
+    "fmi3EvaluateDiscreteStates",
+    ALLOW_ALIVE,
+    "providesEvaluateDiscreteStates=\"false\"",
+    ()
+);
+unsupported!(update_discrete_states, "fmi3UpdateDiscreteStates", ALLOW_ALIVE,
+    "it has no event mode (hasEventMode=\"false\")",
+    (discrete_states_need_update: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean,
+     nominals_changed: *mut fmi3Boolean, values_changed: *mut fmi3Boolean,
+     next_event_time_defined: *mut fmi3Boolean, next_event_time: *mut fmi3Float64));
+unsupported!(
+    enter_continuous_time_mode,
+    "fmi3EnterContinuousTimeMode",
+    ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)",
+    ()
+);
+unsupported!(completed_integrator_step, "fmi3CompletedIntegratorStep", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)",
+    (no_set_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean,
+     terminate_simulation: *mut fmi3Boolean));
+unsupported!(set_time, "fmi3SetTime", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)", (time: fmi3Float64));
+unsupported!(set_continuous_states, "fmi3SetContinuousStates", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)",
+    (states: *const fmi3Float64, n_states: usize));
+unsupported!(get_continuous_state_derivatives, "fmi3GetContinuousStateDerivatives", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)",
+    (derivatives: *mut fmi3Float64, n_states: usize));
+unsupported!(get_event_indicators, "fmi3GetEventIndicators", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)",
+    (indicators: *mut fmi3Float64, n_indicators: usize));
+unsupported!(get_continuous_states, "fmi3GetContinuousStates", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)",
+    (states: *mut fmi3Float64, n_states: usize));
+unsupported!(get_nominals_of_continuous_states, "fmi3GetNominalsOfContinuousStates", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)",
+    (nominals: *mut fmi3Float64, n_states: usize));
+unsupported!(get_number_of_event_indicators, "fmi3GetNumberOfEventIndicators", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)", (n_indicators: *mut usize));
+unsupported!(get_number_of_continuous_states, "fmi3GetNumberOfContinuousStates", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Model Exchange)", (n_states: *mut usize));
+unsupported!(get_output_derivatives, "fmi3GetOutputDerivatives", ALLOW_OUTPUT_DERIVATIVES,
+    "maxOutputDerivativeOrder=\"0\"",
+    (vr: *const fmi3ValueReference, nvr: usize, orders: *const fmi3Int32,
+     values: *mut fmi3Float64, n_values: usize));
+unsupported!(activate_model_partition, "fmi3ActivateModelPartition", ALLOW_ALIVE,
+    "it is a co-simulation FMU only (no Scheduled Execution)",
+    (clock_reference: fmi3ValueReference, activation_time: fmi3Float64));

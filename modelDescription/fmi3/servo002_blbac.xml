@@ -1,0 +1,156 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Seed 002 BLBAC position controller" instantiationToken="{f0fe0d5e-d4d3-f64f-a9fa-fc201ed8c1b2}" description="Time-varying asymmetric barrier Lyapunov based adaptive backstepping controller of seed 002 (k1 = 2, k2 = 3 1/s, beta1 = 5, beta2 = 7 1/s2, p = 2, Gamma = diag(3, 2)), position constrained to k_c^l(t) &lt; y &lt; k_c^u(t)" generationTool="fmu-core 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="servo002_blbac" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="mm/s2" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="t" factor="0.001"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000.0"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/m" factor="0.001"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000.0"/>
+      <DisplayUnit name="cm3" factor="1000000.0"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="m3/(s.V.Pa0.5)"/>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s4">
+      <BaseUnit s="-4"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: mode switches, saturations, resets"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi3Fatal"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="x_d" valueReference="0" description="Reference position x_d (m)." causality="input" variability="continuous" unit="m" nominal="0.01" start="0.0"/>
+    <Float64 name="x_d_dot" valueReference="1" description="Reference velocity dx_d/dt (m/s)." causality="input" variability="continuous" unit="m/s" nominal="0.1" start="0.0"/>
+    <Float64 name="x_d_ddot" valueReference="2" description="Reference acceleration (m/s2)." causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="x_d_dddot" valueReference="3" description="Reference jerk (m/s3)." causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="y" valueReference="4" description="Measured load position y (m)." causality="input" variability="continuous" unit="m" nominal="0.01" start="0.0"/>
+    <Float64 name="y_dot" valueReference="5" description="Measured load velocity dy/dt (m/s)." causality="input" variability="continuous" unit="m/s" nominal="0.1" start="0.0"/>
+    <Float64 name="p_load" valueReference="6" description="Measured load pressure P_L (Pa)." causality="input" variability="continuous" unit="Pa" nominal="10000000.0" start="0.0"/>
+    <Float64 name="u" valueReference="7" description="Valve command u (V), saturated to [u_min, u_max]; the command for the communication step that starts at the current communication point (see the model documentation)." causality="output" variability="discrete" initial="calculated" unit="V" min="-10.0" max="10.0"/>
+    <Float64 name="e" valueReference="8" description="Tracking error e = y - x_d (m) at the last communication point." causality="output" variability="discrete" initial="calculated" unit="m" nominal="0.001"/>
+    <Float64 name="z1" valueReference="9" description="First error z1 = y - x_d (m) of the last sample&apos;s law, which is evaluated on the state predicted for the middle of the hold interval (as are z2, z3, alpha1, alpha2)." causality="output" variability="discrete" initial="calculated" unit="m" nominal="0.001"/>
+    <Float64 name="z2" valueReference="10" description="Second error z2 = y_dot - alpha1 (m/s)." causality="local" variability="discrete" initial="calculated" unit="m/s"/>
+    <Float64 name="z3" valueReference="11" description="Third error z3 = p_load - alpha2 (Pa)." causality="local" variability="discrete" initial="calculated" unit="Pa"/>
+    <Float64 name="alpha1" valueReference="12" description="Virtual control alpha1, the velocity step 1 asks for (m/s)." causality="local" variability="discrete" initial="calculated" unit="m/s"/>
+    <Float64 name="alpha2" valueReference="13" description="Virtual control alpha2, the load pressure step 2 asks for (Pa)." causality="local" variability="discrete" initial="calculated" unit="Pa"/>
+    <Float64 name="u_unsat" valueReference="14" description="Command before saturation (V)." causality="local" variability="discrete" initial="calculated" unit="V"/>
+    <Float64 name="m" valueReference="15" description="Nominal moving mass m (kg)." causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.001" max="1000000.0" start="200.0"/>
+    <Float64 name="area" valueReference="16" description="Nominal ram area A (m2)." causality="parameter" variability="fixed" initial="exact" unit="m2" min="1e-6" max="1.0" start="0.000312"/>
+    <Float64 name="b_visc" valueReference="17" description="Nominal viscous friction B (N.s/m)." causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="10000000.0" start="1000.0"/>
+    <Float64 name="k_spring" valueReference="18" description="Nominal load spring K (N/m)." causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" max="10000000000.0" start="0.0"/>
+    <Float64 name="v_t" valueReference="19" description="Nominal total actuator volume V_t (m3)." causality="parameter" variability="fixed" initial="exact" unit="m3" min="1e-6" max="1.0" start="7e-5"/>
+    <Float64 name="beta_e" valueReference="20" description="Nominal bulk modulus beta_e (Pa)." causality="parameter" variability="fixed" initial="exact" unit="Pa" min="100000000.0" max="2500000000.0" start="700000000.0"/>
+    <Float64 name="c_t" valueReference="21" description="Nominal internal leakage C_t (m3/(s.Pa))." causality="parameter" variability="fixed" initial="exact" unit="m3/(s.Pa)" min="0.0" max="1e-8" start="1e-11"/>
+    <Float64 name="k_valve" valueReference="22" description="Nominal valve flow gain k, Q = k*u*sqrt(dp) (m3/(s.V.Pa0.5))." causality="parameter" variability="fixed" initial="exact" unit="m3/(s.V.Pa0.5)" min="1e-12" max="1e-6" start="2e-8"/>
+    <Float64 name="p_s" valueReference="23" description="Nominal supply pressure P_s (Pa)." causality="parameter" variability="fixed" initial="exact" unit="Pa" min="100000.0" max="100000000.0" start="21000000.0"/>
+    <Float64 name="ts" valueReference="24" description="Sample time ts (s); 0 = sample at every communication point." causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="10.0" start="0.001"/>
+    <Float64 name="u_min" valueReference="25" description="Lower command limit u_min (V)." causality="parameter" variability="tunable" initial="exact" unit="V" min="-10.0" max="10.0" start="-10.0"/>
+    <Float64 name="u_max" valueReference="26" description="Upper command limit u_max (V)." causality="parameter" variability="tunable" initial="exact" unit="V" min="-10.0" max="10.0" start="10.0"/>
+    <Float64 name="t_delay" valueReference="27" description="Time from a sample to the start of its command&apos;s application by the plant, t_delay (s)." causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.0"/>
+    <Float64 name="kcl" valueReference="28" description="Lower position constraint k_c^l(t) = kcl_a + kcl_b sin(kc_omega t) at the end of the last step (m)." causality="output" variability="continuous" initial="calculated" unit="m" nominal="0.01"/>
+    <Float64 name="kcu" valueReference="29" description="Upper position constraint k_c^u(t) = kcu_a + kcu_b sin(kc_omega t) at the end of the last step (m)." causality="output" variability="continuous" initial="calculated" unit="m" nominal="0.01"/>
+    <Float64 name="barrier" valueReference="30" description="Barrier value W1 = log(1/(1 - (z1/k)^2p))/2p of eq. (17) at the last sample (1); grows without bound as z1 nears a constraint." causality="output" variability="discrete" initial="calculated" unit="1"/>
+    <Float64 name="theta_hat1" valueReference="31" description="Estimate of theta1 = dK/m, the spring stiffness beyond the nominal per unit mass (1/s2)." causality="output" variability="discrete" initial="calculated" unit="1/s2"/>
+    <Float64 name="theta_hat2" valueReference="32" description="Estimate of theta2 = dB/m, the viscous friction beyond the nominal per unit mass (1/s)." causality="output" variability="discrete" initial="calculated" unit="1/s"/>
+    <Int32 name="barrier_flags" valueReference="33" description="Barriers left at the last sample: bit 0 z1 (or the reference outside the constraint), bit 1 z2, bit 2 z3; 0 = all inside." causality="local" variability="discrete" initial="calculated"/>
+    <Float64 name="k1" valueReference="34" description="Step-1 gain k1 (1/s)." causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0.0" max="10000.0" start="2.0"/>
+    <Float64 name="k2" valueReference="35" description="Step-2 gain k2 (1/s)." causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0.0" max="10000.0" start="3.0"/>
+    <Float64 name="k3" valueReference="36" description="Step-3 gain k3 (1/s)." causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0.0" max="10000.0" start="3.0"/>
+    <Float64 name="beta1" valueReference="37" description="beta1 of k1^u(t) = sqrt((dk_a1/k_a1)^2 + (dk_b1/k_b1)^2 + beta1), eq. (13) (1/s2)." causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="1e-6" max="100000000.0" start="5.0"/>
+    <Float64 name="beta2" valueReference="38" description="beta2 of k2^u, eq. (13) (1/s2)." causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="1e-6" max="100000000.0" start="7.0"/>
+    <Float64 name="beta3" valueReference="39" description="beta3 of k3^u, eq. (13) (1/s2)." causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="1e-6" max="100000000.0" start="7.0"/>
+    <Int32 name="p" valueReference="40" description="Barrier exponent p of eq. (15), a positive integer." causality="parameter" variability="fixed" initial="exact" min="1" max="4" start="2"/>
+    <Float64 name="gamma1" valueReference="41" description="Adaptation gain Gamma_11 for theta1 (1/s4)." causality="parameter" variability="tunable" initial="exact" unit="1/s4" min="0.0" max="1000000000000.0" start="3.0"/>
+    <Float64 name="gamma2" valueReference="42" description="Adaptation gain Gamma_22 for theta2 (1/s2)." causality="parameter" variability="tunable" initial="exact" unit="1/s2" min="0.0" max="1000000000000.0" start="2.0"/>
+    <Float64 name="theta1_max" valueReference="43" description="Projection bound |theta_hat1| &lt;= theta1_max (1/s2)." causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0.0" max="1000000000000.0" start="10000.0"/>
+    <Float64 name="theta2_max" valueReference="44" description="Projection bound |theta_hat2| &lt;= theta2_max (1/s)." causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000000000.0" start="25.0"/>
+    <Float64 name="kcl_a" valueReference="45" description="Constant part a of the lower constraint k_c^l(t) = a + b sin(w t) (m)." causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="-0.06"/>
+    <Float64 name="kcl_b" valueReference="46" description="Amplitude b of the lower constraint (m)." causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.04"/>
+    <Float64 name="kcu_a" valueReference="47" description="Constant part a of the upper constraint k_c^u(t) = a + b sin(w t) (m)." causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.08"/>
+    <Float64 name="kcu_b" valueReference="48" description="Amplitude b of the upper constraint (m)." causality="parameter" variability="fixed" initial="exact" unit="m" min="-10.0" max="10.0" start="0.04"/>
+    <Float64 name="kc_omega" valueReference="49" description="Angular frequency w of both constraints (rad/s)." causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" max="100000.0" start="15.707963267948966"/>
+    <Float64 name="z2_max" valueReference="50" description="Half-width of the barrier on z2 = y_dot - alpha1 (m/s)." causality="parameter" variability="fixed" initial="exact" unit="m/s" min="1e-6" max="1000.0" start="1.0"/>
+    <Float64 name="z3_max" valueReference="51" description="Half-width of the barrier on z3 = p_load - alpha2 (Pa)." causality="parameter" variability="fixed" initial="exact" unit="Pa" min="1.0" max="1000000000.0" start="21000000.0"/>
+    <Float64 name="time" valueReference="52" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="7" dependencies=""/>
+    <Output valueReference="8" dependencies=""/>
+    <Output valueReference="9" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <InitialUnknown valueReference="7" dependencies="0 1 2 3 4 5 6 15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+    <InitialUnknown valueReference="8" dependencies="0 4 15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+    <InitialUnknown valueReference="9" dependencies="0 1 2 3 4 5 6 15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+    <InitialUnknown valueReference="28" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+    <InitialUnknown valueReference="29" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+    <InitialUnknown valueReference="30" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+    <InitialUnknown valueReference="31" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+    <InitialUnknown valueReference="32" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+  </ModelStructure>
+</fmiModelDescription>
