@@ -1,14 +1,13 @@
 """The FMI 3.0 FMUs in dist/fmi3/ through fmpy: every one validates and simulates, its outputs
-are bit-identical to its FMI 2.0 twin's in dist/, and a closed-loop scenario stepped by a small
-in-test master gives bit-identical signals with the FMI 3.0 and the FMI 2.0 FMUs (the harness
-master, ``excavator_fmu.master``, drives FMI 2.0 only)."""
+are bit-identical to its FMI 2.0 twin's in dist/, and every scenario of dist/, stepped by a small
+in-test master for its first communication steps, gives bit-identical signals with the FMI 3.0
+and the FMI 2.0 FMUs (the harness master, ``excavator_fmu.master``, drives FMI 2.0 only)."""
 
 from __future__ import annotations
 
 import json
 import shutil
 import tempfile
-from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -80,7 +79,18 @@ def test_validates_and_simulates_like_fmi2(dist: Path, fmu3: Path | None) -> Non
 
 # --- a closed loop, FMI 3.0 against FMI 2.0 ---------------------------------------------------
 
-SCENARIOS = {"servo_sine_pid": 0.4, "boom003_sine_pid": 0.4}  # id -> simulated seconds
+CLOSED_LOOP_STEPS = 300  # communication steps of each scenario, from its start
+
+
+def scenario_ids() -> list[str]:
+    """Every scenario in dist/ (a ``<id>.json`` with components and connections)."""
+    d = dist_dir()
+    ids = []
+    for p in sorted(d.glob("*.json")) if d.is_dir() else []:
+        data = json.loads(p.read_text())
+        if "fmus" in data and "connections" in data:
+            ids.append(data["id"])
+    return ids
 
 
 class Component:
@@ -104,7 +114,7 @@ class Component:
             self.slave.setupExperiment(startTime=start)
             self.slave.enterInitializationMode()
 
-    def set(self, name: str, value: float) -> None:
+    def set(self, name: str, value: float | str) -> None:
         vr, kind, s = [self.vr[name]], self.kind[name], self.slave
         if kind in ("Real", "Float64"):
             (s.setFloat64 if self.version == 3 else s.setReal)(vr, [float(value)])
@@ -112,6 +122,8 @@ class Component:
             (s.setInt32 if self.version == 3 else s.setInteger)(vr, [int(value)])
         elif kind == "Boolean":
             s.setBoolean(vr, [bool(value)])
+        elif kind == "String":
+            s.setString(vr, [str(value)])
         else:
             raise AssertionError(f"{name}: {kind} parameters are not used here")
 
@@ -129,8 +141,9 @@ class Component:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-def run_scenario(sc: dict, dist: Path, version: int, seconds: float) -> np.ndarray:
-    """Gauss-Seidel in the scenario's coupling order, every source value recorded each step."""
+def run_scenario(sc: dict, dist: Path, version: int, steps: int) -> np.ndarray:
+    """Gauss-Seidel in the scenario's coupling order, every connected source value recorded
+    after each of ``steps`` communication steps."""
     folder = dist / "fmi3" if version == 3 else dist
     start, h = float(sc["start_time"]), float(sc["step"])
     comps = {n: Component(n, require(folder / f), version, start) for n, f in sc["fmus"].items()}
@@ -143,7 +156,7 @@ def run_scenario(sc: dict, dist: Path, version: int, seconds: float) -> np.ndarr
         links = [(s.split(".", 1), t.split(".", 1)) for s, t in sc["connections"]]
         rows = []
         t = start
-        for _ in range(round(seconds / h)):
+        for _ in range(steps):
             for name in sc["coupling_order"]:
                 for (sc_, sv), (tc, tv) in links:
                     if tc == name:
@@ -157,20 +170,30 @@ def run_scenario(sc: dict, dist: Path, version: int, seconds: float) -> np.ndarr
             c.close()
 
 
-@pytest.fixture(scope="module")
-def scenario_runs(dist: Path) -> Iterator[Callable[[str], tuple[np.ndarray, np.ndarray]]]:
-    def runs(sid: str) -> tuple[np.ndarray, np.ndarray]:
-        sc = json.loads(require(dist / f"{sid}.json").read_text())
-        seconds = SCENARIOS[sid]
-        return run_scenario(sc, dist, 2, seconds), run_scenario(sc, dist, 3, seconds)
-    yield runs
+def test_every_scenario_is_found(dist: Path) -> None:
+    assert len(scenario_ids()) >= 2 and "servo_sine_pid" in scenario_ids()
 
 
-@pytest.mark.parametrize("sid", sorted(SCENARIOS))
-def test_closed_loop_is_bit_identical_to_fmi2(
-        scenario_runs: Callable[[str], tuple[np.ndarray, np.ndarray]], sid: str) -> None:
-    fmi2, fmi3 = scenario_runs(sid)
-    assert fmi2.shape == fmi3.shape and fmi2.shape[0] > 100
+@pytest.mark.parametrize("sid", scenario_ids() or ["none"])
+def test_closed_loop_is_bit_identical_to_fmi2(dist: Path, sid: str) -> None:
+    sc = json.loads(require(dist / f"{sid}.json").read_text())
+    fmi2 = run_scenario(sc, dist, 2, CLOSED_LOOP_STEPS)
+    fmi3 = run_scenario(sc, dist, 3, CLOSED_LOOP_STEPS)
+    assert fmi2.shape == fmi3.shape == (CLOSED_LOOP_STEPS, len(sc["connections"]))
     # The loop moves (a constant trajectory would compare equal for the wrong reason).
     assert np.all(np.isfinite(fmi2)) and np.ptp(fmi2, axis=0).max() > 0
+    assert same_bits(fmi2, fmi3), np.argwhere(fmi2 != fmi3)[:5]
+
+
+# Whole runs, start to stop time: the same signals, so the same metrics.
+FULL_RUNS = ("servo_sine_pid", "boom003_sine_pid")
+
+
+@pytest.mark.parametrize("sid", FULL_RUNS)
+def test_whole_run_is_bit_identical_to_fmi2(dist: Path, sid: str) -> None:
+    sc = json.loads(require(dist / f"{sid}.json").read_text())
+    steps = round((float(sc["stop_time"]) - float(sc["start_time"])) / float(sc["step"]))
+    fmi2 = run_scenario(sc, dist, 2, steps)
+    fmi3 = run_scenario(sc, dist, 3, steps)
+    assert fmi2.shape[0] == steps > CLOSED_LOOP_STEPS
     assert same_bits(fmi2, fmi3), np.argwhere(fmi2 != fmi3)[:5]
