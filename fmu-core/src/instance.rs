@@ -1,4 +1,5 @@
-//! One FMU instance and the implementations of the 34 FMI 2.0 functions.
+//! One FMU instance and the implementations of the 34 FMI 2.0 functions (the FMI 3.0 ones,
+//! over the same instance, are in [`fmi3`]).
 //!
 //! Every function here is generic over the [`Model`]; [`export_fmu!`](crate::export_fmu)
 //! instantiates them once per library. Each one:

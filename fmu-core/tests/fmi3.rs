@@ -648,3 +648,31 @@ fn the_fmi3_description_matches_the_fmi2_one() {
     assert_eq!(unknowns3("InitialUnknown"), unknowns2("InitialUnknowns"));
     assert!(!unknowns3("InitialUnknown").is_empty());
 }
+
+#[test]
+fn debug_logging_selects_categories() {
+    let f = Fmu3::new();
+    // SAFETY: a live instance; arrays of the lengths given.
+    unsafe {
+        let unknown = [c"logNothing".as_ptr()];
+        assert_eq!(
+            fmi3SetDebugLogging(f.c, true, 1, unknown.as_ptr()),
+            fmi3Error
+        );
+        let events = [c"logEvents".as_ptr()];
+        assert_eq!(fmi3SetDebugLogging(f.c, true, 1, events.as_ptr()), fmi3OK);
+    }
+    assert!(f
+        .sink
+        .has(fmi3Error, &["unknown log category 'logNothing'"]));
+    f.sink.take();
+    assert_eq!(f.enter(), fmi3OK);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, fmi3OK);
+    let log = f.sink.take();
+    assert!(
+        log.iter()
+            .any(|(s, c, m)| *s == fmi3OK && c == "logEvents" && m.contains("initialised")),
+        "{log:?}"
+    );
+}

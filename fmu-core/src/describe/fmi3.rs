@@ -1,6 +1,6 @@
 //! The FMI 3.0 `modelDescription.xml`, from the same declaration as the FMI 2.0 one.
 //!
-//! What is the same as in FMI 2.0 ([`super::model_description_with`]): every declared variable
+//! What is the same as in FMI 2.0 ([`crate::describe::model_description_with`]): every declared variable
 //! with its FMI 2.0 value reference, name, description, causality, variability, `initial`,
 //! start, unit, range and nominal; the units with their base-unit exponents and display units;
 //! the log categories; the default experiment; and the `ModelStructure` with the same
@@ -27,7 +27,7 @@ use super::*;
 use crate::instance::fmi3::{fmi3_type_name, time_value_reference};
 
 /// The complete FMI 3.0 `modelDescription.xml` of a model whose resource files are in
-/// `resources` (see [`super::model_description_with`]).
+/// `resources` (see [`crate::describe::model_description_with`]).
 pub fn model_description_with<M: Model>(resources: Option<&std::path::Path>) -> String {
     let decls = <M::Var as VariableSet>::DECLS;
     description_with(&M::INFO, decls, &initial_input_dependencies::<M>(resources))

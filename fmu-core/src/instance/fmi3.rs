@@ -1,10 +1,10 @@
-//! The FMI 3.0 Co-Simulation functions, over the same [`Instance`] as the FMI 2.0 ones.
+//! The FMI 3.0 Co-Simulation functions, over the same [`crate::instance::Instance`] as the FMI 2.0 ones.
 //!
-//! An FMI 3.0 instance is an [`Instance`] made by `fmi3InstantiateCoSimulation`, with the FMI
+//! An FMI 3.0 instance is an [`crate::instance::Instance`] made by `fmi3InstantiateCoSimulation`, with the FMI
 //! 3.0 tag and the host's `logMessage`. Everything else is shared with FMI 2.0: the values, the
 //! model, the value checks, the FMU states and their serialised format (a state serialised
 //! through one API deserialises through the other). The FMI 3.0 states map onto
-//! [`MachineState`]:
+//! [`crate::instance::MachineState`]:
 //!
 //! | FMI 3.0 | here |
 //! |---|---|
@@ -22,7 +22,7 @@
 //!
 //! Value references are the FMI 2.0 ones (the declaration's position); FMI 3.0 requires an
 //! independent variable, `time`, which gets the next free value reference
-//! ([`time_value_reference`]) and reads as the current communication point.
+//! ([`crate::instance::fmi3::time_value_reference`]) and reads as the current communication point.
 
 use super::*;
 use crate::ffi3::*;
@@ -362,7 +362,7 @@ pub unsafe fn reset<M: Model>(c: fmi3Instance) -> fmi3Status {
     unsafe { reset_api::<M>(Api::Fmi3, "fmi3Reset", c) }
 }
 
-/// `fmi3GetFloat64`: the declared Float64 variables, and `time` ([`time_value_reference`]).
+/// `fmi3GetFloat64`: the declared Float64 variables, and `time` ([`crate::instance::fmi3::time_value_reference`]).
 ///
 /// # Safety
 /// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
