@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" instantiationToken="{b35a2ddf-8d5d-811c-dcbb-de1c9ac99d6c}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Seed 001 prescribed performance + RBF + actor-critic compensator (C3)" instantiationToken="{b3bc9b96-8d91-83bf-c0e9-1127c6684406}" description="Controller C3 of seed 001: C2 (eqs. (10)-(29)) plus the actor-critic disturbance compensator F_D of Sec. 3.4, eqs. (30)-(49), with offline weights from the FMU&apos;s resources and optional online adaptation" generationTool="fmu-core 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="manip001_ac" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -143,16 +143,17 @@
       <Start value="weights.json"/>
     </String>
     <Boolean name="adapt_online" valueReference="81" description="Online adaptation of the actor and critic, eqs. (42)-(49); false = frozen offline weights." causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="h_c" valueReference="82" description="Critic learning step h_c (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="10.0" start="0.01"/>
-    <Float64 name="h_a" valueReference="83" description="Actor learning step h_a (Sec. 5: 0.01)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="10.0" start="0.01"/>
+    <Float64 name="h_c" valueReference="82" description="Critic learning step h_c of the online adaptation (Sec. 5 prints 0.01 for its own, unprinted scaling; see the module documentation)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="10.0" start="1e-7"/>
+    <Float64 name="h_a" valueReference="83" description="Actor learning step h_a of the online adaptation (Sec. 5 prints 0.01)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="10.0" start="1e-7"/>
     <Float64 name="lambda" valueReference="84" description="Discount factor lambda, 0 &lt; lambda &lt; 1 (Sec. 5: 0.9)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="0.999" start="0.9"/>
-    <Float64 name="m_z1" valueReference="85" description="Stage-cost weight of z1^2 (z1 in deg), eq. (31)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="1.0"/>
-    <Float64 name="m_z2" valueReference="86" description="Stage-cost weight of z2^2 (z2 in deg/s)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="0.001"/>
-    <Float64 name="m_z3" valueReference="87" description="Stage-cost weight of z3^2 (z3 in kN)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="0.001"/>
-    <Float64 name="p_u" valueReference="88" description="Stage-cost weight P of u^2 (u in V)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="1e-5"/>
-    <Float64 name="fd_ramp" valueReference="89" description="Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none." causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="100.0" start="2.0"/>
-    <Float64 name="fd_max" valueReference="90" description="Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor&apos;s output o." causality="parameter" variability="fixed" initial="exact" unit="V" min="1e-6" max="10.0" start="0.02"/>
-    <Float64 name="time" valueReference="91" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="m_z1" valueReference="85" description="Stage-cost weight of z1^2 (z1 in deg), eq. (31)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="100.0"/>
+    <Float64 name="m_z2" valueReference="86" description="Stage-cost weight of z2^2 (z2 in deg/s)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="0.1"/>
+    <Float64 name="m_z3" valueReference="87" description="Stage-cost weight of z3^2 (z3 in kN)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="0.1"/>
+    <Float64 name="p_u" valueReference="88" description="Stage-cost weight P of u^2 (u in V)." causality="parameter" variability="tunable" initial="exact" min="0.0" max="1000000000.0" start="0.001"/>
+    <Float64 name="e_ref" valueReference="89" description="Scale (deg) of the angle error e1 in x_a: the feature is e1 / e_ref." causality="parameter" variability="fixed" initial="exact" min="1e-6" max="1000.0" start="0.1"/>
+    <Float64 name="fd_ramp" valueReference="90" description="Time constant (s) of the fade-in 1 - exp(-t / fd_ramp) of F_D from the start; 0 = none." causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="100.0" start="2.0"/>
+    <Float64 name="fd_max" valueReference="91" description="Largest compensation |F_D| (V): fd_max tanh(o / fd_max) of the actor&apos;s output o." causality="parameter" variability="fixed" initial="exact" unit="V" min="1e-6" max="10.0" start="0.02"/>
+    <Float64 name="time" valueReference="92" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="14" dependencies=""/>
@@ -175,25 +176,25 @@
     <Output valueReference="77" dependencies=""/>
     <Output valueReference="78" dependencies=""/>
     <Output valueReference="79" dependencies=""/>
-    <InitialUnknown valueReference="14" dependencies="0 1 3 4 6 7 8 9 10 11 38 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="15" dependencies="0 1 3 4 6 7 8 9 12 13 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="16" dependencies="0 6 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="17" dependencies="3 7 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="22" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="23" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="24" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="25" dependencies="0 1 6 8 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="26" dependencies="3 4 7 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="27" dependencies="0 1 3 4 6 7 8 9 10 11 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="28" dependencies="0 1 3 4 6 7 8 9 12 13 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="29" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="30" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="31" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="32" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="37" dependencies="0 3 6 7 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="76" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="77" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="78" dependencies="0 1 3 4 6 7 8 9 10 11 12 13 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
-    <InitialUnknown valueReference="79" dependencies="0 1 3 4 6 7 8 9 10 11 12 13 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90"/>
+    <InitialUnknown valueReference="14" dependencies="0 1 3 4 6 7 8 9 10 11 38 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="15" dependencies="0 1 3 4 6 7 8 9 12 13 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="16" dependencies="0 6 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="17" dependencies="3 7 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="22" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="23" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="24" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="25" dependencies="0 1 6 8 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="26" dependencies="3 4 7 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="27" dependencies="0 1 3 4 6 7 8 9 10 11 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="28" dependencies="0 1 3 4 6 7 8 9 12 13 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="29" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="30" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="31" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="32" dependencies="0 1 3 4 6 7 8 9 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="37" dependencies="0 3 6 7 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="76" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="77" dependencies="40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="78" dependencies="0 1 3 4 6 7 8 9 10 11 12 13 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
+    <InitialUnknown valueReference="79" dependencies="0 1 3 4 6 7 8 9 10 11 12 13 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 80 81 82 83 84 85 86 87 88 89 90 91"/>
   </ModelStructure>
 </fmiModelDescription>
