@@ -55,13 +55,13 @@ mod tests {
             s.validate(&models).unwrap();
         }
         let count = |seed: &str| scenarios.iter().filter(|s| s.seed == seed).count();
-        // 000: 3 controllers x (disturbed, nominal) + SSA + 3 x 2 paper poses; 001: 4 x 2;
-        // 002: 6 servo + 8 swaps; 003: 3; 004: 2 x 3 x 5 + 6 swaps.
+        // 000: 3 controllers x (disturbed, nominal) + SSA + 3 x 2 paper poses; 001: 4 x 2 and
+        // the disturbed loop's 3; 002: 6 servo + 8 swaps; 003: 3; 004: 2 x 3 x 5 + 6 swaps.
         assert_eq!(
             ["000", "001", "002", "003", "004"].map(count),
-            [13, 8, 14, 3, 36]
+            [13, 11, 14, 3, 36]
         );
-        assert_eq!(scenarios.len(), 74);
+        assert_eq!(scenarios.len(), 77);
     }
 
     /// The scaling rule of the seed-002 multi-sine (see its file): the largest power of ten
