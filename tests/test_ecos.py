@@ -55,7 +55,13 @@ RULE_TRENCH = ("under the valve-bandwidth rule the rig TSBLF's joints agree betw
 # (reason, measured worst relative difference). A scenario here must still part, by about its
 # recorded figure (within a factor FACTOR: the parting is an amplified last-bit difference,
 # so its size is known to an order of magnitude, not to a digit).
+C3_LOST = ("seed 001's C3 loses the loop in a Jacobi master (one step of delay on every "
+           "connection: on the disturbed sines mean |e| 0.19 / 0.49 rad in libcosim, measured "
+           "after its retraining) and with the Sec. 5 sensor noise (docs/controllers.md, 'Seed "
+           "001 C3'); lost loops part between masters")
 DISAGREE: dict[str, tuple[str, float]] = {
+    "manip001_dist_ac": (C3_LOST, 0.0043),
+    "manip001_rig_ac": (C3_LOST, 0.024),
     # The rig trench under the valve-bandwidth rule (issue 20): the TLBLF and SMC agree; the
     # TSBLF's network estimate of the boom's force rate parts by a few 1e-3 (measured after the
     # rule, which made the runs agree to 2e-6 rad on every joint).
@@ -77,6 +83,8 @@ FACTOR = 3.0
 # within AGREEMENT; the same loops part as between ecos and libcosim. Measured worst relative
 # difference, as above.
 IN_PROCESS_DISAGREE: dict[str, tuple[str, float]] = {
+    "manip001_dist_ac": (C3_LOST, 0.0065),
+    "manip001_rig_ac": (C3_LOST, 0.0039),
     "excavator000_trench_tsblf_nominal": (RULE_TRENCH, 0.0013),
     "excavator000_trench_ssa_tsblf": (RULE_TRENCH, 0.0013),
     "excavator000_trench_paper_tlblf": (BLF_TRENCH, 0.0065),

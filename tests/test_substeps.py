@@ -31,6 +31,9 @@ _FL_NN = ("seed 004's network-compensated feedback linearisation: its command fo
 
 # (scenario, metric prefix): (largest measured relative difference, reason). Measured with
 # the default rel_tol 1e-7 on 25 Dec 2026.
+_LOST = ("C3 with the Sec. 5 sensor noise loses the loop (manip001_sine_noise's records, "
+         "docs/controllers.md, 'Seed 001 C3'): the metrics of a lost loop follow the sub-steps' "
+         "rounding")
 RECORDED: dict[tuple[str, str], tuple[float, str]] = {
     ("cyl004_sine_20c_fl_nn", "y.command_"): (0.60, _FL_NN),
     ("cyl004_sine_20c_fl_nn", "y.relative_rmse"): (0.0052, _FL_NN),
@@ -47,6 +50,9 @@ RECORDED: dict[tuple[str, str], tuple[float, str]] = {
     ("excavator000_trench_paper_tsblf", "q_boom"): (0.013, _CHATTER),
     ("excavator000_trench_paper_tsblf", "q_bucket_transient.command_reversals"): (0.0087,
                                                                                  _CHATTER),
+    ("manip001_rig_ac", "q2.mean_abs_error"): (0.0079, _LOST),
+    ("manip001_rig_ac", "q2.std_error"): (0.0067, _LOST),
+    ("manip001_rig_ac_frozen", "q1.error_range"): (0.022, _LOST),
     ("excavator000_trench_tsblf_nominal", "q_bucket_transient.command_variation"): (
         0.0051, ("the rig TSBLF on the nominal plant: its valve commands' variation in the "
                  "transient moves 0.50 % against the 0.5 % floor (the boom's transient "
