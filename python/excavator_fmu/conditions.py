@@ -174,6 +174,30 @@ def summary(dist: Path, results: Path) -> str:
         keys = [c["key"] for c in rres["checks"]]
         lines.append(f"| `{paper.id}` / `{rigf.id}` | {_held(paper, keys, pstatus)} | "
                      f"{_held(paper, keys, rstatus)} |")
+    return "\n".join(lines) + "\n\n" + ratios(dist, results)
+
+
+def ratios(dist: Path, results: Path) -> str:
+    """The README's second table: every ratio claim with the paper's figure, ours under the
+    paper's assumptions and ours on the rig (the median over the draws), each marked when it
+    holds: by how much one controller beats another, next to what the paper says."""
+    lines = ["By how much, for every ratio claim (the paper's figure; ours under its assumptions; "
+             "ours on the rig, the median over the draws; * where the claim holds):", "",
+             "| comparison | ratio | paper | ours, paper | ours, rig median |",
+             "|---|---|---|---|---|"]
+    for paper, rigf in pairs(dist):
+        pres = json.loads((results / f"{paper.id}.json").read_text())
+        rres = json.loads((results / f"{rigf.id}.json").read_text())
+        pstatus, rstatus = statuses(paper, pres), statuses(rigf, rres)
+        pvalues = {c["key"]: c["value"] for c in pres["checks"]}
+        for r in paper.ratios:
+            rc = next((c for c in rres["checks"] if c["key"] == r.key), None)
+            if rc is None or r.key not in pvalues:
+                continue
+            mark = {k: "*" if st.get(r.key) == "holds" else ""
+                    for k, st in (("p", pstatus), ("r", rstatus))}
+            lines.append(f"| `{paper.id}` | {claim_name(paper, r.key)} | {r.paper:.3g} | "
+                         f"{pvalues[r.key]:.3g}{mark['p']} | {rc['statistic']:.3g}{mark['r']} |")
     return "\n".join(lines) + "\n"
 
 
