@@ -471,7 +471,7 @@ impl Model for Manip001Ac {
             step_size: 1e-3,
             tolerance: 1e-6,
         },
-        state_version: 2,
+        state_version: 3,
         documentation: "u = C2's command (27) + F_D (30), |F_D| < fd_max = 0.02 V. Stage cost \
             delta = sum over joints of Z^T M Z + P u^2, Z = [z1 deg, z2 deg/s, z3 kN], M = \
             diag(100, 0.1, 0.1), P = 1e-3 (31). Critic Q(x_c), x_c = [x_a, (u - F_D)/10, \
