@@ -10,7 +10,7 @@
 
 use crate::describe::LOG_CATEGORIES;
 use crate::ffi::*;
-use crate::instance::{self, new_instance, LogSink, Logger};
+use crate::instance::{self, new_instance, Api, LogSink, Logger};
 use crate::model::Model;
 use crate::vars::{Var, VariableSet};
 use std::ffi::CString;
@@ -91,7 +91,14 @@ impl<M: Model> Hosted<M> {
         let guid = crate::vars::guid(M::INFO.identifier, <M::Var as VariableSet>::DECLS);
         let resources = resources.map(|p| Ok(p.to_path_buf()));
         let made = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            new_instance::<M>(log, name, fmi2CoSimulation, Some(&guid), resources)
+            new_instance::<M>(
+                Api::Fmi2,
+                log,
+                name,
+                fmi2CoSimulation,
+                Some(&guid),
+                resources,
+            )
         }));
         match made {
             Ok(Some(inst)) => Ok(Hosted {

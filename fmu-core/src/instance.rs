@@ -82,7 +82,9 @@ const fn states(list: &[MachineState]) -> Allowed {
 }
 
 // Allowed states per function, from the standard's co-simulation state table.
-const ALLOW_DEBUG_LOGGING: Allowed = states(&[
+/// Every state but `Fatal` (also where an unsupported FMI 3.0 function is answered with "not
+/// supported").
+const ALLOW_ALIVE: Allowed = states(&[
     S::Instantiated,
     S::InitializationMode,
     S::StepComplete,
@@ -92,6 +94,7 @@ const ALLOW_DEBUG_LOGGING: Allowed = states(&[
     S::Terminated,
     S::Error,
 ]);
+const ALLOW_DEBUG_LOGGING: Allowed = ALLOW_ALIVE;
 const ALLOW_SETUP: Allowed = states(&[S::Instantiated]);
 const ALLOW_ENTER_INIT: Allowed = states(&[S::Instantiated]);
 const ALLOW_EXIT_INIT: Allowed = states(&[S::InitializationMode]);
@@ -959,36 +962,53 @@ pub unsafe fn instantiate<M: Model>(
             enabled: vec![logging_on != fmi2False; LOG_CATEGORIES.len()],
             sink: None,
         };
-        // SAFETY: as for the name.
-        let guid = unsafe { c_str(fmu_guid) }.map(|g| g.to_string_lossy().into_owned());
-        // SAFETY: as for the name.
-        let resources = unsafe { c_str(resource_location) }
-            .map(|loc| resource_path(&loc.to_string_lossy()).map_err(|e| e.to_string()));
-        match new_instance::<M>(log, &name_text, fmu_type, guid.as_deref(), resources) {
-            Some(inst) => Box::into_raw(inst).cast(),
-            None => ptr::null_mut(),
+        // SAFETY: the standard requires NUL-terminated strings (or NULL, handled).
+        unsafe {
+            instantiate_rest::<M>(
+                Api::Fmi2,
+                log,
+                &name_text,
+                fmu_type,
+                fmu_guid,
+                resource_location,
+            )
         }
     }));
     result.unwrap_or(ptr::null_mut())
 }
 
-/// The checks and construction of `fmi2Instantiate` after its C arguments are read: the
-/// instance, or `None` after logging why not. `resources` is the resource folder, or why the
-/// resource location gave none. Shared by [`instantiate`] and the in-process [`crate::host`].
-pub(crate) fn new_instance<M: Model>(
+/// The end of `fmi2Instantiate` and `fmi3InstantiateCoSimulation`, after the name and the
+/// logger: reads the GUID (instantiation token) and the resource location, then
+/// [`new_instance`]; the instance handle, or NULL.
+///
+/// # Safety
+/// `token` and `resource_location` must be NULL or NUL-terminated.
+unsafe fn instantiate_rest<M: Model>(
+    api: Api,
     log: Logger,
     name_text: &str,
     fmu_type: fmi2Type,
-    guid: Option<&str>,
-    resources: Option<Result<PathBuf, String>>,
-) -> Option<Box<Instance<M>>> {
-    new_instance_api(Api::Fmi2, log, name_text, fmu_type, guid, resources)
+    token: fmi2String,
+    resource_location: fmi2String,
+) -> fmi2Component {
+    // SAFETY: the caller guarantees a NUL-terminated string (or NULL, handled).
+    let guid = unsafe { c_str(token) }.map(|g| g.to_string_lossy().into_owned());
+    // SAFETY: as for the token.
+    let resources = unsafe { c_str(resource_location) }
+        .map(|loc| resource_path(&loc.to_string_lossy()).map_err(|e| e.to_string()));
+    match new_instance::<M>(api, log, name_text, fmu_type, guid.as_deref(), resources) {
+        Some(inst) => Box::into_raw(inst).cast(),
+        None => ptr::null_mut(),
+    }
 }
 
-/// [`new_instance`] for either API: the FMI 3.0 one names `fmi3InstantiateCoSimulation` and
-/// the instantiation token in its messages (the same hash as the FMI 2.0 GUID) and tags the
-/// instance as an FMI 3.0 one.
-pub(crate) fn new_instance_api<M: Model>(
+/// The checks and construction of `fmi2Instantiate` after its C arguments are read: the
+/// instance, or `None` after logging why not. `resources` is the resource folder, or why the
+/// resource location gave none. Shared by [`instantiate`], the in-process [`crate::host`] and
+/// `fmi3InstantiateCoSimulation`: for [`Api::Fmi3`] the messages name
+/// `fmi3InstantiateCoSimulation` and the instantiation token (the same hash as the FMI 2.0
+/// GUID), and the instance is tagged as an FMI 3.0 one.
+pub(crate) fn new_instance<M: Model>(
     api: Api,
     log: Logger,
     name_text: &str,

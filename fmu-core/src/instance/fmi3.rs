@@ -37,18 +37,6 @@ fn time_vr<M: Model>() -> u32 {
     time_value_reference(decls::<M>())
 }
 
-/// Every state but `Fatal`: where an unsupported function is answered with "not supported".
-const ALLOW_ALIVE: Allowed = states(&[
-    S::Instantiated,
-    S::InitializationMode,
-    S::StepComplete,
-    S::StepInProgress,
-    S::StepFailed,
-    S::StepCanceled,
-    S::Terminated,
-    S::Error,
-]);
-
 /// Every variable of these FMUs is a scalar: one value per value reference.
 fn check_scalar_count(n_vr: usize, n_values: usize) -> Result<(), String> {
     if n_vr == n_values {
@@ -204,22 +192,16 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             );
             return ptr::null_mut();
         }
-        // SAFETY: as for the name.
-        let token = unsafe { c_str(instantiation_token) }.map(|g| g.to_string_lossy().into_owned());
-        // SAFETY: as for the name.
-        let resources = unsafe { c_str(resource_path) }.map(|loc| {
-            crate::resource::resource_path(&loc.to_string_lossy()).map_err(|e| e.to_string())
-        });
-        match new_instance_api::<M>(
-            Api::Fmi3,
-            log,
-            &name_text,
-            fmi2CoSimulation,
-            token.as_deref(),
-            resources,
-        ) {
-            Some(inst) => Box::into_raw(inst).cast(),
-            None => ptr::null_mut(),
+        // SAFETY: the standard requires NUL-terminated strings (or NULL, handled).
+        unsafe {
+            instantiate_rest::<M>(
+                Api::Fmi3,
+                log,
+                &name_text,
+                fmi2CoSimulation,
+                instantiation_token,
+                resource_path,
+            )
         }
     }));
     result.unwrap_or(ptr::null_mut())
@@ -362,179 +344,139 @@ pub unsafe fn reset<M: Model>(c: fmi3Instance) -> fmi3Status {
     unsafe { reset_api::<M>(Api::Fmi3, "fmi3Reset", c) }
 }
 
-/// `fmi3GetFloat64`: the declared Float64 variables, and `time` ([`crate::instance::fmi3::time_value_reference`]).
+/// The part every FMI 3.0 get and set function shares: the state check, `nValues` against the
+/// value references, the value-reference array; then `body` on the instance and the value
+/// references (it makes the value array itself, of its own type and mutability).
 ///
 /// # Safety
-/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
-pub unsafe fn get_float64<M: Model>(
+/// See [`with_instance`]; `vr` must hold `nvr` elements.
+unsafe fn with_values<M: Model>(
     c: fmi3Instance,
+    func: &str,
+    allowed: Allowed,
     vr: *const fmi3ValueReference,
     nvr: usize,
-    values: *mut fmi3Float64,
     n_values: usize,
+    body: impl FnOnce(&mut Instance<M>, &[fmi3ValueReference]) -> Result<fmi3Status, String>,
 ) -> fmi3Status {
     // SAFETY: forwarded conditions.
     unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3GetFloat64", ALLOW_GET, |inst| {
+        with_api::<M>(Api::Fmi3, c, func, allowed, |inst| {
             check_scalar_count(nvr, n_values)?;
             let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let out = c_slice_mut(values, nvr, "the value array")?;
-            let time = time_vr::<M>();
-            if !vrs.contains(&time) {
-                return inst.get(vrs, out, Kind::Real, real_of);
+            body(inst, vrs)
+        })
+    }
+}
+
+/// The get and set functions of the types these FMUs have: one C signature per type, the same
+/// but for the value type, each over [`with_values`]. `get` functions fill a `*mut` value
+/// array, `set` functions read a `*const` one; the body is given the instance, the value
+/// references and the values; a setter's `as` type is how its values are read (the C type
+/// itself when not given).
+macro_rules! value_access {
+    (@ptr get $t:ty) => { *mut $t };
+    (@ptr set $t:ty) => { *const $t };
+    (@allowed get) => { ALLOW_GET };
+    (@allowed set) => { ALLOW_SET };
+    (@slice get $values:expr, $n:expr) => { c_slice_mut($values, $n, "the value array") };
+    (@slice set $values:expr, $n:expr) => { c_slice($values, $n, "the value array") };
+    ($(#[doc = $doc:literal])* $mode:ident $fn:ident, $name:literal, $t:ty $(as $raw:ty)?,
+     |$inst:ident, $vrs:ident, $vals:ident| $body:expr) => {
+        $(#[doc = $doc])*
+        ///
+        /// # Safety
+        /// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
+        pub unsafe fn $fn<M: Model>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            values: value_access!(@ptr $mode $t),
+            n_values: usize,
+        ) -> fmi3Status {
+            let allowed = value_access!(@allowed $mode);
+            // SAFETY: forwarded conditions.
+            unsafe {
+                with_values::<M>(c, $name, allowed, vr, nvr, n_values, |$inst, $vrs| {
+                    let $vals = value_access!(@slice $mode values$(.cast::<$raw>())?, nvr)?;
+                    $body
+                })
             }
-            for &r in vrs.iter().filter(|&&r| r != time) {
-                Instance::<M>::check_refs(&[r], Kind::Real)?;
+        }
+    };
+}
+
+value_access!(
+    /// `fmi3GetFloat64`: the declared Float64 variables, and `time` ([`crate::instance::fmi3::time_value_reference`]).
+    get get_float64,
+    "fmi3GetFloat64",
+    fmi3Float64,
+    |inst, vrs, out| {
+        let time = time_vr::<M>();
+        if !vrs.contains(&time) {
+            return inst.get(vrs, out, Kind::Real, real_of);
+        }
+        for &r in vrs.iter().filter(|&&r| r != time) {
+            Instance::<M>::check_refs(&[r], Kind::Real)?;
+        }
+        for (slot, &r) in out.iter_mut().zip(vrs) {
+            if r == time {
+                *slot = inst.core.time;
+            } else {
+                inst.get(&[r], std::slice::from_mut(slot), Kind::Real, real_of)?;
             }
-            for (slot, &r) in out.iter_mut().zip(vrs) {
-                if r == time {
-                    *slot = inst.core.time;
-                } else {
-                    inst.get(&[r], std::slice::from_mut(slot), Kind::Real, real_of)?;
-                }
-            }
-            Ok(fmi3OK)
-        })
+        }
+        Ok(fmi3OK)
     }
-}
+);
 
-/// # Safety
-/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
-pub unsafe fn get_int32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded conditions.
-    unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3GetInt32", ALLOW_GET, |inst| {
-            check_scalar_count(nvr, n_values)?;
-            let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let out = c_slice_mut(values, nvr, "the value array")?;
-            inst.get(vrs, out, Kind::Integer, |v| match v {
-                Value::Integer(x) => *x,
-                _ => 0,
-            })
-        })
-    }
-}
+value_access!(get get_int32, "fmi3GetInt32", fmi3Int32, |inst, vrs, out| {
+    inst.get(vrs, out, Kind::Integer, |v| match v {
+        Value::Integer(x) => *x,
+        _ => 0,
+    })
+});
 
-/// # Safety
-/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
-pub unsafe fn get_boolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded conditions.
-    unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3GetBoolean", ALLOW_GET, |inst| {
-            check_scalar_count(nvr, n_values)?;
-            let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let out = c_slice_mut(values, nvr, "the value array")?;
-            inst.get(vrs, out, Kind::Boolean, |v| {
-                matches!(v, Value::Boolean(true))
-            })
-        })
-    }
-}
+value_access!(get get_boolean, "fmi3GetBoolean", fmi3Boolean, |inst, vrs, out| {
+    inst.get(vrs, out, Kind::Boolean, |v| matches!(v, Value::Boolean(true)))
+});
 
-/// The returned strings stay valid until the next `fmi3GetString` on this instance.
-///
-/// # Safety
-/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
-pub unsafe fn get_string<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3String,
-    n_values: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded conditions.
-    unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3GetString", ALLOW_GET, |inst| {
-            check_scalar_count(nvr, n_values)?;
-            let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let out = c_slice_mut(values, nvr, "the value array")?;
-            inst.get_strings(vrs, out)
-        })
-    }
-}
+value_access!(
+    /// The returned strings stay valid until the next `fmi3GetString` on this instance.
+    get get_string,
+    "fmi3GetString",
+    fmi3String,
+    |inst, vrs, out| inst.get_strings(vrs, out)
+);
 
-/// `fmi3SetFloat64`: as `fmi2SetReal` (range clamping of inputs with a warning, rejection of
-/// NaN, rollback, feedthrough); `time` cannot be set.
-///
-/// # Safety
-/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
-pub unsafe fn set_float64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded conditions.
-    unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3SetFloat64", ALLOW_SET, |inst| {
-            check_scalar_count(nvr, n_values)?;
-            let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let vals = c_slice(values, nvr, "the value array")?;
-            refuse_time::<M>(vrs)?;
-            inst.set_reals("fmi3SetFloat64", vrs, vals)
-        })
+value_access!(
+    /// `fmi3SetFloat64`: as `fmi2SetReal` (range clamping of inputs with a warning, rejection of
+    /// NaN, rollback, feedthrough); `time` cannot be set.
+    set set_float64,
+    "fmi3SetFloat64",
+    fmi3Float64,
+    |inst, vrs, vals| {
+        refuse_time::<M>(vrs)?;
+        inst.set_reals("fmi3SetFloat64", vrs, vals)
     }
-}
+);
 
-/// # Safety
-/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
-pub unsafe fn set_int32<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded conditions.
-    unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3SetInt32", ALLOW_SET, |inst| {
-            check_scalar_count(nvr, n_values)?;
-            let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let vals = c_slice(values, nvr, "the value array")?;
-            inst.set(vrs, vals, Kind::Integer, |d: &Var, x: i32| {
-                d.check_integer(x).map(|()| Value::Integer(x))
-            })
-        })
-    }
-}
+value_access!(set set_int32, "fmi3SetInt32", fmi3Int32, |inst, vrs, vals| {
+    inst.set(vrs, vals, Kind::Integer, |d: &Var, x: i32| {
+        d.check_integer(x).map(|()| Value::Integer(x))
+    })
+});
 
-/// The values are read as bytes (any non-zero byte is true), so that a host's `bool` other
-/// than 0 or 1 is never read as a Rust `bool`.
-///
-/// # Safety
-/// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements.
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded conditions.
-    unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3SetBoolean", ALLOW_SET, |inst| {
-            check_scalar_count(nvr, n_values)?;
-            let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let vals = c_slice(values.cast::<u8>(), nvr, "the value array")?;
-            inst.set(vrs, vals, Kind::Boolean, |_: &Var, x: u8| {
-                Ok(Value::Boolean(x != 0))
-            })
-        })
-    }
-}
+value_access!(
+    /// The values are read as bytes (any non-zero byte is true), so that a host's `bool` other
+    /// than 0 or 1 is never read as a Rust `bool`.
+    set set_boolean,
+    "fmi3SetBoolean",
+    fmi3Boolean as u8,
+    |inst, vrs, vals| inst.set(vrs, vals, Kind::Boolean, |_: &Var, x: u8| {
+        Ok(Value::Boolean(x != 0))
+    })
+);
 
 /// # Safety
 /// See [`with_instance`]; `vr` must hold `nvr` and `values` `n_values` elements, each NULL or
@@ -558,12 +500,18 @@ pub unsafe fn set_string<M: Model>(
     };
     // SAFETY: forwarded conditions.
     unsafe {
-        with_api::<M>(Api::Fmi3, c, "fmi3SetString", ALLOW_SET, |inst| {
-            check_scalar_count(nvr, n_values)?;
-            let vrs = c_slice(vr, nvr, "the value-reference array")?;
-            let vals = c_slice(values, nvr, "the value array")?;
-            inst.set(vrs, vals, Kind::String, conv)
-        })
+        with_values::<M>(
+            c,
+            "fmi3SetString",
+            ALLOW_SET,
+            vr,
+            nvr,
+            n_values,
+            |inst, vrs| {
+                let vals = c_slice(values, nvr, "the value array")?;
+                inst.set(vrs, vals, Kind::String, conv)
+            },
+        )
     }
 }
 
@@ -592,27 +540,27 @@ macro_rules! no_such_type {
             }
         }
     };
+    ($($type_name:literal, $t:ty: $get:ident $get_name:literal, $set:ident $set_name:literal;)*) => {
+        $(
+            no_such_type!($get, $get_name, ALLOW_GET, $type_name, (values: *mut $t, n_values: usize));
+            no_such_type!($set, $set_name, ALLOW_SET, $type_name, (values: *const $t, n_values: usize));
+        )*
+    };
 }
 
-no_such_type!(get_float32, "fmi3GetFloat32", ALLOW_GET, "Float32", (values: *mut fmi3Float32, n_values: usize));
-no_such_type!(get_int8, "fmi3GetInt8", ALLOW_GET, "Int8", (values: *mut fmi3Int8, n_values: usize));
-no_such_type!(get_uint8, "fmi3GetUInt8", ALLOW_GET, "UInt8", (values: *mut fmi3UInt8, n_values: usize));
-no_such_type!(get_int16, "fmi3GetInt16", ALLOW_GET, "Int16", (values: *mut fmi3Int16, n_values: usize));
-no_such_type!(get_uint16, "fmi3GetUInt16", ALLOW_GET, "UInt16", (values: *mut fmi3UInt16, n_values: usize));
-no_such_type!(get_uint32, "fmi3GetUInt32", ALLOW_GET, "UInt32", (values: *mut fmi3UInt32, n_values: usize));
-no_such_type!(get_int64, "fmi3GetInt64", ALLOW_GET, "Int64", (values: *mut fmi3Int64, n_values: usize));
-no_such_type!(get_uint64, "fmi3GetUInt64", ALLOW_GET, "UInt64", (values: *mut fmi3UInt64, n_values: usize));
+no_such_type! {
+    "Float32", fmi3Float32: get_float32 "fmi3GetFloat32", set_float32 "fmi3SetFloat32";
+    "Int8", fmi3Int8: get_int8 "fmi3GetInt8", set_int8 "fmi3SetInt8";
+    "UInt8", fmi3UInt8: get_uint8 "fmi3GetUInt8", set_uint8 "fmi3SetUInt8";
+    "Int16", fmi3Int16: get_int16 "fmi3GetInt16", set_int16 "fmi3SetInt16";
+    "UInt16", fmi3UInt16: get_uint16 "fmi3GetUInt16", set_uint16 "fmi3SetUInt16";
+    "UInt32", fmi3UInt32: get_uint32 "fmi3GetUInt32", set_uint32 "fmi3SetUInt32";
+    "Int64", fmi3Int64: get_int64 "fmi3GetInt64", set_int64 "fmi3SetInt64";
+    "UInt64", fmi3UInt64: get_uint64 "fmi3GetUInt64", set_uint64 "fmi3SetUInt64";
+}
 no_such_type!(get_binary, "fmi3GetBinary", ALLOW_GET, "Binary", (value_sizes: *mut usize, values: *mut fmi3Binary, n_values: usize));
-no_such_type!(get_clock, "fmi3GetClock", ALLOW_GET, "Clock", (values: *mut fmi3Clock));
-no_such_type!(set_float32, "fmi3SetFloat32", ALLOW_SET, "Float32", (values: *const fmi3Float32, n_values: usize));
-no_such_type!(set_int8, "fmi3SetInt8", ALLOW_SET, "Int8", (values: *const fmi3Int8, n_values: usize));
-no_such_type!(set_uint8, "fmi3SetUInt8", ALLOW_SET, "UInt8", (values: *const fmi3UInt8, n_values: usize));
-no_such_type!(set_int16, "fmi3SetInt16", ALLOW_SET, "Int16", (values: *const fmi3Int16, n_values: usize));
-no_such_type!(set_uint16, "fmi3SetUInt16", ALLOW_SET, "UInt16", (values: *const fmi3UInt16, n_values: usize));
-no_such_type!(set_uint32, "fmi3SetUInt32", ALLOW_SET, "UInt32", (values: *const fmi3UInt32, n_values: usize));
-no_such_type!(set_int64, "fmi3SetInt64", ALLOW_SET, "Int64", (values: *const fmi3Int64, n_values: usize));
-no_such_type!(set_uint64, "fmi3SetUInt64", ALLOW_SET, "UInt64", (values: *const fmi3UInt64, n_values: usize));
 no_such_type!(set_binary, "fmi3SetBinary", ALLOW_SET, "Binary", (value_sizes: *const usize, values: *const fmi3Binary, n_values: usize));
+no_such_type!(get_clock, "fmi3GetClock", ALLOW_GET, "Clock", (values: *mut fmi3Clock));
 no_such_type!(set_clock, "fmi3SetClock", ALLOW_SET, "Clock", (values: *const fmi3Clock));
 
 /// # Safety
@@ -734,123 +682,132 @@ macro_rules! unsupported {
             }
         }
     };
+    ($allowed:expr, $why:literal: $($fn:ident $name:literal ($($arg:ident : $t:ty),*);)*) => {
+        $(unsupported!($fn, $name, $allowed, $why, ($($arg: $t),*));)*
+    };
 }
 
-unsupported!(
-    enter_event_mode,
-    "fmi3EnterEventMode",
-    ALLOW_ALIVE,
-    "it has no event mode (hasEventMode=\"false\")",
-    ()
+unsupported! {
+    ALLOW_ALIVE, "it has no event mode (hasEventMode=\"false\")":
+    enter_event_mode "fmi3EnterEventMode" ();
+    update_discrete_states "fmi3UpdateDiscreteStates" (
+        discrete_states_need_update: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean,
+        nominals_changed: *mut fmi3Boolean, values_changed: *mut fmi3Boolean,
+        next_event_time_defined: *mut fmi3Boolean, next_event_time: *mut fmi3Float64
+    );
+}
+unsupported! {
+    ALLOW_ALIVE, "it has no event mode (hasEventMode=\"false\"); fmi3ExitInitializationMode enters step mode":
+    enter_step_mode "fmi3EnterStepMode" ();
+}
+unsupported! {
+    ALLOW_ALIVE, "providesPerElementDependencies=\"false\"; the dependencies are in the ModelStructure":
+    get_number_of_variable_dependencies "fmi3GetNumberOfVariableDependencies" (
+        value_reference: fmi3ValueReference, n_dependencies: *mut usize
+    );
+    get_variable_dependencies "fmi3GetVariableDependencies" (
+        dependent: fmi3ValueReference, element_indices_of_dependent: *mut usize,
+        independents: *mut fmi3ValueReference, element_indices_of_independents: *mut usize,
+        dependency_kinds: *mut fmi3DependencyKind, n_dependencies: usize
+    );
+}
+/// `fmi3GetDirectionalDerivative` and `fmi3GetAdjointDerivative`: the same C signature.
+macro_rules! unsupported_derivative {
+    ($fn:ident, $name:literal, $why:literal) => {
+        unsupported! {
+            ALLOW_DIRECTIONAL, $why:
+            $fn $name (
+                unknowns: *const fmi3ValueReference, n_unknowns: usize,
+                knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64,
+                n_seed: usize, sensitivity: *mut fmi3Float64, n_sensitivity: usize
+            );
+        }
+    };
+}
+
+unsupported_derivative!(
+    get_directional_derivative,
+    "fmi3GetDirectionalDerivative",
+    "providesDirectionalDerivatives=\"false\""
 );
-unsupported!(
-    enter_step_mode,
-    "fmi3EnterStepMode",
-    ALLOW_ALIVE,
-    "it has no event mode (hasEventMode=\"false\"); fmi3ExitInitializationMode enters step mode",
-    ()
+unsupported_derivative!(
+    get_adjoint_derivative,
+    "fmi3GetAdjointDerivative",
+    "providesAdjointDerivatives=\"false\""
 );
-unsupported!(get_number_of_variable_dependencies, "fmi3GetNumberOfVariableDependencies", ALLOW_ALIVE,
-    "providesPerElementDependencies=\"false\"; the dependencies are in the ModelStructure",
-    (value_reference: fmi3ValueReference, n_dependencies: *mut usize));
-unsupported!(get_variable_dependencies, "fmi3GetVariableDependencies", ALLOW_ALIVE,
-    "providesPerElementDependencies=\"false\"; the dependencies are in the ModelStructure",
-    (dependent: fmi3ValueReference, element_indices_of_dependent: *mut usize,
-     independents: *mut fmi3ValueReference, element_indices_of_independents: *mut usize,
-     dependency_kinds: *mut fmi3DependencyKind, n_dependencies: usize));
-unsupported!(get_directional_derivative, "fmi3GetDirectionalDerivative", ALLOW_DIRECTIONAL,
-    "providesDirectionalDerivatives=\"false\"",
-    (unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference,
-     n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sensitivity: *mut fmi3Float64,
-     n_sensitivity: usize));
-unsupported!(get_adjoint_derivative, "fmi3GetAdjointDerivative", ALLOW_DIRECTIONAL,
-    "providesAdjointDerivatives=\"false\"",
-    (unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference,
-     n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sensitivity: *mut fmi3Float64,
-     n_sensitivity: usize));
-unsupported!(
-    enter_configuration_mode,
-    "fmi3EnterConfigurationMode",
-    ALLOW_ALIVE,
-    "it has no structural parameters",
-    ()
-);
-unsupported!(
-    exit_configuration_mode,
-    "fmi3ExitConfigurationMode",
-    ALLOW_ALIVE,
-    "it has no structural parameters",
-    ()
-);
-unsupported!(get_interval_decimal, "fmi3GetIntervalDecimal", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, intervals: *mut fmi3Float64,
-     qualifiers: *mut fmi3IntervalQualifier));
-unsupported!(get_interval_fraction, "fmi3GetIntervalFraction", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64,
-     resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier));
-unsupported!(get_shift_decimal, "fmi3GetShiftDecimal", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, shifts: *mut fmi3Float64));
-unsupported!(get_shift_fraction, "fmi3GetShiftFraction", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64,
-     resolutions: *mut fmi3UInt64));
-unsupported!(set_interval_decimal, "fmi3SetIntervalDecimal", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, intervals: *const fmi3Float64));
-unsupported!(set_interval_fraction, "fmi3SetIntervalFraction", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64,
-     resolutions: *const fmi3UInt64));
-unsupported!(set_shift_decimal, "fmi3SetShiftDecimal", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, shifts: *const fmi3Float64));
-unsupported!(set_shift_fraction, "fmi3SetShiftFraction", ALLOW_ALIVE, "it has no clocks",
-    (vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64,
-     resolutions: *const fmi3UInt64));
-unsupported!(
-    evaluate_discrete_states,
-    "fmi3EvaluateDiscreteStates",
-    ALLOW_ALIVE,
-    "providesEvaluateDiscreteStates=\"false\"",
-    ()
-);
-unsupported!(update_discrete_states, "fmi3UpdateDiscreteStates", ALLOW_ALIVE,
-    "it has no event mode (hasEventMode=\"false\")",
-    (discrete_states_need_update: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean,
-     nominals_changed: *mut fmi3Boolean, values_changed: *mut fmi3Boolean,
-     next_event_time_defined: *mut fmi3Boolean, next_event_time: *mut fmi3Float64));
-unsupported!(
-    enter_continuous_time_mode,
-    "fmi3EnterContinuousTimeMode",
-    ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)",
-    ()
-);
-unsupported!(completed_integrator_step, "fmi3CompletedIntegratorStep", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)",
-    (no_set_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean,
-     terminate_simulation: *mut fmi3Boolean));
-unsupported!(set_time, "fmi3SetTime", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)", (time: fmi3Float64));
-unsupported!(set_continuous_states, "fmi3SetContinuousStates", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)",
-    (states: *const fmi3Float64, n_states: usize));
-unsupported!(get_continuous_state_derivatives, "fmi3GetContinuousStateDerivatives", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)",
-    (derivatives: *mut fmi3Float64, n_states: usize));
-unsupported!(get_event_indicators, "fmi3GetEventIndicators", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)",
-    (indicators: *mut fmi3Float64, n_indicators: usize));
-unsupported!(get_continuous_states, "fmi3GetContinuousStates", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)",
-    (states: *mut fmi3Float64, n_states: usize));
-unsupported!(get_nominals_of_continuous_states, "fmi3GetNominalsOfContinuousStates", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)",
-    (nominals: *mut fmi3Float64, n_states: usize));
-unsupported!(get_number_of_event_indicators, "fmi3GetNumberOfEventIndicators", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)", (n_indicators: *mut usize));
-unsupported!(get_number_of_continuous_states, "fmi3GetNumberOfContinuousStates", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Model Exchange)", (n_states: *mut usize));
-unsupported!(get_output_derivatives, "fmi3GetOutputDerivatives", ALLOW_OUTPUT_DERIVATIVES,
-    "maxOutputDerivativeOrder=\"0\"",
-    (vr: *const fmi3ValueReference, nvr: usize, orders: *const fmi3Int32,
-     values: *mut fmi3Float64, n_values: usize));
-unsupported!(activate_model_partition, "fmi3ActivateModelPartition", ALLOW_ALIVE,
-    "it is a co-simulation FMU only (no Scheduled Execution)",
-    (clock_reference: fmi3ValueReference, activation_time: fmi3Float64));
+unsupported! {
+    ALLOW_ALIVE, "it has no structural parameters":
+    enter_configuration_mode "fmi3EnterConfigurationMode" ();
+    exit_configuration_mode "fmi3ExitConfigurationMode" ();
+}
+unsupported! {
+    ALLOW_ALIVE, "it has no clocks":
+    get_interval_decimal "fmi3GetIntervalDecimal" (
+        vr: *const fmi3ValueReference, nvr: usize, intervals: *mut fmi3Float64,
+        qualifiers: *mut fmi3IntervalQualifier
+    );
+    get_interval_fraction "fmi3GetIntervalFraction" (
+        vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64,
+        resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier
+    );
+    get_shift_decimal "fmi3GetShiftDecimal" (
+        vr: *const fmi3ValueReference, nvr: usize, shifts: *mut fmi3Float64
+    );
+    get_shift_fraction "fmi3GetShiftFraction" (
+        vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64,
+        resolutions: *mut fmi3UInt64
+    );
+    set_interval_decimal "fmi3SetIntervalDecimal" (
+        vr: *const fmi3ValueReference, nvr: usize, intervals: *const fmi3Float64
+    );
+    set_interval_fraction "fmi3SetIntervalFraction" (
+        vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64,
+        resolutions: *const fmi3UInt64
+    );
+    set_shift_decimal "fmi3SetShiftDecimal" (
+        vr: *const fmi3ValueReference, nvr: usize, shifts: *const fmi3Float64
+    );
+    set_shift_fraction "fmi3SetShiftFraction" (
+        vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64,
+        resolutions: *const fmi3UInt64
+    );
+}
+unsupported! {
+    ALLOW_ALIVE, "providesEvaluateDiscreteStates=\"false\"":
+    evaluate_discrete_states "fmi3EvaluateDiscreteStates" ();
+}
+unsupported! {
+    ALLOW_ALIVE, "it is a co-simulation FMU only (no Model Exchange)":
+    enter_continuous_time_mode "fmi3EnterContinuousTimeMode" ();
+    completed_integrator_step "fmi3CompletedIntegratorStep" (
+        no_set_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean,
+        terminate_simulation: *mut fmi3Boolean
+    );
+    set_time "fmi3SetTime" (time: fmi3Float64);
+    set_continuous_states "fmi3SetContinuousStates" (states: *const fmi3Float64, n_states: usize);
+    get_continuous_state_derivatives "fmi3GetContinuousStateDerivatives" (
+        derivatives: *mut fmi3Float64, n_states: usize
+    );
+    get_event_indicators "fmi3GetEventIndicators" (
+        indicators: *mut fmi3Float64, n_indicators: usize
+    );
+    get_continuous_states "fmi3GetContinuousStates" (states: *mut fmi3Float64, n_states: usize);
+    get_nominals_of_continuous_states "fmi3GetNominalsOfContinuousStates" (
+        nominals: *mut fmi3Float64, n_states: usize
+    );
+    get_number_of_event_indicators "fmi3GetNumberOfEventIndicators" (n_indicators: *mut usize);
+    get_number_of_continuous_states "fmi3GetNumberOfContinuousStates" (n_states: *mut usize);
+}
+unsupported! {
+    ALLOW_OUTPUT_DERIVATIVES, "maxOutputDerivativeOrder=\"0\"":
+    get_output_derivatives "fmi3GetOutputDerivatives" (
+        vr: *const fmi3ValueReference, nvr: usize, orders: *const fmi3Int32,
+        values: *mut fmi3Float64, n_values: usize
+    );
+}
+unsupported! {
+    ALLOW_ALIVE, "it is a co-simulation FMU only (no Scheduled Execution)":
+    activate_model_partition "fmi3ActivateModelPartition" (
+        clock_reference: fmi3ValueReference, activation_time: fmi3Float64
+    );
+}
