@@ -410,11 +410,16 @@ fn index_list(indices: &[usize]) -> String {
 /// The `<Outputs>` entry of output `i`: `dependencies` always (empty: the output depends on no
 /// input until the next step), `dependenciesKind` when there are dependencies.
 fn output_unknown(i: usize, var: &Var, decls: &[Var]) -> El {
+    let el = El::new("Unknown").attr("index", (i + 1).to_string());
+    output_dependency_attrs(el, var, decls, index_list)
+}
+
+/// An output's `dependencies` (its 1-based indices as `list` writes them) and, when there are
+/// any, `dependenciesKind`: shared by the FMI 2.0 `<Unknown>` and the FMI 3.0 `<Output>`.
+fn output_dependency_attrs(el: El, var: &Var, decls: &[Var], list: fn(&[usize]) -> String) -> El {
     let deps = output_dependencies(var, decls);
     let indices: Vec<usize> = deps.iter().map(|(i, _)| *i).collect();
-    let el = El::new("Unknown")
-        .attr("index", (i + 1).to_string())
-        .attr("dependencies", index_list(&indices));
+    let el = el.attr("dependencies", list(&indices));
     if deps.is_empty() {
         el
     } else {
@@ -721,27 +726,36 @@ fn real_attr(x: Option<f64>) -> Option<String> {
 }
 
 fn type_element(d: &Var) -> El {
-    let start = d.start.as_ref().map(start_text);
+    type_attrs(
+        El::new(kind_name(d.kind)),
+        d,
+        d.start.as_ref().map(start_text),
+    )
+}
+
+/// The attributes of a value (`unit`, range, `nominal`, `start`), as both versions write them
+/// (FMI 3.0 writes a String start as a child instead).
+fn type_attrs(el: El, d: &Var, start: Option<String>) -> El {
     match d.kind {
-        Kind::Real => El::new("Real")
+        Kind::Real => el
             .opt_attr("unit", d.unit.map(|u| u.name.to_owned()))
             .opt_attr("min", real_attr(d.min))
             .opt_attr("max", real_attr(d.max))
             .opt_attr("nominal", real_attr(d.nominal))
             .opt_attr("start", start),
-        Kind::Integer => El::new("Integer")
+        Kind::Integer => el
             .opt_attr("min", d.min.and_then(xs_int))
             .opt_attr("max", d.max.and_then(xs_int))
             .opt_attr("start", start),
-        Kind::Boolean => El::new("Boolean").opt_attr("start", start),
-        Kind::String => El::new("String").opt_attr("start", start),
+        Kind::Boolean | Kind::String => el.opt_attr("start", start),
     }
 }
 
-fn scalar_variable(vr: usize, d: &Var) -> El {
+/// The attributes of a variable that both versions write: name, value reference, description,
+/// causality, variability and `initial`.
+fn variable_attrs(el: El, vr: usize, d: &Var) -> El {
     let description = d.description_text();
-    El::new("ScalarVariable")
-        .attr("name", d.name)
+    el.attr("name", d.name)
         .attr("valueReference", vr.to_string())
         .opt_attr(
             "description",
@@ -750,7 +764,10 @@ fn scalar_variable(vr: usize, d: &Var) -> El {
         .attr("causality", causality_name(d.causality))
         .attr("variability", variability_name(d.variability))
         .opt_attr("initial", d.initial.map(|i| initial_name(i).to_owned()))
-        .child(type_element(d))
+}
+
+fn scalar_variable(vr: usize, d: &Var) -> El {
+    variable_attrs(El::new("ScalarVariable"), vr, d).child(type_element(d))
 }
 
 /// The complete `modelDescription.xml` of a model that needs no resource files to initialise
@@ -908,24 +925,8 @@ fn description_with(info: &crate::ModelInfo, decls: &[Var], init_inputs: &[Vec<u
         "UnitDefinitions",
         units_used(decls).into_iter().map(unit_definition).collect(),
     );
-    let log_categories = El::container(
-        "LogCategories",
-        LOG_CATEGORIES
-            .iter()
-            .map(|(name, description)| {
-                El::new("Category")
-                    .attr("name", *name)
-                    .attr("description", *description)
-            })
-            .collect(),
-    );
-    let mut experiment = El::new("DefaultExperiment")
-        .attr("startTime", xs_double(de.start_time))
-        .attr("stopTime", xs_double(de.stop_time));
-    if de.tolerance > 0.0 {
-        experiment = experiment.attr("tolerance", xs_double(de.tolerance));
-    }
-    experiment = experiment.attr("stepSize", xs_double(de.step_size));
+    let log_categories = log_categories(|description| description.to_owned());
+    let experiment = default_experiment(de);
     let mut variables = El::new("ModelVariables");
     for (vr, d) in decls.iter().enumerate() {
         variables = variables.child(scalar_variable(vr, d));
@@ -957,29 +958,72 @@ fn description_with(info: &crate::ModelInfo, decls: &[Var], init_inputs: &[Vec<u
     let structure = El::new("ModelStructure")
         .opt_child(outputs)
         .opt_child(initial_unknowns);
+    let root = root_element(info, decls, "2.0", "guid").attr("numberOfEventIndicators", "0");
+    let parts = [Some(co_simulation), units, log_categories, Some(experiment)];
+    document(&with_children(root, parts, variables, structure))
+}
+
+/// `<LogCategories>`, each category's description as `description` writes it.
+fn log_categories(description: impl Fn(&str) -> String) -> Option<El> {
+    El::container(
+        "LogCategories",
+        LOG_CATEGORIES
+            .iter()
+            .map(|(name, text)| {
+                El::new("Category")
+                    .attr("name", *name)
+                    .attr("description", description(text))
+            })
+            .collect(),
+    )
+}
+
+/// `<DefaultExperiment>`: the same in both versions (`tolerance` only when set).
+fn default_experiment(de: &crate::model::DefaultExperiment) -> El {
+    let mut experiment = El::new("DefaultExperiment")
+        .attr("startTime", xs_double(de.start_time))
+        .attr("stopTime", xs_double(de.stop_time));
+    if de.tolerance > 0.0 {
+        experiment = experiment.attr("tolerance", xs_double(de.tolerance));
+    }
+    experiment.attr("stepSize", xs_double(de.step_size))
+}
+
+/// The `fmiModelDescription` element with the attributes both versions write, in their order:
+/// `fmiVersion`, `modelName`, the GUID or instantiation token as `token_attr`, `description`,
+/// `generationTool`, `variableNamingConvention`.
+fn root_element(
+    info: &crate::ModelInfo,
+    decls: &[Var],
+    fmi_version: &'static str,
+    token_attr: &'static str,
+) -> El {
     let description = info
         .description
         .split_whitespace()
         .collect::<Vec<_>>()
         .join(" ");
-    let root = El::new("fmiModelDescription")
-        .attr("fmiVersion", "2.0")
+    El::new("fmiModelDescription")
+        .attr("fmiVersion", fmi_version)
         .attr("modelName", info.name)
-        .attr("guid", vars::guid(info.identifier, decls))
+        .attr(token_attr, vars::guid(info.identifier, decls))
         .opt_attr(
             "description",
             (!description.is_empty()).then_some(description),
         )
         .attr("generationTool", GENERATION_TOOL)
         .attr("variableNamingConvention", "structured")
-        .attr("numberOfEventIndicators", "0")
-        .child(co_simulation)
-        .opt_child(units)
-        .opt_child(log_categories)
-        .child(experiment)
+}
+
+/// The children of `fmiModelDescription` in the order of both schemas: the interface
+/// (`CoSimulation`), units, log categories and the default experiment (each left out where
+/// `None`), then `ModelVariables` and `ModelStructure`.
+fn with_children(root: El, parts: [Option<El>; 4], variables: El, structure: El) -> El {
+    parts
+        .into_iter()
+        .fold(root, El::opt_child)
         .child(variables)
-        .child(structure);
-    document(&root)
+        .child(structure)
 }
 
 // ---------------------------------------------------------------------------------------------

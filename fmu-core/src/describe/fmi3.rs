@@ -39,41 +39,13 @@ pub fn model_description<M: Model>() -> String {
 }
 
 fn variable(vr: usize, d: &Var) -> El {
-    let description = d.description_text();
-    let mut el = El::new(fmi3_type_name(d.kind))
-        .attr("name", d.name)
-        .attr("valueReference", vr.to_string())
-        .opt_attr(
-            "description",
-            (!description.is_empty()).then_some(description),
-        )
-        .attr("causality", causality_name(d.causality))
-        .attr("variability", variability_name(d.variability))
-        .opt_attr("initial", d.initial.map(|i| initial_name(i).to_owned()));
+    let el = variable_attrs(El::new(fmi3_type_name(d.kind)), vr, d);
     let start = d.start.as_ref().map(start_text);
-    match d.kind {
-        Kind::Real => {
-            el = el
-                .opt_attr("unit", d.unit.map(|u| u.name.to_owned()))
-                .opt_attr("min", real_attr(d.min))
-                .opt_attr("max", real_attr(d.max))
-                .opt_attr("nominal", real_attr(d.nominal))
-                .opt_attr("start", start);
-        }
-        Kind::Integer => {
-            el = el
-                .opt_attr("min", d.min.and_then(xs_int))
-                .opt_attr("max", d.max.and_then(xs_int))
-                .opt_attr("start", start);
-        }
-        Kind::Boolean => el = el.opt_attr("start", start),
-        Kind::String => {
-            if let Some(s) = start {
-                el = el.child(El::new("Start").attr("value", s));
-            }
-        }
+    match (d.kind, start) {
+        (Kind::String, Some(s)) => el.child(El::new("Start").attr("value", s)),
+        (Kind::String, None) => el,
+        (_, start) => type_attrs(el, d, start),
     }
-    el
 }
 
 fn vr_list(one_based: &[usize]) -> String {
@@ -116,24 +88,8 @@ pub(crate) fn description_with(
         "UnitDefinitions",
         used.into_iter().map(unit_definition).collect(),
     );
-    let log_categories = El::container(
-        "LogCategories",
-        LOG_CATEGORIES
-            .iter()
-            .map(|(name, description)| {
-                El::new("Category")
-                    .attr("name", *name)
-                    .attr("description", description.replace("fmi2", "fmi3"))
-            })
-            .collect(),
-    );
-    let mut experiment = El::new("DefaultExperiment")
-        .attr("startTime", xs_double(de.start_time))
-        .attr("stopTime", xs_double(de.stop_time));
-    if de.tolerance > 0.0 {
-        experiment = experiment.attr("tolerance", xs_double(de.tolerance));
-    }
-    experiment = experiment.attr("stepSize", xs_double(de.step_size));
+    let log_categories = log_categories(|description| description.replace("fmi2", "fmi3"));
+    let experiment = default_experiment(de);
     let mut variables = El::new("ModelVariables");
     for (vr, d) in decls.iter().enumerate() {
         variables = variables.child(variable(vr, d));
@@ -152,21 +108,8 @@ pub(crate) fn description_with(
         if d.causality != Causality::Output {
             continue;
         }
-        let deps = output_dependencies(d, decls);
-        let indices: Vec<usize> = deps.iter().map(|(i, _)| *i).collect();
-        let mut el = El::new("Output")
-            .attr("valueReference", vr.to_string())
-            .attr("dependencies", vr_list(&indices));
-        if !deps.is_empty() {
-            el = el.attr(
-                "dependenciesKind",
-                deps.iter()
-                    .map(|(_, k)| k.xml())
-                    .collect::<Vec<_>>()
-                    .join(" "),
-            );
-        }
-        structure = structure.child(el);
+        let el = El::new("Output").attr("valueReference", vr.to_string());
+        structure = structure.child(output_dependency_attrs(el, d, decls, vr_list));
     }
     for (vr, d) in decls.iter().enumerate() {
         if is_initial_unknown(d) {
@@ -178,26 +121,7 @@ pub(crate) fn description_with(
             );
         }
     }
-    let description = info
-        .description
-        .split_whitespace()
-        .collect::<Vec<_>>()
-        .join(" ");
-    let root = El::new("fmiModelDescription")
-        .attr("fmiVersion", "3.0")
-        .attr("modelName", info.name)
-        .attr("instantiationToken", vars::guid(info.identifier, decls))
-        .opt_attr(
-            "description",
-            (!description.is_empty()).then_some(description),
-        )
-        .attr("generationTool", GENERATION_TOOL)
-        .attr("variableNamingConvention", "structured")
-        .child(co_simulation)
-        .opt_child(units)
-        .opt_child(log_categories)
-        .child(experiment)
-        .child(variables)
-        .child(structure);
-    document(&root)
+    let root = root_element(info, decls, "3.0", "instantiationToken");
+    let parts = [Some(co_simulation), units, log_categories, Some(experiment)];
+    document(&with_children(root, parts, variables, structure))
 }
