@@ -17,7 +17,7 @@ use fmu_core::ffi3::*;
 use std::ffi::{c_void, CStr, CString};
 use std::ptr;
 use std::sync::Mutex;
-use toy::{Toy, DISCARD_U, PANIC_U};
+use toy::{FixedLogger, Toy, VariadicLogger, DISCARD_U, PANIC_U};
 
 fmu_core::export_fmu!(Toy);
 
@@ -243,21 +243,6 @@ fn fmi3_outputs_are_bit_identical_to_fmi2() {
         _: fmi2String,
     ) {
     }
-    type FixedLogger = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    type VariadicLogger = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
     // SAFETY: the layer calls the logger with exactly the five fixed arguments and no variadic
     // ones, which a non-variadic callee receives alike on the targets tested (see layer.rs).
     let logger =

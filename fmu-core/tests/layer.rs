@@ -29,6 +29,8 @@
 
 mod toy;
 
+use toy::{FixedLogger, VariadicLogger};
+
 use fmu_core::describe;
 use fmu_core::ffi::*;
 use fmu_core::instance;
@@ -91,21 +93,6 @@ fn render_printf(format: &str) -> (String, bool) {
     }
     (out, safe)
 }
-
-/// The logger's fixed part; see the module documentation for why it may stand in for the
-/// variadic `fmi2CallbackLogger`.
-type FixedLogger =
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-
-/// `fmi2CallbackLogger` without the `Option`.
-type VariadicLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    ...
-);
 
 /// Records one message in the `Sink` behind `env`. Never unwinds (it is called from C).
 unsafe extern "C" fn record(

@@ -22,6 +22,8 @@
 #[allow(dead_code)]
 mod toy;
 
+use toy::{FixedLogger, VariadicLogger};
+
 use fmu_core::describe;
 use fmu_core::ffi::*;
 use fmu_core::resource::resource_path;
@@ -113,17 +115,6 @@ impl Sink {
         std::mem::take(&mut *self.0.lock().unwrap_or_else(PoisonError::into_inner))
     }
 }
-
-type FixedLogger =
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-type VariadicLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    ...
-);
 
 unsafe extern "C" fn record(
     env: fmi2ComponentEnvironment,

@@ -22,10 +22,26 @@
 //! The resources folder is visible through `resources_found` (it exists) and `resource_text`
 //! (the contents of `resources/toy.txt`, read at instantiation).
 
+use fmu_core::ffi::{fmi2ComponentEnvironment, fmi2Status, fmi2String};
 use fmu_core::{
     units, variables, Ctx, DefaultExperiment, Model, ModelInfo, StepError, Values, Var,
 };
 use serde::{Deserialize, Serialize};
+
+/// The fixed part of the FMI 2.0 logger, which the tests' loggers implement; it may stand in
+/// for the variadic `fmi2CallbackLogger` (see the module documentation of layer.rs).
+pub type FixedLogger =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+
+/// `fmi2CallbackLogger` without the `Option`.
+pub type VariadicLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
 
 pub const DISCARD_U: f64 = 13.0;
 pub const ERROR_U: f64 = 99.0;
