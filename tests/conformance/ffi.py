@@ -19,6 +19,7 @@ import xml.etree.ElementTree as ET
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 OK, WARNING, DISCARD, ERROR, FATAL, PENDING = range(6)
 STATUS_NAMES = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
@@ -150,14 +151,19 @@ def _float(s: str | None) -> float | None:
     return None if s is None else float(s)
 
 
+def extract(fmu_path: Path, out: Path) -> ET.Element:
+    """Unzip ``fmu_path`` into ``out``; the root of its model description."""
+    with zipfile.ZipFile(fmu_path) as z:
+        z.extractall(out)
+    return ET.parse(out / "modelDescription.xml").getroot()
+
+
 def unpack(fmu_path: str | Path, dest: str | Path | None = None) -> Fmu:
     """Unzip ``fmu_path`` (into a new temporary folder unless ``dest``) and read its model
     description."""
     path = Path(fmu_path)
     out = Path(dest) if dest is not None else Path(tempfile.mkdtemp(prefix=f"fmu-{path.stem}-"))
-    with zipfile.ZipFile(path) as z:
-        z.extractall(out)
-    root = ET.parse(out / "modelDescription.xml").getroot()
+    root = extract(path, out)
     cs = root.find("CoSimulation")
     if cs is None:
         raise ValueError(f"{path}: no CoSimulation element")
@@ -178,17 +184,23 @@ def unpack(fmu_path: str | Path, dest: str | Path | None = None) -> Fmu:
     return Fmu(path, cs.get("modelIdentifier", ""), root.get("guid", ""), out, variables)
 
 
+def bind(target: object, dll: C.CDLL, prototypes: dict[str, tuple[object, list[object]]]) -> None:
+    """Set each function of ``prototypes`` (name -> (restype, argtypes)) of ``dll`` as the
+    attribute of that name of ``target``."""
+    for name, (res, args) in prototypes.items():
+        f = getattr(dll, name)
+        f.restype = res
+        f.argtypes = args
+        setattr(target, name, f)
+
+
 class Library:
     """The FMU's shared library with the 34 functions bound to their C signatures."""
 
     def __init__(self, fmu: Fmu) -> None:
         self.fmu = fmu
         self.dll = C.CDLL(str(fmu.library_path))
-        for name, (res, args) in PROTOTYPES.items():
-            f = getattr(self.dll, name)
-            f.restype = res
-            f.argtypes = args
-            setattr(self, name, f)
+        bind(self, self.dll, PROTOTYPES)
 
 
 DEFAULT = object()  # "the valid value" for an Instance argument; None means NULL
@@ -228,13 +240,18 @@ class Instance:
         _LOGS.pop(self.env, None)
 
 
+def c_array(ctype: Any, values: list[Any]) -> C.Array:
+    """A C array of ``values`` (at least one element, so that an empty list is not NULL)."""
+    return (ctype * max(1, len(values)))(*values)
+
+
 def reals(values: list[float]) -> C.Array:
-    return (C.c_double * max(1, len(values)))(*values)
+    return c_array(C.c_double, values)
 
 
 def ints(values: list[int]) -> C.Array:
-    return (C.c_int * max(1, len(values)))(*values)
+    return c_array(C.c_int, values)
 
 
 def vrs(values: list[int]) -> C.Array:
-    return (C.c_uint * max(1, len(values)))(*values)
+    return c_array(C.c_uint, values)

@@ -12,19 +12,16 @@ from __future__ import annotations
 import ctypes as C
 import itertools
 import tempfile
-import xml.etree.ElementTree as ET
-import zipfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from tests.conformance.ffi import Ptr, Size, St, _float, bind, c_array, extract
+
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
 
 Inst = C.c_void_p
-St = C.c_int
-Ptr = C.c_void_p
-Size = C.c_size_t
 Bool = C.c_bool
 
 PROTOTYPES: dict[str, tuple[object, list[object]]] = {
@@ -102,15 +99,9 @@ class Fmu3:
         return [v for v in self.variables if v.type == kind and v.causality == causality]
 
 
-def _float(s: str | None) -> float | None:
-    return None if s is None else float(s)
-
-
 def unpack(fmu_path: Path) -> Fmu3:
     out = Path(tempfile.mkdtemp(prefix=f"fmu3-{fmu_path.stem}-"))
-    with zipfile.ZipFile(fmu_path) as z:
-        z.extractall(out)
-    root = ET.parse(out / "modelDescription.xml").getroot()
+    root = extract(fmu_path, out)
     cs = root.find("CoSimulation")
     de = root.find("DefaultExperiment")
     mv = root.find("ModelVariables")
@@ -136,11 +127,7 @@ class Library3:
     def __init__(self, fmu: Fmu3) -> None:
         self.fmu = fmu
         self.dll = C.CDLL(str(fmu.library_path))
-        for name, (res, args) in PROTOTYPES.items():
-            f = getattr(self.dll, name)
-            f.restype = res
-            f.argtypes = args
-            setattr(self, name, f)
+        bind(self, self.dll, PROTOTYPES)
 
     def __getattr__(self, name: str) -> Callable[..., Any]:
         # Only reached for names that were not bound above (the bound ones are attributes).
@@ -148,11 +135,11 @@ class Library3:
 
 
 def f64s(values: list[float]) -> C.Array:
-    return (C.c_double * max(1, len(values)))(*values)
+    return c_array(C.c_double, values)
 
 
 def u32s(values: list[int]) -> C.Array:
-    return (C.c_uint32 * max(1, len(values)))(*values)
+    return c_array(C.c_uint32, values)
 
 
 class Instance3:
