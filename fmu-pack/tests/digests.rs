@@ -15,7 +15,10 @@
 //! unchanged bit for bit; the new digests only add the new parameters' values. They were
 //! re-recorded once more when the plants gained their numerics parameters `adaptive` and
 //! `rel_tol` (issue 25): the digest without `rel_tol` was first checked to be the one recorded
-//! before, so the fixed-mode loops are unchanged bit for bit.
+//! before, so the fixed-mode loops are unchanged bit for bit. And again when the plant gained
+//! `dist_ramp` and C3 its retrained compensator (issue 21): with `dist_ramp` left out, the PI's
+//! and C2's digests were first checked to be the ones recorded before (their loops are
+//! unchanged bit for bit); C3's change, as its weights and inputs did.
 //!
 //! The digest is FNV-1a over the values' bits (it guards against accidents, not adversaries).
 
@@ -189,15 +192,15 @@ const RECORDED: &[(&str, u64)] = &[
     ("boom003_sine_arc as declared", 0x42acfb63377f463e),
     ("boom003_sine_arc_nodbi as declared", 0xfeb1d29f71ec80ab),
     ("boom003_sine_pid as declared", 0x8da3ccca189ae0d2),
-    ("manip001_sine_pi as declared", 0xd37414380339f940),
-    ("manip001_sine_ppc as declared", 0x8af143a056510e7e),
-    ("manip001_sine_ac as declared", 0x0e396b9b45e7e29a),
+    ("manip001_sine_pi as declared", 0x531568fc81d5b800),
+    ("manip001_sine_ppc as declared", 0x871389f0834db89e),
+    ("manip001_sine_ac as declared", 0xe9cbf32b59ba78fe),
     ("boom003_sine_arc perturbed", 0x707e8ae58b0ae6dd),
     ("boom003_sine_arc_nodbi perturbed", 0x514cea2b0a73c5a7),
     ("boom003_sine_pid perturbed", 0x217d310d86fc23ae),
-    ("manip001_sine_pi perturbed", 0x20d0cda68a0d8137),
-    ("manip001_sine_ppc perturbed", 0x22ec910b3bc25ffb),
-    ("manip001_sine_ac perturbed", 0x069ee27476dc9b72),
+    ("manip001_sine_pi perturbed", 0x7f8e9dfb2769cc17),
+    ("manip001_sine_ppc perturbed", 0x7709cffdb5cf00db),
+    ("manip001_sine_ac perturbed", 0xad9b5b4cd0e38b3f),
 ];
 
 #[test]
