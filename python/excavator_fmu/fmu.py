@@ -1,4 +1,6 @@
-"""One FMI 2.0 Co-Simulation instance on fmpy's FMU2Slave, with typed get/set by variable name.
+"""One FMI Co-Simulation instance on fmpy, with typed get/set by variable name: FMI 2.0 on
+fmpy's FMU2Slave (``Instance``), FMI 3.0 on its FMU3Slave (``Instance3``, the same interface;
+``instance_class(version)`` picks one).
 
 fmpy's wrapper methods raise ``FMICallException`` on a status above fmi2Warning; ``status_of``
 turns that back into the status code for tests that expect an error. Log messages of every
@@ -29,11 +31,35 @@ from fmpy.fmi2 import (
     fmi2CoSimulation,
     fmi2OK,
 )
+from fmpy.fmi3 import (
+    FMU3Slave,
+    fmi3IntermediateUpdateCallback,
+    fmi3LogMessageCallback,
+    fmi3ValueReference,
+)
 from fmpy.model_description import ModelDescription, ScalarVariable
 
 from .scenario import ParamValue
 
 STATUS_NAMES = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
+
+FMI_VERSIONS = (2, 3)
+
+# A variable's type as the harness sets and gets it: the FMI 2.0 and FMI 3.0 type names of
+# the types the models declare.
+_KINDS = {"Real": "Real", "Float64": "Real", "Integer": "Integer", "Int32": "Integer",
+          "Enumeration": "Integer", "Boolean": "Boolean", "String": "String"}
+
+
+def kind_of(v: ScalarVariable) -> str | None:
+    """"Real", "Integer", "Boolean" or "String" for the FMI 2.0 or 3.0 type of ``v``; None for
+    any other type."""
+    return _KINDS.get(str(v.type))
+
+
+def is_real(v: ScalarVariable) -> bool:
+    """A Real (FMI 2.0) or Float64 (FMI 3.0) variable."""
+    return kind_of(v) == "Real"
 
 
 @dataclass(frozen=True)
@@ -171,6 +197,8 @@ class Instance:
         self.initialized = False
         self._library_loaded = True
 
+    fmi_version = 2
+
     # life cycle ---------------------------------------------------------------------------
     def instantiate(self, resource_location: str | None = None, guid: str | None = None,
                     logging_on: bool = True) -> bool:
@@ -228,21 +256,23 @@ class Instance:
         """Set one variable by name with the setter of its declared type."""
         v = self.fmu.var(name)
         vr = [int(v.valueReference)]
-        if v.type == "Real":
+        kind = kind_of(v)
+        if kind == "Real":
             if isinstance(value, (bool, str)):
-                raise TypeError(f"{self.name}.{name} is Real, got {value!r}")
-            self.slave.setReal(vr, [float(value)])
-        elif v.type in ("Integer", "Enumeration"):
+                raise TypeError(f"{self.name}.{name} is {v.type}, got {value!r}")
+            self._set_real(vr, [float(value)])
+        elif kind == "Integer":
             if isinstance(value, float) and not value.is_integer():
                 raise TypeError(f"{self.name}.{name} is {v.type}, got {value!r}")
             if isinstance(value, (bool, str)):
                 raise TypeError(f"{self.name}.{name} is {v.type}, got {value!r}")
-            self.slave.setInteger(vr, [int(value)])
-        elif v.type == "Boolean":
+            self._set_integer(vr, [int(value)])
+        elif kind == "Boolean":
             if not isinstance(value, (bool, int)):
                 raise TypeError(f"{self.name}.{name} is Boolean, got {value!r}")
-            self.slave.setBoolean(vr, [1 if value else 0])
-        elif v.type == "String":
+            self.slave.setBoolean(vr, [bool(value)] if self.fmi_version == 3
+                                  else [1 if value else 0])
+        elif kind == "String":
             self.slave.setString(vr, [str(value)])
         else:
             raise TypeError(f"{self.name}.{name}: cannot set type {v.type}")
@@ -250,22 +280,153 @@ class Instance:
     def get(self, name: str) -> ParamValue:
         v = self.fmu.var(name)
         vr = [int(v.valueReference)]
-        if v.type == "Real":
-            return float(self.slave.getReal(vr)[0])
-        if v.type in ("Integer", "Enumeration"):
-            return int(self.slave.getInteger(vr)[0])
-        if v.type == "Boolean":
+        kind = kind_of(v)
+        if kind == "Real":
+            return float(self.get_reals_by_vr(vr)[0])
+        if kind == "Integer":
+            return int(self._get_integer(vr)[0])
+        if kind == "Boolean":
             return bool(self.slave.getBoolean(vr)[0])
-        if v.type == "String":
+        if kind == "String":
             s = self.slave.getString(vr)[0]
             return s.decode("utf-8") if isinstance(s, bytes) else str(s)
         raise TypeError(f"{self.name}.{name}: cannot get type {v.type}")
 
     def get_reals(self, names: Sequence[str]) -> list[float]:
-        return [float(x) for x in self.slave.getReal([self.vr(n) for n in names])]
+        return self.get_reals_by_vr([self.vr(n) for n in names])
+
+    # the version-specific calls (Instance3 overrides them) -------------------------------
+    def get_reals_by_vr(self, vrs: Sequence[int]) -> list[float]:
+        return [float(x) for x in self.slave.getReal(list(vrs))]
+
+    def read_reals(self, vrs: Any, buf: Any) -> None:
+        """Real values of the ctypes value-reference array ``vrs`` into the ctypes array
+        ``buf`` of the same length (one get call, no conversion)."""
+        self.slave.fmi2GetReal(self.slave.component, vrs, len(vrs), buf)
+
+    def write_reals(self, vrs: Any, values: Any) -> None:
+        """Set the ctypes array ``values`` to the ctypes value-reference array ``vrs``."""
+        self.slave.fmi2SetReal(self.slave.component, vrs, len(vrs), values)
+
+    def _set_real(self, vr: list[int], values: list[float]) -> None:
+        self.slave.setReal(vr, values)
+
+    def _set_integer(self, vr: list[int], values: list[int]) -> None:
+        self.slave.setInteger(vr, values)
+
+    def _get_integer(self, vr: list[int]) -> list[int]:
+        return [int(x) for x in self.slave.getInteger(vr)]
 
     def outputs(self) -> list[str]:
         return [v.name for v in self.fmu.md.modelVariables if v.causality == "output"]
 
     def messages(self, min_status: int = 0) -> list[str]:
         return self.log.messages(self.name, min_status)
+
+
+class Instance3(Instance):
+    """One FMI 3.0 Co-Simulation instance (fmpy's FMU3Slave) with the interface of ``Instance``:
+    ``setup`` keeps the experiment, which ``enter_init`` passes to
+    fmi3EnterInitializationMode; parameters set between the two are set in the Instantiated
+    state, as the FMI 2.0 instance's are before fmi2EnterInitializationMode."""
+
+    fmi_version = 3
+
+    def __init__(self, fmu: UnpackedFmu, name: str, log: LogCollector | None = None) -> None:
+        self.fmu = fmu
+        self.name = name
+        self.log = log if log is not None else LogCollector()
+        self.slave = FMU3Slave(
+            guid=fmu.md.guid,
+            modelIdentifier=fmu.identifier,
+            unzipDirectory=str(fmu.unzip_dir),
+            instanceName=name,
+        )
+        log_ = self.log
+
+        def log_message(env: Any, status: int, category: bytes | None,
+                        message: bytes | None) -> None:
+            log_.add(LogRecord(
+                instance=name, status=int(status),
+                category=(category or b"").decode("utf-8", "replace"),
+                message=(message or b"").decode("utf-8", "replace"),
+            ))
+
+        # kept on the instance: the library calls them until fmi3FreeInstance
+        self._log_message = fmi3LogMessageCallback(log_message)
+        self._intermediate_update = fmi3IntermediateUpdateCallback()
+        self._experiment: tuple[float, float | None] = (0.0, None)
+        self.instantiated = False
+        self.initialized = False
+        self._library_loaded = True
+
+    def instantiate(self, resource_location: str | None = None, guid: str | None = None,
+                    logging_on: bool = True) -> bool:
+        """Call fmi3InstantiateCoSimulation directly (no event mode, no early return, no
+        intermediate variables); False when it returned NULL. The resource location is a path
+        (the FMU's unzipped ``resources/`` folder by default)."""
+        loc = (resource_location if resource_location is not None
+               else str(self.fmu.unzip_dir / "resources") + "/")
+        no_vrs = (fmi3ValueReference * 0)()
+        comp = self.slave.fmi3InstantiateCoSimulation(
+            self.name.encode("utf-8"),
+            (guid if guid is not None else self.fmu.md.guid).encode("utf-8"),
+            loc.encode("utf-8"), False, logging_on, False, False, no_vrs, 0, None,
+            self._log_message, self._intermediate_update)
+        self.slave.component = comp
+        self.instantiated = bool(comp)
+        return self.instantiated
+
+    def setup(self, start_time: float, stop_time: float | None = None) -> None:
+        self._experiment = (start_time, stop_time)
+
+    def enter_init(self) -> None:
+        start, stop = self._experiment
+        self.slave.enterInitializationMode(startTime=start, stopTime=stop)
+
+    def do_step(self, t: float, h: float) -> None:
+        self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def free(self) -> None:
+        """Terminate (if initialized), free the instance and unload the library; never raises."""
+        try:
+            if self.instantiated:
+                if self.initialized:
+                    try:
+                        self.slave.terminate()
+                    except FMICallException:
+                        pass
+                self.slave.fmi3FreeInstance(self.slave.component)
+        finally:
+            self.instantiated = self.initialized = False
+            if self._library_loaded:
+                self._library_loaded = False
+                self.slave.freeLibrary()
+
+    def get_reals_by_vr(self, vrs: Sequence[int]) -> list[float]:
+        return [float(x) for x in self.slave.getFloat64(list(vrs))]
+
+    def read_reals(self, vrs: Any, buf: Any) -> None:
+        self.slave.fmi3GetFloat64(self.slave.component, vrs, len(vrs), buf, len(buf))
+
+    def write_reals(self, vrs: Any, values: Any) -> None:
+        self.slave.fmi3SetFloat64(self.slave.component, vrs, len(vrs), values, len(values))
+
+    def _set_real(self, vr: list[int], values: list[float]) -> None:
+        self.slave.setFloat64(vr, values)
+
+    def _set_integer(self, vr: list[int], values: list[int]) -> None:
+        self.slave.setInt32(vr, values)
+
+    def _get_integer(self, vr: list[int]) -> list[int]:
+        return [int(x) for x in self.slave.getInt32(vr)]
+
+
+def instance_class(fmi_version: int) -> type[Instance]:
+    """The instance wrapper of an FMI version: ``Instance`` for 2, ``Instance3`` for 3."""
+    if fmi_version == 2:
+        return Instance
+    if fmi_version == 3:
+        return Instance3
+    raise ValueError(f"FMI version {fmi_version!r} is not supported (2 or 3)")
+

@@ -1,4 +1,10 @@
-"""This harness's own fixed-step co-simulation master on fmpy (FMI 2.0 Co-Simulation).
+"""This harness's own fixed-step co-simulation master on fmpy (FMI 2.0 or FMI 3.0 Co-Simulation).
+
+``fmi_version=2`` (the default) runs the FMUs inside the scenario's SSP, through fmpy's
+FMU2Slave; ``fmi_version=3`` runs each component's FMI 3.0 twin, ``dist/fmi3/<fmu name>``
+beside the SSP (or ``fmi3_dir``), through FMU3Slave. Only the instance wrapper differs
+(``fmu.instance_class``): the coupling below, the parameters, the transfers and the recorded
+signals are the same code for both.
 
 Coupling (Gauss-Seidel in the sidecar's ``coupling_order``, e.g. controller -> plant -> reference):
 
@@ -24,15 +30,16 @@ from __future__ import annotations
 import ctypes
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 from fmpy.fmi2 import fmi2Real, fmi2ValueReference
 
-from .fmu import Instance, LogCollector, UnpackedFmu
+from .fmu import FMI_VERSIONS, Instance, LogCollector, UnpackedFmu, instance_class, is_real
 from .result import SimResult
 from .scenario import ParamValue, Scenario, split_var
-from .ssp import SystemStructure, effective_parameters
+from .ssp import Component, SystemStructure, effective_parameters
 
 
 @dataclass(frozen=True)
@@ -43,8 +50,8 @@ class _Link:
 
 
 class _Transfer:
-    """The connected inputs of one target component, set in one ``fmi2SetReal`` from one
-    ``fmi2GetReal`` per source component, on ctypes arrays allocated once.
+    """The connected inputs of one target component, set in one ``fmi2SetReal``
+    (``fmi3SetFloat64``) from one get call per source component, on ctypes arrays allocated once.
 
     The target's value references keep the order of its connections. A source whose
     connections are consecutive in that order reads straight into its slice of the target's
@@ -74,16 +81,47 @@ class _Transfer:
         if not self.n:
             return
         for source, vrs, buf, positions in self.reads:
-            source.slave.fmi2GetReal(source.slave.component, vrs, len(vrs), buf)
+            source.read_reals(vrs, buf)
             if positions is not None:
                 for j, p in enumerate(positions):
                     self.values[p] = buf[j]
-        slave = self.target.slave
-        slave.fmi2SetReal(slave.component, self.target_vrs, self.n, self.values)
+        self.target.write_reals(self.target_vrs, self.values)
 
 
 class MasterError(RuntimeError):
     pass
+
+
+class MissingFmuError(MasterError):
+    """The FMU a component needs for the requested FMI version is not there."""
+
+
+def check_fmi_version(fmi_version: object) -> int:
+    """``fmi_version`` as 2 or 3; MasterError for anything else."""
+    if isinstance(fmi_version, int) and not isinstance(fmi_version, bool) \
+            and fmi_version in FMI_VERSIONS:
+        return fmi_version
+    raise MasterError(f"FMI version {fmi_version!r} is not supported "
+                      f"(one of {', '.join(map(str, FMI_VERSIONS))})")
+
+
+def fmi3_folder(sc: Scenario) -> Path:
+    """Where the FMI 3.0 FMUs of ``sc`` are by default: ``fmi3/`` beside its SSP (dist/fmi3)."""
+    return sc.ssp.parent / "fmi3"
+
+
+def component_fmu(sc: Scenario, comp: Component, fmi_version: int,
+                  fmi3_dir: Path | None = None) -> Path:
+    """The FMU file the master loads for ``comp``: the SSP's own (FMI 2.0), or its FMI 3.0 twin
+    of the same file name in ``fmi3_dir`` (default ``fmi3_folder(sc)``)."""
+    if check_fmi_version(fmi_version) == 2:
+        return comp.fmu_path
+    folder = fmi3_dir if fmi3_dir is not None else fmi3_folder(sc)
+    path = folder / comp.fmu_path.name
+    if not path.is_file():
+        raise MissingFmuError(f"{comp.name}: no FMI 3.0 FMU {path} (scripts/build-fmus "
+                              f"writes dist/fmi3/)")
+    return path
 
 
 def recorded_signals(sc: Scenario, extra: Sequence[str] = ()) -> list[str]:
@@ -128,7 +166,7 @@ def _links(sc: Scenario, system: SystemStructure,
         if sv.causality != "output" or dv.causality != "input":
             raise MasterError(f"connection {conn.start} -> {conn.end}: expected output -> input, "
                               f"got {sv.causality} -> {dv.causality}")
-        if sv.type != "Real" or dv.type != "Real":
+        if not is_real(sv) or not is_real(dv):
             raise MasterError(f"connection {conn.start} -> {conn.end}: only Real is supported")
         links[conn.end_element].append(
             _Link(src, int(sv.valueReference), int(dv.valueReference)))
@@ -148,11 +186,16 @@ def _progress(steps: range, desc: str) -> Iterable[int]:
 def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
         log: LogCollector | None = None,
         overrides: dict[str, dict[str, ParamValue]] | None = None,
-        progress: bool = False) -> SimResult:
+        progress: bool = False, fmi_version: int = 2,
+        fmi3_dir: Path | None = None) -> SimResult:
     """Run ``sc`` (components, connections and parameters from ``system``) and record the
     axes' signals plus ``record`` at every communication point, t0 included. ``overrides``
     (component -> variable -> value) replace parameter values of the scenario, for studies.
-    ``progress`` shows a progress bar of the communication steps on stderr."""
+    ``progress`` shows a progress bar of the communication steps on stderr. ``fmi_version``
+    3 loads each component's FMI 3.0 FMU from ``fmi3_dir`` (default: ``fmi3/`` beside the
+    SSP) instead of the SSP's FMI 2.0 FMU; MissingFmuError when one is not there."""
+    fmi_version = check_fmi_version(fmi_version)
+    make_instance = instance_class(fmi_version)
     log = log if log is not None else LogCollector()
     params = effective_parameters(sc, system)
     for cname, values in (overrides or {}).items():
@@ -167,12 +210,12 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
             comp = system.components.get(name)
             if comp is None:
                 raise MasterError(f"coupling_order names {name!r}, not a component of the SSD")
-            fmus[name] = UnpackedFmu(comp.fmu_path)
-            inst = Instance(fmus[name], name, log)
+            fmus[name] = UnpackedFmu(component_fmu(sc, comp, fmi_version, fmi3_dir))
+            inst = make_instance(fmus[name], name, log)
             insts[name] = inst
             if not inst.instantiate():
-                raise MasterError(f"{name}: fmi2Instantiate returned NULL; log: "
-                                  f"{inst.messages()}")
+                call = "fmi2Instantiate" if fmi_version == 2 else "fmi3InstantiateCoSimulation"
+                raise MasterError(f"{name}: {call} returned NULL; log: {inst.messages()}")
             inst.setup(sc.start_time, sc.stop_time)
             apply_parameters(inst, params.get(name, {}))
         links = _links(sc, system, insts)
@@ -190,14 +233,14 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
             if comp_name not in insts:
                 raise MasterError(f"cannot record {q}: no component {comp_name!r}")
             rec_by_comp.setdefault(comp_name, []).append((i, insts[comp_name].vr(var)))
-            if insts[comp_name].fmu.var(var).type != "Real":
+            if not is_real(insts[comp_name].fmu.var(var)):
                 raise MasterError(f"cannot record {q}: only Real signals are recorded")
         data = np.empty((n + 1, len(names)))
         time = sc.start_time + h * np.arange(n + 1)
 
         def sample(k: int) -> None:
             for comp_name, cols in rec_by_comp.items():
-                vals = insts[comp_name].slave.getReal([vr for _, vr in cols])
+                vals = insts[comp_name].get_reals_by_vr([vr for _, vr in cols])
                 for (col, _), v in zip(cols, vals):
                     data[k, col] = v
 
@@ -225,4 +268,7 @@ def run(sc: Scenario, system: SystemStructure, record: Sequence[str] = (),
         time=time,
         signals={q: data[:, i].copy() for i, q in enumerate(names)},
         log=list(log.records),
+        notes=[] if fmi_version == 2 else
+        [f"FMI 3.0 FMUs ({', '.join(f.path.name for f in fmus.values())} "
+         f"from {next(iter(fmus.values())).path.parent})"],
     )

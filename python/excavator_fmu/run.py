@@ -1,13 +1,16 @@
 """Command line: run one scenario, print its metrics table, check its bands, write results.
 
-    excavator-fmu run dist/servo_sine_pid.json [--master fmpy|libcosim]
+    excavator-fmu run dist/servo_sine_pid.json [--master fmpy|libcosim] [--fmi 2|3]
         [--results results/] [--plot] [--check] [--set comp.var=value ...]
 
-Writes ``<results>/<id>.md`` and ``<id>.json`` (``<id>-libcosim.*`` for libcosim) and, with
-``--plot``, ``<id>_<axis>.png``. ``--set plant.p_s=2.0e7`` (repeatable) overrides a parameter
-or input of a component for this run (checked against its modelDescription.xml; recorded as a
-note in the result files). Each band is held to its recorded expectation (checks.py): a
-band known to miss is printed with its side, figure and reason.
+Writes ``<results>/<id>.md`` and ``<id>.json`` (``<id>-libcosim.*`` for libcosim,
+``<id>-fmi3.*`` for --fmi 3) and, with ``--plot``, ``<id>_<axis>.png``. ``--fmi 3`` runs the
+harness master (fmpy) with each component's FMI 3.0 FMU, dist/fmi3/<fmu> beside the SSP,
+instead of the SSP's FMI 2.0 FMUs: the same coupling, parameters and metrics.
+``--set plant.p_s=2.0e7`` (repeatable) overrides a parameter or input of a component for this
+run (checked against its modelDescription.xml; recorded as a note in the result files). Each
+band is held to its recorded expectation (checks.py): a band known to miss is printed with its
+side, figure and reason.
 
 Exit codes:
   0  the run completed (and, with --check, every band is as recorded)
@@ -15,7 +18,8 @@ Exit codes:
   2  bad input (a missing or unreadable sidecar, invalid JSON, a missing or invalid field:
      non-finite or non-positive times and steps, start_time not before stop_time, a
      non-finite band limit, an unknown metric), reported in one line naming the file and the
-     field; or the run itself failed
+     field; or the run itself failed; a --fmi other than 2 or 3, --fmi 3 with --master
+     libcosim, or a component without its FMI 3.0 FMU in dist/fmi3 (one line)
   3  a bad --set: unknown component or variable, not a settable parameter or input, a value
      that does not parse as the variable's type or lies outside its min/max (one line)
 """
@@ -39,6 +43,9 @@ def main(argv: list[str] | None = None) -> int:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", type=Path, help="scenario sidecar JSON (dist/<id>.json)")
     ap.add_argument("--master", choices=("fmpy", "libcosim"), default="fmpy")
+    ap.add_argument("--fmi", default="2", metavar="VERSION",
+                    help="FMI version of the FMUs the fmpy master runs: 2 (the SSP's, default) "
+                         "or 3 (dist/fmi3/)")
     ap.add_argument("--results", type=Path, default=Path("results"))
     ap.add_argument("--plot", action="store_true", help="write PNG plots")
     ap.add_argument("--check", action="store_true", help="exit 1 when a band fails")
@@ -47,6 +54,14 @@ def main(argv: list[str] | None = None) -> int:
     add_set_argument(ap)
     args = ap.parse_args(argv)
 
+    fmi_version = parse_fmi_version(args.fmi)
+    if fmi_version is None:
+        print(f"error: --fmi {args.fmi}: the FMI version is 2 or 3", file=sys.stderr)
+        return 2
+    if fmi_version == 3 and args.master != "fmpy":
+        print(f"error: --fmi 3: the {args.master} master runs the FMI 2.0 FMUs only; "
+              f"use --master fmpy", file=sys.stderr)
+        return 2
     try:
         plots = optional.plots() if args.plot else None
     except optional.MissingExtra as e:
@@ -75,22 +90,26 @@ def main(argv: list[str] | None = None) -> int:
             record = master.all_outputs(system)
             result: SimResult
             if args.master == "fmpy":
-                result = master.run(sc, system, record, overrides=overrides, progress=True)
+                result = master.run(sc, system, record, overrides=overrides, progress=True,
+                                    fmi_version=fmi_version)
             else:
                 result = cosim.run(sc, system, record)
             if overrides:
                 result.notes.append(f"set on the command line (--set): "
                                     f"{ov.describe(overrides)}")
     except Exception as e:  # noqa: BLE001 - the CLI reports any failure of the run
-        print(f"error: {sc.id} ({args.master}): {e}", file=sys.stderr)
+        label = args.master if fmi_version == 2 else f"{args.master}, FMI 3.0"
+        print(f"error: {sc.id} ({label}): {e}", file=sys.stderr)
         return 2
     m = metrics.compute_metrics(result, sc, args.settle_fraction)
     verdicts = checks.verdicts(checks.scenario_checks(sc, m), args.master)
     failures = checks.problems(verdicts)
     suffix = "" if args.master == "fmpy" else f"-{args.master}"
+    if fmi_version == 3:
+        suffix += "-fmi3"
     pngs = plots.plot_all(sc, result, args.results, suffix) if plots else []
     md, js = report.write_reports(sc, result, m, failures, args.results, suffix, pngs)
-    print(f"## {sc.id} ({result.master})\n")
+    print(f"## {sc.id} ({result.master}{', FMI 3.0' if fmi_version == 3 else ''})\n")
     print(report.markdown_table(sc, m, result.master))
     print()
     tot = report.totals_table(report.totals(sc, result))
@@ -113,6 +132,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"note: {n}")
     print(f"wrote {md}, {js}" + "".join(f", {p}" for p in pngs))
     return 1 if failures and args.check else 0
+
+
+def parse_fmi_version(text: str) -> int | None:
+    """2 or 3 from the text of --fmi ("3", "3.0"); None for anything else."""
+    versions = {"2": 2, "2.0": 2, "3": 3, "3.0": 3}
+    return versions.get(text.strip())
 
 
 def add_set_argument(ap: argparse.ArgumentParser) -> None:
