@@ -1,7 +1,7 @@
 """The FMI 3.0 FMUs in dist/fmi3/ through fmpy: every one validates and simulates, its outputs
 are bit-identical to its FMI 2.0 twin's in dist/, and every scenario of dist/, stepped by a small
 in-test master for its first communication steps, gives bit-identical signals with the FMI 3.0
-and the FMI 2.0 FMUs (the harness master, ``excavator_fmu.master``, drives FMI 2.0 only)."""
+and the FMI 2.0 FMUs (the harness master itself with FMI 3.0: tests/test_fmi3_harness.py)."""
 
 from __future__ import annotations
 
