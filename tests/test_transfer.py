@@ -21,6 +21,7 @@ import pytest
 
 from tests.conftest import REPO, dist_dir, require
 from excavator_fmu import master
+from excavator_fmu.fmu import Instance
 from excavator_fmu.result import SimResult
 from excavator_fmu.scenario import load_scenario
 from excavator_fmu.ssp import extracted_ssp
@@ -82,6 +83,11 @@ class _FakeSlave:
 
 
 class _FakeInstance:
+    """The FMI 2.0 instance's own transfer calls (``fmi2GetReal``/``fmi2SetReal``) on a fake."""
+
+    read_reals = Instance.read_reals
+    write_reals = Instance.write_reals
+
     def __init__(self, base: float) -> None:
         self.slave = _FakeSlave(base)
 
