@@ -182,12 +182,19 @@ def test_the_readme_summary_is_generated_from_the_committed_results(dist: Path) 
     readme = (REPO / "README.md").read_text()
     table = conditions.summary(dist, COMMITTED)
     assert conditions.with_summary(readme, table) == readme
-    rows = [r for r in table.splitlines()[2:] if r]
+    claims, by_how_much = table.split("\n\n", 1)
+    rows = [r for r in claims.splitlines()[2:] if r]
     assert len(rows) == len(conditions.pairs(dist))
     for (paper, rigf), row in zip(conditions.pairs(dist), rows):
         n = len(rigf.orderings) + len(rigf.ratios)
         assert row.startswith(f"| `{paper.id}` / `{rigf.id}` |")
         assert row.count(f" of {n}") == 2, row
+    # The second table: one row per ratio claim, with the paper's figure as the family has it.
+    ratio_rows = [r for r in by_how_much.splitlines() if r.startswith("| `")]
+    want = [(paper.id, conditions.claim_name(paper, r.key), f"{r.paper:.3g}")
+            for paper, _ in conditions.pairs(dist) for r in paper.ratios]
+    got = [tuple(c.strip(" `") for c in row.split("|")[1:4]) for row in ratio_rows]
+    assert got == want
 
 
 def test_the_readme_summary_needs_its_markers() -> None:
