@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from . import master, metrics
+from . import docblock, master, metrics
 from .scenario import load_scenario
 from .ssp import extracted_ssp
 
@@ -137,10 +137,8 @@ def block(ref: dict[str, Any]) -> str:
 
 
 def rewrite(doc: str, ref: dict[str, Any]) -> str:
-    start, end = doc.find(BEGIN), doc.find(END)
-    if start < 0 or end < start:
-        raise ValueError(f"the doc has no {BEGIN!r} ... {END!r} block")
-    return doc[:start] + block(ref) + doc[end + len(END):]
+    """``doc`` with its generated block replaced."""
+    return docblock.replace(doc, BEGIN, END, block(ref))
 
 
 def main(argv: list[str] | None = None) -> int:

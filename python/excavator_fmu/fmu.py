@@ -235,12 +235,16 @@ class Instance:
                         self.slave.terminate()
                     except FMICallException:
                         pass
-                self.slave.fmi2FreeInstance(self.slave.component)
+                self._free_instance()
         finally:
             self.instantiated = self.initialized = False
             if self._library_loaded:
                 self._library_loaded = False
                 self.slave.freeLibrary()
+
+    def _free_instance(self) -> None:
+        """The version's free-instance call (FMI 3.0: :class:`Instance3`)."""
+        self.slave.fmi2FreeInstance(self.slave.component)
 
     def __enter__(self) -> Instance:
         return self
@@ -387,21 +391,8 @@ class Instance3(Instance):
     def do_step(self, t: float, h: float) -> None:
         self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
-    def free(self) -> None:
-        """Terminate (if initialized), free the instance and unload the library; never raises."""
-        try:
-            if self.instantiated:
-                if self.initialized:
-                    try:
-                        self.slave.terminate()
-                    except FMICallException:
-                        pass
-                self.slave.fmi3FreeInstance(self.slave.component)
-        finally:
-            self.instantiated = self.initialized = False
-            if self._library_loaded:
-                self._library_loaded = False
-                self.slave.freeLibrary()
+    def _free_instance(self) -> None:
+        self.slave.fmi3FreeInstance(self.slave.component)
 
     def get_reals_by_vr(self, vrs: Sequence[int]) -> list[float]:
         return [float(x) for x in self.slave.getFloat64(list(vrs))]

@@ -34,6 +34,8 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
+from . import docblock
+
 # The refined fixed sub-step of each plant (s): a fifth of its max_substep default.
 REFINED = {
     "excavator000": 2e-5,
@@ -191,10 +193,7 @@ def block(ref: dict[str, Any]) -> str:
 
 def rewrite(doc: str, ref: dict[str, Any]) -> str:
     """``doc`` with its generated block replaced."""
-    start, end = doc.find(BEGIN), doc.find(END)
-    if start < 0 or end < start:
-        raise ValueError(f"the doc has no {BEGIN!r} ... {END!r} block")
-    return doc[:start] + block(ref) + doc[end + len(END):]
+    return docblock.replace(doc, BEGIN, END, block(ref))
 
 
 def main(argv: list[str] | None = None) -> int:
